@@ -1,0 +1,185 @@
+//! What the planner is asked: boundary states of the flat outputs, the vehicle, the limits.
+
+use crate::Vehicle;
+
+/// The degrees of the reference polynomials (17)/(18).
+///
+/// Each flat output is the unique polynomial of degree `2k+1` that meets the derivatives
+/// `0..=k` at both ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Degrees {
+    /// z and yaw of degree 3 (k = 1), x and y of degree 7 (k = 3).
+    D3_7,
+    /// z and yaw of degree 5 (k = 2), x and y of degree 9 (k = 4): the paper's choice.
+    D5_9,
+}
+
+impl Degrees {
+    /// Highest derivative imposed at each end for z and yaw (F1, F4).
+    pub const fn k_z(self) -> usize {
+        match self {
+            Degrees::D3_7 => 1,
+            Degrees::D5_9 => 2,
+        }
+    }
+    /// Highest derivative imposed at each end for x and y (F2, F3).
+    pub const fn k_xy(self) -> usize {
+        match self {
+            Degrees::D3_7 => 3,
+            Degrees::D5_9 => 4,
+        }
+    }
+    /// The name used in mission files: `"3/7"` or `"5/9"`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Degrees::D3_7 => "3/7",
+            Degrees::D5_9 => "5/9",
+        }
+    }
+}
+
+/// The planning model: which inputs parametrise the thrusts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Model {
+    /// Model (6), inputs (28): hovering assumption, every thrust a polynomial in t.
+    Hover,
+    /// Model (5), inputs (19)-(21): small angles, thrusts rational in the flat outputs.
+    SmallAngle,
+}
+
+/// What the planner minimises over the feasible `t_f`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Objective {
+    /// The mission time `t_f - t0`, problem (29)/(32)/(47).
+    Time,
+    /// The energy index `J` of (34), problem (39).
+    Energy,
+    /// `alpha (t_f - t0) + (1 - alpha) J`, problem (40), `alpha` in `[0, 1]`.
+    Weighted(f64),
+}
+
+/// A state of the four flat outputs: value then derivatives with respect to time.
+///
+/// `x[0]` is the position, `x[1]` the velocity, ... `x[4]` the snap. Under 3/7 the
+/// reference polynomials carry x, y up to the 3rd and z, yaw up to the 1st derivative; a
+/// nonzero entry beyond that is refused ([`crate::PlanError::TooManyDerivatives`]).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct FlatState {
+    /// F2 = x and its derivatives up to the 4th (m, m/s, ...).
+    pub x: [f64; 5],
+    /// F3 = y and its derivatives up to the 4th.
+    pub y: [f64; 5],
+    /// F1 = z and its derivatives up to the 2nd.
+    pub z: [f64; 3],
+    /// F4 = yaw (rad) and its derivatives up to the 2nd.
+    pub yaw: [f64; 3],
+}
+
+impl FlatState {
+    /// At rest at the given position and yaw.
+    pub const fn at_rest(x: f64, y: f64, z: f64, yaw: f64) -> Self {
+        FlatState {
+            x: [x, 0.0, 0.0, 0.0, 0.0],
+            y: [y, 0.0, 0.0, 0.0, 0.0],
+            z: [z, 0.0, 0.0],
+            yaw: [yaw, 0.0, 0.0],
+        }
+    }
+}
+
+/// Constraints on the trajectory.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Safety margin `rho` of (29): every normalised thrust in `[rho, 1 - delta_i - rho]`.
+    /// Must lie in `[0, 0.5)`.
+    pub margin: f64,
+    /// Loss of effectiveness `delta_i` of each rotor (41), in `[0, 1)`: the upper bound of
+    /// rotor `i` becomes `1 - delta_i - rho` (47).
+    pub loss: [f64; 4],
+    /// Bound on the nominal pitch `|theta*|` of (30)-(32), rad.
+    pub pitch_max: Option<f64>,
+    /// Bound on the nominal roll `|phi*|` of (30)-(32), rad.
+    pub roll_max: Option<f64>,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            margin: 0.1,
+            loss: [0.0; 4],
+            pitch_max: None,
+            roll_max: None,
+        }
+    }
+}
+
+impl Limits {
+    /// The admissible interval `[lower, upper]` of rotor `i`'s normalised thrust (47).
+    pub fn thrust_bounds(&self, rotor: usize) -> (f64, f64) {
+        (self.margin, 1.0 - self.loss[rotor] - self.margin)
+    }
+}
+
+/// Default upper end of the searched interval of `t_f`, in s.
+pub const DEFAULT_HORIZON: f64 = 1000.0;
+
+/// A planning problem: from `start` at `t0 = 0` to `goal` at `t_f`.
+///
+/// ```
+/// use planner::{Mission, FlatState};
+/// let m = Mission::rest_to_rest(FlatState::at_rest(20.0, 30.0, 4.0, 0.0));
+/// assert_eq!(m.limits.margin, 0.1);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mission {
+    /// Degrees of the reference polynomials.
+    pub degrees: Degrees,
+    /// Planning model.
+    pub model: Model,
+    /// What to minimise.
+    pub objective: Objective,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Flat state at `t0 = 0`.
+    pub start: FlatState,
+    /// Flat state at `t_f`.
+    pub goal: FlatState,
+    /// Bounds to keep.
+    pub limits: Limits,
+    /// Largest `t_f` searched, s.
+    pub horizon: f64,
+}
+
+impl Default for Mission {
+    fn default() -> Self {
+        Mission {
+            degrees: Degrees::D5_9,
+            model: Model::Hover,
+            objective: Objective::Time,
+            vehicle: Vehicle::default(),
+            start: FlatState::default(),
+            goal: FlatState::default(),
+            limits: Limits::default(),
+            horizon: DEFAULT_HORIZON,
+        }
+    }
+}
+
+impl Mission {
+    /// From rest at the origin to `goal`, everything else default (5/9, hover model, rho = 0.1).
+    pub fn rest_to_rest(goal: FlatState) -> Self {
+        Mission {
+            goal,
+            ..Mission::default()
+        }
+    }
+
+    /// The paper's Table I mission: rest to rest from the origin to (x, y, z) = (20, 30, 4),
+    /// rho = 0.1, with the given degrees.
+    pub fn table_i(degrees: Degrees) -> Self {
+        Mission {
+            degrees,
+            ..Mission::rest_to_rest(FlatState::at_rest(20.0, 30.0, 4.0, 0.0))
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! quadplan: the command-line program, simulation, baselines and experiments around the
+//! `planner` crate.
+
+pub mod baselines;
+pub mod cli;
+pub mod mission_file;
+pub mod report;
+pub mod sim;
