@@ -51,3 +51,11 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     let _ = mission;
     Err(PlanError::NotConverged { tf: 0.0 })
 }
+
+/// The plan for `mission` at the given duration `tf`, without optimising: its thrust
+/// extrema, binding (closest) constraint and energy. Input checks as for [`plan`]; the
+/// bounds themselves are not enforced (a plan that violates them is returned as it is).
+pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
+    let _ = (mission, tf);
+    Err(PlanError::NotConverged { tf })
+}

@@ -100,6 +100,9 @@ pub struct Limits {
     pub pitch_max: Option<f64>,
     /// Bound on the nominal roll `|phi*|` of (30)-(32), rad.
     pub roll_max: Option<f64>,
+    /// Leave out rotor `i`'s upper thrust bound. Not for flight: it reproduces the paper's
+    /// 6.67 s and 7.39 s, which hold only without rotor 2's upper bound (paper-numbers.md).
+    pub skip_upper: [bool; 4],
 }
 
 impl Default for Limits {
@@ -109,6 +112,7 @@ impl Default for Limits {
             loss: [0.0; 4],
             pitch_max: None,
             roll_max: None,
+            skip_upper: [false; 4],
         }
     }
 }
