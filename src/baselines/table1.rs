@@ -1,0 +1,258 @@
+//! The experiment of the paper's §VI, Table I: the computing time of 100 runs of each
+//! planning approach on the same minimal-time problem (29) (rest to rest from the origin
+//! to (x, y, z) = (20, 30, 4), yaw 0, rho = 0.1), for degrees 3/7 and 5/9.
+//!
+//! Each run plans the mission from scratch, as a user would call the planner: input
+//! checks, the boundary-value basis, the `t_f` search. The sampled and numeric-roots
+//! approaches start from a random initial guess drawn uniformly in
+//! [`GUESS_INTERVAL`] times the cell's own optimum (ChaCha8, seeded), the paper's "random
+//! initial guesses in an interval around the optimal solution"; the generated planner
+//! ([`planner::plan_min_time`]) takes no initial guess, so its runs repeat the same call.
+//! A cell's time is that of its batch of 100 runs; [`time_batch`] takes the median of
+//! repeated batches, which is what criterion does in `benches/table_i.rs` with the same
+//! [`Batch::run`].
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use planner::{Degrees, Mission, PlanError};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::approaches::{Baseline, Model5Sampled, Model6NumericRoots, Model6Sampled};
+use super::grid::PAPER_STEP;
+
+/// Runs per cell (the paper's 10^2).
+pub const RUNS: usize = 100;
+/// Initial guesses are drawn uniformly in this interval times the cell's optimum.
+pub const GUESS_INTERVAL: (f64, f64) = (0.5, 1.5);
+/// Default seed of the initial guesses.
+pub const SEED: u64 = 2012;
+/// The initial guess from which a cell's own optimum is found before the runs (s).
+pub const REFERENCE_GUESS: f64 = 1.0;
+
+/// The degree pairs of Table I, in its column order.
+pub const DEGREES: [Degrees; 2] = [Degrees::D3_7, Degrees::D5_9];
+
+/// A row of Table I (and one beyond it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Approach {
+    /// Model (5) without algebraic constraints: (19)-(21) checked on a grid.
+    Model5Sampled,
+    /// Model (6) without algebraic constraints: (28) checked on a grid.
+    Model6Sampled,
+    /// Model (6) with algebraic constraints: the generated planner, as shipped.
+    Model6Algebraic,
+    /// Model (6), extrema from companion-matrix eigenvalues (not in the paper).
+    Model6NumericRoots,
+}
+
+/// One cell of the paper's Table I.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PaperCell {
+    /// Computing time of 100 runs, s (MATLAB fmincon, Pentium M 1.6 GHz).
+    pub time_s: f64,
+    /// The `t_f` it reports, s.
+    pub tf_s: f64,
+}
+
+impl Approach {
+    /// The rows in table order.
+    pub const ALL: [Approach; 4] = [
+        Approach::Model5Sampled,
+        Approach::Model6Sampled,
+        Approach::Model6Algebraic,
+        Approach::Model6NumericRoots,
+    ];
+
+    /// The id used by the bench and the JSON output.
+    pub fn id(self) -> &'static str {
+        match self {
+            Approach::Model5Sampled => "model5-sampled",
+            Approach::Model6Sampled => "model6-sampled",
+            Approach::Model6Algebraic => "model6-algebraic",
+            Approach::Model6NumericRoots => "model6-numeric-roots",
+        }
+    }
+
+    /// The row title, as in the paper.
+    pub fn title(self) -> &'static str {
+        match self {
+            Approach::Model5Sampled => "Model (5) (no algebraic constraints)",
+            Approach::Model6Sampled => "Model (6) (no algebraic constraints)",
+            Approach::Model6Algebraic => "Model (6) (with algebraic constraints)",
+            Approach::Model6NumericRoots => "Model (6) (numeric roots; not in paper)",
+        }
+    }
+
+    /// The paper's figures for this cell, if the paper has the row.
+    pub fn paper(self, degrees: Degrees) -> Option<PaperCell> {
+        let (time_s, tf_s) = match (self, degrees) {
+            (Approach::Model5Sampled, Degrees::D3_7) => (23.67, 7.44),
+            (Approach::Model5Sampled, Degrees::D5_9) => (60.44, 6.88),
+            (Approach::Model6Sampled, Degrees::D3_7) => (3.21, 7.52),
+            (Approach::Model6Sampled, Degrees::D5_9) => (5.71, 6.67),
+            (Approach::Model6Algebraic, Degrees::D3_7) => (0.0372, 7.52),
+            (Approach::Model6Algebraic, Degrees::D5_9) => (0.244, 6.67),
+            (Approach::Model6NumericRoots, _) => return None,
+        };
+        Some(PaperCell { time_s, tf_s })
+    }
+}
+
+/// `"3-7"` or `"5-9"`, as in the bench ids.
+pub fn degrees_id(degrees: Degrees) -> &'static str {
+    match degrees {
+        Degrees::D3_7 => "3-7",
+        Degrees::D5_9 => "5-9",
+    }
+}
+
+/// The criterion id of a cell: `table_i/{approach}/{degrees}`.
+pub fn bench_id(approach: Approach, degrees: Degrees) -> String {
+    format!("table_i/{}/{}", approach.id(), degrees_id(degrees))
+}
+
+/// How the experiment is set up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Config {
+    /// Runs per batch.
+    pub runs: usize,
+    /// Seed of the initial guesses.
+    pub seed: u64,
+    /// Grid step of the sampled approaches, s.
+    pub grid_step: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            runs: RUNS,
+            seed: SEED,
+            grid_step: PAPER_STEP,
+        }
+    }
+}
+
+/// What one run found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Run {
+    /// The minimal `t_f`, s.
+    pub tf: f64,
+    /// Constraint evaluations of the outer solver (0 for the generated planner, whose
+    /// search is internal).
+    pub evaluations: u32,
+}
+
+/// The runs of one cell, ready to be timed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Batch {
+    /// The row.
+    pub approach: Approach,
+    /// The Table I mission for the cell's degrees.
+    pub mission: Mission,
+    /// Grid step of the sampled approaches, s.
+    pub grid_step: f64,
+    /// The cell's own optimum, found once from [`REFERENCE_GUESS`] (untimed).
+    pub optimum: f64,
+    /// One initial guess per run (unused by the generated planner).
+    pub guesses: Vec<f64>,
+}
+
+impl Batch {
+    /// The cell `(approach, degrees)`: its optimum, then `config.runs` seeded guesses.
+    pub fn new(approach: Approach, degrees: Degrees, config: &Config) -> Result<Self, PlanError> {
+        let mission = Mission::table_i(degrees);
+        let mut b = Batch {
+            approach,
+            mission,
+            grid_step: config.grid_step,
+            optimum: 0.0,
+            guesses: Vec::new(),
+        };
+        b.optimum = b.solve(REFERENCE_GUESS)?.tf;
+        let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+        let (lo, hi) = GUESS_INTERVAL;
+        b.guesses = (0..config.runs)
+            .map(|_| (rng.gen_range(lo..hi) * b.optimum).min(mission.horizon))
+            .collect();
+        Ok(b)
+    }
+
+    /// One run from `guess`: the planner built from the mission, then solved.
+    #[inline]
+    pub fn solve(&self, guess: f64) -> Result<Run, PlanError> {
+        let m = black_box(&self.mission);
+        let from = |s: super::Solution| Run {
+            tf: s.tf,
+            evaluations: s.evaluations,
+        };
+        match self.approach {
+            Approach::Model5Sampled => Model5Sampled::new(m, self.grid_step)?
+                .solve(guess)
+                .map(from),
+            Approach::Model6Sampled => Model6Sampled::new(m, self.grid_step)?
+                .solve(guess)
+                .map(from),
+            Approach::Model6NumericRoots => Model6NumericRoots::new(m)?.solve(guess).map(from),
+            Approach::Model6Algebraic => planner::plan_min_time(m).map(|p| Run {
+                tf: p.tf,
+                evaluations: 0,
+            }),
+        }
+    }
+
+    /// All runs, as timed: returns the sum of their `t_f` (so that none is optimised away).
+    pub fn run(&self) -> Result<f64, PlanError> {
+        let mut sum = 0.0;
+        for &g in &self.guesses {
+            sum += self.solve(black_box(g))?.tf;
+        }
+        Ok(sum)
+    }
+
+    /// All runs, with what they found (untimed).
+    pub fn runs(&self) -> Result<Vec<Run>, PlanError> {
+        self.guesses.iter().map(|&g| self.solve(g)).collect()
+    }
+}
+
+/// The median time of repeated batches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Timing {
+    /// Median over the batches, s.
+    pub median_s: f64,
+    /// Fastest batch, s.
+    pub min_s: f64,
+    /// Number of batches timed.
+    pub batches: usize,
+}
+
+/// Times `batch.run()` after one warm-up batch: at least `min_batches` batches and at
+/// least `budget` in all (at most 100 000 batches).
+pub fn time_batch(
+    batch: &Batch,
+    budget: Duration,
+    min_batches: usize,
+) -> Result<Timing, PlanError> {
+    black_box(batch.run()?);
+    let mut times = Vec::new();
+    let start = Instant::now();
+    while times.len() < min_batches.max(1) || (start.elapsed() < budget && times.len() < 100_000) {
+        let t0 = Instant::now();
+        black_box(batch.run()?);
+        times.push(t0.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    let n = times.len();
+    let median_s = if n % 2 == 1 {
+        times[n / 2]
+    } else {
+        0.5 * (times[n / 2 - 1] + times[n / 2])
+    };
+    Ok(Timing {
+        median_s,
+        min_s: times[0],
+        batches: n,
+    })
+}
