@@ -1,0 +1,118 @@
+//! The command-line program `quadplan`.
+//!
+//! ```text
+//! quadplan                        the paper report: the paper's numbers beside ours
+//! quadplan report                 the same
+//! quadplan plan MISSION.toml      plan one mission, for a person
+//! quadplan plan MISSION.toml --json
+//! quadplan plan --jsonl           one JSON mission per stdin line, one JSON result per line
+//! ```
+//!
+//! Exit codes: 0 success; 1 the planner found no plan (infeasible, hover impossible ...);
+//! 2 bad input (unreadable or malformed mission file, a value the planner refuses as
+//! input, bad command line).
+
+mod plan;
+mod summary;
+
+use std::ffi::OsString;
+use std::io::{self, Write};
+
+use clap::{Parser, Subcommand};
+use planner::PlanError;
+
+pub use plan::PlanArgs;
+pub use summary::{BindingSummary, PlanSummary};
+
+/// Exit code when the planner finds no plan for a well-formed mission.
+pub const EXIT_NO_PLAN: i32 = 1;
+/// Exit code for bad input: the mission file or command line, or a value the planner
+/// refuses as input.
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+/// Flatness-based minimal-time trajectory planning for a quadrotor (Chamseddine et al.,
+/// IEEE TAES 2012). Without a command: the paper report.
+#[derive(Parser, Debug)]
+#[command(name = "quadplan", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do (default: `report`).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Plan a mission file (TOML), or a batch of JSON missions from stdin with --jsonl.
+    Plan(PlanArgs),
+    /// Print the paper report (what `quadplan` without a command does).
+    Report,
+    // ---- LEAD: further subcommands go here, e.g. ----
+    // /// Simulate a plan on the nonlinear model (1) (§V-E).
+    // Simulate(crate::sim::cmd::SimulateArgs),
+    // /// Reproduce the paper's Table I computing-time comparison.
+    // Table1(crate::baselines::cmd::Table1Args),
+    // ---- and a matching arm in `run` below. ----
+}
+
+/// Entry point of the binary; returns the process exit code.
+pub fn main() -> i32 {
+    run(std::env::args_os())
+}
+
+/// Parse `args` (the program name first) and run the command; returns the exit code.
+pub fn run<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version land here too, with exit code 0.
+            let _ = e.print();
+            return e.exit_code();
+        }
+    };
+    match cli.command {
+        None | Some(Command::Report) => report(),
+        Some(Command::Plan(args)) => plan::run(&args),
+        // ---- LEAD: e.g. ----
+        // Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
+        // Some(Command::Table1(args)) => crate::baselines::cmd::run(&args),
+    }
+}
+
+fn report() -> i32 {
+    let text = crate::report::paper_report();
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => 0,
+        Err(e) => io_failure(&e),
+    }
+}
+
+/// The exit code for a planning error: [`EXIT_BAD_INPUT`] when the mission's numbers are
+/// refused as input ([`PlanError::InvalidInput`], [`PlanError::TooManyDerivatives`]),
+/// [`EXIT_NO_PLAN`] otherwise.
+pub fn plan_error_exit_code(e: &PlanError) -> i32 {
+    match e {
+        PlanError::InvalidInput { .. } | PlanError::TooManyDerivatives { .. } => EXIT_BAD_INPUT,
+        _ => EXIT_NO_PLAN,
+    }
+}
+
+/// Print `error: message` on stderr.
+fn print_error(message: &dyn std::fmt::Display) {
+    let _ = writeln!(io::stderr().lock(), "error: {message}");
+}
+
+/// A failed write to stdout: a closed pipe (`quadplan ... | head`) is not an error.
+fn io_failure(e: &io::Error) -> i32 {
+    if e.kind() == io::ErrorKind::BrokenPipe {
+        0
+    } else {
+        print_error(&format_args!("cannot write the output: {e}"));
+        EXIT_NO_PLAN
+    }
+}
