@@ -412,8 +412,8 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     let file: MissionFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = path_string(e.path());
         let inner = e.into_inner();
-        // A syntax error has no meaningful field path.
-        let path = if inner.is_syntax() || inner.is_eof() {
+        // At the end of the text, or inside an unnamed place, the path means nothing.
+        let path = if inner.is_eof() || path.contains('?') {
             String::new()
         } else {
             path

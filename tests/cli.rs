@@ -1,0 +1,419 @@
+//! The `quadplan` binary: `plan` (text, --json, --jsonl), the paper report, exit codes, and
+//! every planner error reached through a mission file.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use serde_json::Value;
+
+const BIN: &str = env!("CARGO_BIN_EXE_quadplan");
+const GOAL: &str = "[goal]\nx = [20.0]\ny = [30.0]\nz = [4.0]\n";
+
+struct Output {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn quadplan(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run quadplan");
+    // Write from another thread: the child may answer before it has read everything.
+    let mut input = child.stdin.take().unwrap();
+    let text = stdin.to_string();
+    let writer = std::thread::spawn(move || {
+        let _ = input.write_all(text.as_bytes());
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    Output {
+        code: out.status.code().expect("exit code"),
+        stdout: String::from_utf8(out.stdout).unwrap(),
+        stderr: String::from_utf8(out.stderr).unwrap(),
+    }
+}
+
+/// `quadplan plan -` with the TOML mission on stdin; asserts the failure's exit code and
+/// that stderr is the one line `error: <start>...`.
+fn plan_fails(toml: &str, code: i32, start: &str) -> String {
+    let out = quadplan(&["plan", "-"], toml);
+    assert_eq!(out.code, code, "stderr: {}", out.stderr);
+    assert!(out.stdout.is_empty(), "{}", out.stdout);
+    assert_eq!(out.stderr.lines().count(), 1, "{}", out.stderr);
+    assert!(
+        out.stderr.starts_with(&format!("error: {start}")),
+        "expected `error: {start}...`, got {}",
+        out.stderr
+    );
+    out.stderr
+}
+
+fn plan_json(file: &str) -> Value {
+    let out = quadplan(&["plan", file, "--json"], "");
+    assert_eq!(out.code, 0, "stderr: {}", out.stderr);
+    assert_eq!(out.stdout.lines().count(), 1);
+    serde_json::from_str(&out.stdout).unwrap()
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn arr4(v: &Value, key: &str) -> [f64; 4] {
+    let a = v[key].as_array().unwrap_or_else(|| panic!("{key}: {v}"));
+    assert_eq!(a.len(), 4, "{key}");
+    [f(&a[0]), f(&a[1]), f(&a[2]), f(&a[3])]
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+// ---- plan: --json ----
+
+#[test]
+fn json_of_table_i_5_9() {
+    let v = plan_json("missions/table_i_5_9.toml");
+    let tf = f(&v["tf"]);
+    assert!(close(tf, 6.9622, 1e-4), "tf {tf}");
+    assert_eq!(v["degrees"], "5/9");
+    assert_eq!(v["model"], "hover");
+    assert_eq!(v["objective"], "time");
+    assert!(f(&v["energy"]).is_finite() && f(&v["energy"]) > 0.0);
+    let (lo, hi) = (arr4(&v, "thrust_min"), arr4(&v, "thrust_max"));
+    let (tlo, thi) = (arr4(&v, "t_thrust_min"), arr4(&v, "t_thrust_max"));
+    assert_eq!(arr4(&v, "thrust_lower"), [0.1; 4]);
+    assert_eq!(arr4(&v, "thrust_upper"), [0.9; 4]);
+    for i in 0..4 {
+        assert!(
+            lo[i] >= 0.1 - 1e-9 && hi[i] <= 0.9 + 1e-9,
+            "rotor {}",
+            i + 1
+        );
+        assert!(lo[i] <= hi[i]);
+        assert!((0.0..=tf).contains(&tlo[i]) && (0.0..=tf).contains(&thi[i]));
+    }
+    // All four rotors checked: rotor 2's upper bound decides t_f (paper-numbers.md).
+    let b = &v["binding"];
+    assert_eq!(b["constraint"], "thrust");
+    assert_eq!(b["rotor"], 2);
+    assert_eq!(b["side"], "upper");
+    assert!(close(f(&b["bound"]), 0.9, 1e-12));
+    assert!(close(f(&b["value"]), 0.9, 1e-9));
+    assert!(close(hi[1], 0.9, 1e-9));
+    assert!(close(f(&b["time"]), thi[1], 1e-6));
+}
+
+#[test]
+fn json_of_the_other_papers_cases() {
+    for (file, tf) in [
+        ("missions/table_i_3_7.toml", 7.5253),
+        ("missions/v_b_rho02.toml", 7.7872),
+        ("missions/v_d_xy_plane.toml", 6.8155),
+    ] {
+        let v = plan_json(file);
+        assert!(close(f(&v["tf"]), tf, 1e-4), "{file}: {}", v["tf"]);
+    }
+    let v = plan_json("missions/table_i_3_7.toml");
+    assert_eq!(v["degrees"], "3/7");
+}
+
+#[test]
+fn every_example_mission_plans() {
+    let dir = format!("{}/missions", env!("CARGO_MANIFEST_DIR"));
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let v = plan_json(path.to_str().unwrap());
+            assert!(f(&v["tf"]) > 0.0, "{}", path.display());
+            n += 1;
+        }
+    }
+    assert!(n >= 7);
+}
+
+#[test]
+fn ignore_upper_shows_as_null_bound_and_reproduces_the_paper() {
+    let out = quadplan(
+        &["plan", "-", "--json"],
+        &format!("{GOAL}[limits]\nmargin = 0.2\nignore_upper = [2]\n"),
+    );
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: Value = serde_json::from_str(&out.stdout).unwrap();
+    assert!(close(f(&v["tf"]), 7.3907, 1e-4), "{}", v["tf"]);
+    assert!(v["thrust_upper"][1].is_null());
+    assert!(close(f(&v["thrust_upper"][3]), 0.8, 1e-12));
+}
+
+// ---- plan: text ----
+
+#[test]
+fn text_for_a_person() {
+    let out = quadplan(&["plan", "missions/table_i_5_9.toml"], "");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let t = &out.stdout;
+    assert!(t.starts_with("t_f       6.962"), "{t}");
+    assert!(
+        t.contains("binding   rotor 2 upper thrust bound at t = "),
+        "{t}"
+    );
+    assert!(t.contains("energy    J = "), "{t}");
+    assert!(
+        t.contains("degrees 5/9, hover, model (6), minimal time (29), margin 0.1"),
+        "{t}"
+    );
+    for r in 1..=4 {
+        assert!(
+            t.lines()
+                .any(|l| l.starts_with(&format!("{r}  ")) && l.ends_with("[0.1000, 0.9000]")),
+            "rotor {r}: {t}"
+        );
+    }
+    assert!(out.stderr.is_empty());
+}
+
+// ---- plan: --jsonl ----
+
+#[test]
+fn jsonl_batch_survives_bad_lines() {
+    let good = r#"{"goal": {"x": [20], "y": [30], "z": [4]}}"#;
+    let good_37 = r#"{"degrees": "3/7", "goal": {"x": [20], "y": [30], "z": [4]}}"#;
+    let bad_json = r#"{"goal": {"x": [20], "#;
+    let bad_field = r#"{"goal": {"x": [20]}, "limits": {"rho": 0.1}}"#;
+    let failing = r#"{"goal": {"x": [20]}, "limits": {"loss": [0, 0, 0, 0.5]}}"#;
+    let input = format!("{good}\n\n{bad_json}\n{bad_field}\n   \n{failing}\n{good_37}");
+    let out = quadplan(&["plan", "--jsonl"], &input);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let lines: Vec<Value> = out
+        .stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 5, "{}", out.stdout);
+    assert!(close(f(&lines[0]["tf"]), 6.9622, 1e-4));
+    assert_eq!(lines[0]["binding"]["rotor"], 2);
+    let e = lines[1]["error"].as_str().unwrap();
+    assert!(e.starts_with("malformed JSON at line 1"), "{e}");
+    assert_eq!(lines[1]["kind"], "input");
+    assert_eq!(lines[1]["line"], 3);
+    let e = lines[2]["error"].as_str().unwrap();
+    assert!(e.starts_with("limits.rho (line 1, column "), "{e}");
+    assert!(e.contains("unknown field `rho`"), "{e}");
+    let e = lines[3]["error"].as_str().unwrap();
+    assert!(e.starts_with("hover impossible: rotor 4"), "{e}");
+    assert_eq!(lines[3]["kind"], "plan");
+    assert_eq!(lines[3]["line"], 6);
+    assert!(close(f(&lines[4]["tf"]), 7.5253, 1e-4));
+    assert_eq!(lines[4]["degrees"], "3/7");
+    assert!(out.stderr.is_empty());
+}
+
+#[test]
+fn jsonl_input_errors_are_labelled_input() {
+    let input = "{\"vehicle\": {\"mass\": -1}, \"goal\": {\"x\": [1]}}\nnot json\n";
+    let out = quadplan(&["plan", "--jsonl"], input);
+    assert_eq!(out.code, 0);
+    let lines: Vec<Value> = out
+        .stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert!(lines[0]["error"]
+        .as_str()
+        .unwrap()
+        .starts_with("invalid vehicle.mass = -1"));
+    assert_eq!(lines[0]["kind"], "input");
+    assert_eq!(lines[1]["kind"], "input");
+}
+
+#[test]
+fn jsonl_empty_input_gives_no_output() {
+    let out = quadplan(&["plan", "--jsonl"], "\n\n");
+    assert_eq!((out.code, out.stdout.as_str()), (0, ""));
+}
+
+#[test]
+fn jsonl_many_lines_keep_their_order() {
+    let mut input = String::new();
+    for i in 0..500 {
+        input.push_str(&format!(
+            "{{\"goal\": {{\"x\": [{}], \"y\": [30], \"z\": [4]}}}}\n",
+            10 + i % 20
+        ));
+    }
+    let out = quadplan(&["plan", "--jsonl"], &input);
+    assert_eq!(out.code, 0);
+    let tfs: Vec<f64> = out
+        .stdout
+        .lines()
+        .map(|l| f(&serde_json::from_str::<Value>(l).unwrap()["tf"]))
+        .collect();
+    assert_eq!(tfs.len(), 500);
+    // Same goal, same answer; a farther goal takes longer.
+    assert_eq!(tfs[0], tfs[20]);
+    assert!(tfs[1] > tfs[0]);
+}
+
+// ---- planner errors through the CLI ----
+
+#[test]
+fn invalid_input_exits_2() {
+    plan_fails(
+        &format!("{GOAL}[vehicle]\nmass = -1\n"),
+        2,
+        "invalid vehicle.mass = -1: must be ",
+    );
+    plan_fails(
+        &format!("{GOAL}[vehicle]\nmass = nan\n"),
+        2,
+        "invalid vehicle.mass = NaN: must be ",
+    );
+    plan_fails(
+        &format!("{GOAL}[limits]\nmargin = 0.5\n"),
+        2,
+        "invalid limits.margin = 0.5",
+    );
+    plan_fails("[goal]\nx = [inf]\n", 2, "invalid goal.x");
+}
+
+#[test]
+fn too_many_derivatives_exits_2() {
+    plan_fails(
+        "degrees = \"3/7\"\n[goal]\nx = [20, 0, 0, 0, 1]\n",
+        2,
+        "goal.x gives derivative 4, but degrees 3/7 carry at most derivative 3 for it",
+    );
+    plan_fails(
+        "degrees = \"3/7\"\n[start]\nz = [0, 0, 1]\n[goal]\nz = [4]\n",
+        2,
+        "start.z gives derivative 2, but degrees 3/7 carry at most derivative 1 for it",
+    );
+}
+
+#[test]
+fn hover_impossible_exits_1() {
+    plan_fails(
+        &format!("{GOAL}[limits]\nloss = [0, 0, 0, 0.5]\n"),
+        1,
+        "hover impossible: rotor 4 with loss 0.5 and margin 0.1",
+    );
+}
+
+#[test]
+fn boundary_violation_exits_1() {
+    plan_fails(
+        &format!("[start]\nz = [0, 0, 50]\n{GOAL}"),
+        1,
+        "the start state already violates rotor ",
+    );
+}
+
+#[test]
+fn boundary_angle_violation_exits_1() {
+    plan_fails(
+        &format!("[start]\nx = [0, 0, 5]\n{GOAL}[limits]\npitch_max = 0.1\n"),
+        1,
+        "the start state already violates the ",
+    );
+}
+
+#[test]
+fn no_feasible_tf_exits_1() {
+    plan_fails(
+        &format!("horizon = 1\n{GOAL}"),
+        1,
+        "no feasible t_f up to the horizon 1 s: at the horizon the ",
+    );
+}
+
+#[test]
+fn no_motion_exits_1() {
+    plan_fails(
+        "[start]\nx = [1]\ny = [2]\nz = [3]\n[goal]\nx = [1]\ny = [2]\nz = [3]\n",
+        1,
+        "start and goal are the same state at rest",
+    );
+}
+
+// ---- mission file and command-line errors ----
+
+#[test]
+fn mission_file_errors_exit_2_naming_the_file() {
+    plan_fails(
+        "[goal]\nx = [1, 2, 3, 4, 5, 6]\n",
+        2,
+        "<stdin>: goal.x has 6 entries, but degrees 5/9 carry x up to derivative 4 (5 entries)",
+    );
+    plan_fails("[goal\n", 2, "<stdin>: malformed TOML at line 1");
+    plan_fails(
+        "degrees = \"5/9\"\n",
+        2,
+        "<stdin>: mission: missing field `goal`",
+    );
+    let out = quadplan(&["plan", "missions/does_not_exist.toml"], "");
+    assert_eq!(out.code, 2);
+    assert!(
+        out.stderr
+            .starts_with("error: cannot read missions/does_not_exist.toml: "),
+        "{}",
+        out.stderr
+    );
+    assert_eq!(out.stderr.lines().count(), 1);
+}
+
+#[test]
+fn bad_command_lines_exit_2() {
+    for args in [
+        &["plan"][..],
+        &["plan", "--jsonl", "missions/table_i_5_9.toml"],
+        &["plan", "--json", "--jsonl"],
+        &["fly"],
+        &["plan", "--fast", "missions/table_i_5_9.toml"],
+    ] {
+        let out = quadplan(args, "");
+        assert_eq!(out.code, 2, "{args:?}");
+        assert!(
+            out.stderr.starts_with("error: "),
+            "{args:?}: {}",
+            out.stderr
+        );
+    }
+    let out = quadplan(&["--help"], "");
+    assert_eq!(out.code, 0);
+    assert!(out.stdout.contains("plan"));
+}
+
+// ---- the paper report ----
+
+#[test]
+fn report_without_arguments() {
+    let out = quadplan(&[], "");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let r = &out.stdout;
+    for needle in [
+        "Table I, 3/7, model (6)",
+        "7.5253 s",
+        "Table I, 5/9, model (6)",
+        "6.9622 s",
+        "7.7872 s",
+        "6.8155 s",
+        "0.3875",
+        // Rotor 2's upper bound left out: the paper's numbers.
+        "6.6744 s",
+        "7.3907 s",
+        // The peaks at the paper's 7.39 s.
+        "0.8414",
+        "0.8001",
+    ] {
+        assert!(r.contains(needle), "missing {needle:?} in\n{r}");
+    }
+    assert_eq!(quadplan(&["report"], "").stdout, *r);
+}
