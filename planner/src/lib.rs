@@ -25,10 +25,16 @@
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
+mod build;
 mod error;
+mod extremum;
+mod kernel;
+mod min_time;
 mod mission;
+mod numeric_kernel;
 mod plan;
 mod thrust;
+mod validate;
 mod vehicle;
 
 pub use error::{Constraint, End, PlanError, Side};
@@ -47,15 +53,32 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 
 /// The smallest `t_f` in `(0, horizon]` for which every rotor's thrust stays within its
 /// bounds for all `t` in `[0, t_f]` ((29) with the fault bounds of (47)).
+///
+/// The minimum is global over `(0, horizon]`: see the module `min_time` for the certified
+/// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
-    let _ = mission;
-    Err(PlanError::NotConverged { tf: 0.0 })
+    validate::mission(mission)?;
+    match mission.degrees {
+        Degrees::D5_9 => build::min_time::<numeric_kernel::D59, 6>(mission),
+        Degrees::D3_7 => build::min_time::<numeric_kernel::D37, 4>(mission),
+    }
 }
 
 /// The plan for `mission` at the given duration `tf`, without optimising: its thrust
 /// extrema, binding (closest) constraint and energy. Input checks as for [`plan`]; the
 /// bounds themselves are not enforced (a plan that violates them is returned as it is).
 pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
-    let _ = (mission, tf);
-    Err(PlanError::NotConverged { tf })
+    validate::mission(mission)?;
+    if !(tf.is_finite() && tf > 0.0) {
+        return Err(PlanError::InvalidInput {
+            field: "tf",
+            index: None,
+            value: tf,
+            requirement: "finite and > 0",
+        });
+    }
+    match mission.degrees {
+        Degrees::D5_9 => Ok(build::at::<numeric_kernel::D59, 6>(mission, 1.0 / tf)),
+        Degrees::D3_7 => Ok(build::at::<numeric_kernel::D37, 4>(mission, 1.0 / tf)),
+    }
 }

@@ -1,0 +1,209 @@
+// Closed-form real roots of polynomials of degree <= 4 on the unit interval, straight-line.
+//
+// Every function here takes coefficients lowest power first and returns *candidates*:
+// points of [0, 1] that include (to rounding) every real root of the polynomial in [0, 1].
+// A complex pair contributes its real part, so a near-double real root that rounding turned
+// complex is never lost; a candidate that is no root is harmless to a caller that evaluates a
+// function there. Each candidate is polished by guarded Newton steps on the original
+// polynomial. No loops, no allocation, no panics.
+
+/// Relative size under which a leading coefficient is treated as zero. Below it the roots
+/// it would add lie outside [0, 1] (|root| > (1/EPS_LEAD)^(1/4) > 1).
+const EPS_LEAD: f64 = 1e-7;
+
+/// Clamp to [0, 1]; NaN goes to 0.
+#[inline(always)]
+fn clamp01(v: f64) -> f64 {
+    if v >= 1.0 {
+        1.0
+    } else if v > 0.0 {
+        v
+    } else {
+        0.0
+    }
+}
+
+/// Real root(s) of `b2 x^2 + b1 x + b0` by the cancellation-free formula; a complex pair
+/// gives its real part twice. Requires `b2 != 0`.
+#[inline(always)]
+fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
+    let disc = b1 * b1 - 4.0 * b2 * b0;
+    if disc >= 0.0 {
+        let sq = libm::sqrt(disc);
+        let t = -0.5 * (b1 + if b1 >= 0.0 { sq } else { -sq });
+        let r1 = t / b2;
+        let r2 = if t != 0.0 { b0 / t } else { r1 };
+        [r1, r2]
+    } else {
+        let re = -0.5 * b1 / b2;
+        [re, re]
+    }
+}
+
+/// Largest real root of the monic cubic `m^3 + a m^2 + b m + c` (it always has one),
+/// by the trigonometric or Cardano form, polished by two Newton steps.
+#[inline(always)]
+fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
+    let a3 = a / 3.0;
+    let p = b - a * a3;
+    let q = 2.0 * a3 * a3 * a3 - a3 * b + c;
+    let h = 0.25 * q * q + p * p * p / 27.0;
+    let w = if h > 0.0 {
+        let sq = libm::sqrt(h);
+        let u = libm::cbrt(-0.5 * q - if q >= 0.0 { sq } else { -sq });
+        if u != 0.0 {
+            u - p / (3.0 * u)
+        } else {
+            0.0
+        }
+    } else if p < 0.0 {
+        let r = libm::sqrt(-p / 3.0);
+        let arg = -0.5 * q / (r * r * r);
+        let arg = if arg > 1.0 {
+            1.0
+        } else if arg < -1.0 {
+            -1.0
+        } else {
+            arg
+        };
+        2.0 * r * libm::cos(libm::acos(arg) / 3.0)
+    } else {
+        0.0
+    };
+    let m = w - a3;
+    let m = newton_cubic(a, b, c, m);
+    newton_cubic(a, b, c, m)
+}
+
+#[inline(always)]
+fn newton_cubic(a: f64, b: f64, c: f64, m: f64) -> f64 {
+    let f = ((m + a) * m + b) * m + c;
+    let d = (3.0 * m + 2.0 * a) * m + b;
+    let n = if d != 0.0 { m - f / d } else { m };
+    let fn_ = ((n + a) * n + b) * n + c;
+    if n.is_finite() && libm::fabs(fn_) < libm::fabs(f) {
+        n
+    } else {
+        m
+    }
+}
+
+/// All four (real parts of the) roots of the monic quartic `x^4 + b x^3 + c x^2 + d x + e`
+/// by Ferrari's method with the largest root of the resolvent cubic.
+#[inline(always)]
+fn quartic_real_parts(b: f64, c: f64, d: f64, e: f64) -> [f64; 4] {
+    let b4 = 0.25 * b;
+    let bb = b4 * b4;
+    // Depressed quartic y^4 + p y^2 + q y + r, x = y - b/4.
+    let p = c - 6.0 * bb;
+    let q = d - 2.0 * c * b4 + 8.0 * bb * b4;
+    let r = e - d * b4 + c * bb - 3.0 * bb * bb;
+    // Resolvent m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, root m >= 0.
+    let m = cubic_largest_root(p, 0.25 * p * p - r, -0.125 * q * q);
+    let m = if m > 0.0 { m } else { 0.0 };
+    let sq = libm::sqrt(2.0 * m);
+    let scale = 1.0 + libm::fabs(p) + libm::sqrt(libm::fabs(r));
+    let [y1, y2, y3, y4] = if sq > 1e-9 * scale {
+        let h = 0.5 * p + m;
+        let k = 0.5 * q / sq;
+        let [y1, y2] = quadratic_real_parts(1.0, -sq, h + k);
+        let [y3, y4] = quadratic_real_parts(1.0, sq, h - k);
+        [y1, y2, y3, y4]
+    } else {
+        // Biquadratic: y^2 = (-p +- sqrt(p^2 - 4r)) / 2.
+        let [u1, u2] = quadratic_real_parts(1.0, p, r);
+        let y1 = if u1 > 0.0 { libm::sqrt(u1) } else { 0.0 };
+        let y2 = if u2 > 0.0 { libm::sqrt(u2) } else { 0.0 };
+        [y1, -y1, y2, -y2]
+    };
+    [y1 - b4, y2 - b4, y3 - b4, y4 - b4]
+}
+
+/// One guarded Newton step on `a0 + a1 x + a2 x^2 + a3 x^3 + a4 x^4`: taken only if it
+/// lowers |p| and stays finite.
+#[inline(always)]
+fn polish4(a: &[f64; 5], x: f64) -> f64 {
+    let f = (((a[4] * x + a[3]) * x + a[2]) * x + a[1]) * x + a[0];
+    let d = ((4.0 * a[4] * x + 3.0 * a[3]) * x + 2.0 * a[2]) * x + a[1];
+    let n = if d != 0.0 { x - f / d } else { x };
+    let fnew = (((a[4] * n + a[3]) * n + a[2]) * n + a[1]) * n + a[0];
+    if n.is_finite() && libm::fabs(fnew) < libm::fabs(f) {
+        n
+    } else {
+        x
+    }
+}
+
+/// Candidates for the real roots in [0, 1] of `a[0] + a[1] x + ... + a[4] x^4`.
+///
+/// Degrades to the cubic, quadratic and linear cases when leading coefficients vanish
+/// (relative to the largest); an identically zero polynomial gives all candidates 0.
+pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
+    let m = libm::fmax(
+        libm::fmax(libm::fabs(a[0]), libm::fabs(a[1])),
+        libm::fmax(libm::fmax(libm::fabs(a[2]), libm::fabs(a[3])), libm::fabs(a[4])),
+    );
+    let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
+    let n = [a[0] * inv, a[1] * inv, a[2] * inv, a[3] * inv, a[4] * inv];
+    let raw = if libm::fabs(n[4]) >= EPS_LEAD {
+        let i4 = 1.0 / n[4];
+        quartic_real_parts(n[3] * i4, n[2] * i4, n[1] * i4, n[0] * i4)
+    } else if libm::fabs(n[3]) >= EPS_LEAD {
+        let [r1, r2, r3] = cubic_real_parts(n[3], n[2], n[1], n[0]);
+        [r1, r2, r3, r3]
+    } else if libm::fabs(n[2]) >= EPS_LEAD {
+        let [r1, r2] = quadratic_real_parts(n[2], n[1], n[0]);
+        [r1, r2, r2, r2]
+    } else if libm::fabs(n[1]) >= EPS_LEAD {
+        let r = -n[0] / n[1];
+        [r, r, r, r]
+    } else {
+        [0.0; 4]
+    };
+    [
+        polish_unit(&n, raw[0]),
+        polish_unit(&n, raw[1]),
+        polish_unit(&n, raw[2]),
+        polish_unit(&n, raw[3]),
+    ]
+}
+
+/// Clamp into [0, 1], then three guarded Newton steps, then clamp again.
+#[inline(always)]
+fn polish_unit(n: &[f64; 5], x: f64) -> f64 {
+    let x = clamp01(x);
+    let x = polish4(n, x);
+    let x = polish4(n, x);
+    let x = polish4(n, x);
+    clamp01(x)
+}
+
+/// All three (real parts of the) roots of `c3 x^3 + c2 x^2 + c1 x + c0`, `c3 != 0`: the
+/// largest real root, then the quadratic left after deflating by it.
+#[inline(always)]
+fn cubic_real_parts(c3: f64, c2: f64, c1: f64, c0: f64) -> [f64; 3] {
+    let i3 = 1.0 / c3;
+    let (a, b, c) = (c2 * i3, c1 * i3, c0 * i3);
+    let r1 = cubic_largest_root(a, b, c);
+    // x^3 + a x^2 + b x + c = (x - r1)(x^2 + (a + r1) x + (b + (a + r1) r1)).
+    let e1 = a + r1;
+    let e0 = b + e1 * r1;
+    let [r2, r3] = quadratic_real_parts(1.0, e1, e0);
+    [r1, r2, r3]
+}
+
+/// Candidates for the real roots in [0, 1] of `a[0] + a[1] x + a[2] x^2`.
+pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
+    let m = libm::fmax(libm::fmax(libm::fabs(a[0]), libm::fabs(a[1])), libm::fabs(a[2]));
+    let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
+    let n = [a[0] * inv, a[1] * inv, a[2] * inv, 0.0, 0.0];
+    let raw = if libm::fabs(n[2]) >= EPS_LEAD {
+        quadratic_real_parts(n[2], n[1], n[0])
+    } else if libm::fabs(n[1]) >= EPS_LEAD {
+        let r = -n[0] / n[1];
+        [r, r]
+    } else {
+        [0.0; 2]
+    };
+    [polish_unit(&n, raw[0]), polish_unit(&n, raw[1])]
+}

@@ -1,0 +1,117 @@
+//! From a mission to a [`Plan`]: prepare the constraints, run the search, assemble.
+
+use crate::error::{Constraint, PlanError};
+use crate::kernel::Kernel;
+use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep};
+use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
+use crate::{Degrees, Mission};
+
+/// `[1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]`.
+pub(crate) fn weights(m: &Mission) -> [f64; 6] {
+    let u = m.vehicle.u_max();
+    let g = m.vehicle.gravity;
+    [1.0 / u[0], 1.0 / u[1], 1.0 / u[2], 1.0 / u[3], g, 1.0 / g]
+}
+
+pub(crate) fn prepare<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Prepared<NT> {
+    let l = &m.limits;
+    let mut upper = [f64::INFINITY; 4];
+    for (i, u) in upper.iter_mut().enumerate() {
+        if !l.skip_upper[i] {
+            *u = l.thrust_bounds(i).1;
+        }
+    }
+    Prepared {
+        c: K::thrust_coeffs(&m.start, &m.goal, &weights(m)),
+        lower: l.margin,
+        upper,
+    }
+}
+
+/// Minimal-time plan (29)/(47).
+pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Plan, PlanError> {
+    let p = prepare::<K, NT>(m);
+    let s_min = 1.0 / m.horizon;
+    match sweep::<K, NT>(&p, s_min) {
+        Sweep::Feasible(s) => Ok(assemble::<K, NT>(m, &p, s)),
+        Sweep::NoMotion => Err(PlanError::NoMotion),
+        Sweep::Infeasible => {
+            let ext = all_extrema::<K, NT>(&p, s_min);
+            let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+            Err(PlanError::NoFeasibleTime {
+                horizon: m.horizon,
+                constraint,
+                violation,
+            })
+        }
+        Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    }
+}
+
+/// The plan at `s = 1/t_f`, bounds not enforced.
+pub(crate) fn at<K: Kernel<NT>, const NT: usize>(m: &Mission, s: f64) -> Plan {
+    let p = prepare::<K, NT>(m);
+    assemble::<K, NT>(m, &p, s)
+}
+
+fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
+    let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
+    TauPoly { c: *c, len }
+}
+
+fn assemble<K: Kernel<NT>, const NT: usize>(m: &Mission, p: &Prepared<NT>, s: f64) -> Plan {
+    let tf = 1.0 / s;
+    let ext = all_extrema::<K, NT>(p, s);
+    let (constraint, slack_neg, at) = worst(p.lower, &p.upper, &ext);
+    let (value, bound) = match constraint {
+        Constraint::Thrust { rotor, side } => {
+            let e = &ext[rotor as usize];
+            match side {
+                crate::Side::Lower => (e.min, p.lower),
+                crate::Side::Upper => (e.max, p.upper[rotor as usize]),
+            }
+        }
+        _ => (slack_neg, 0.0),
+    };
+    let f = K::flat_coeffs(&m.start, &m.goal, tf);
+    let t = K::thrust_at(&p.c, s);
+    // J = t_f * int_0^1 sum_i T_i(tau)^2 dtau (34), exact for polynomials.
+    let mut j = 0.0;
+    for ti in &t {
+        for (a, ca) in ti.iter().enumerate() {
+            for (b, cb) in ti.iter().enumerate() {
+                j += ca * cb / (a + b + 1) as f64;
+            }
+        }
+    }
+    let mut extrema = [RotorExtrema {
+        min: 0.0,
+        t_min: 0.0,
+        max: 0.0,
+        t_max: 0.0,
+    }; 4];
+    for (r, e) in extrema.iter_mut().zip(ext.iter()) {
+        *r = RotorExtrema {
+            min: e.min,
+            t_min: e.at_min * tf,
+            max: e.max,
+            t_max: e.at_max * tf,
+        };
+    }
+    Plan {
+        mission: *m,
+        tf,
+        z: tau_poly(&f[0], m.degrees, false),
+        x: tau_poly(&f[1], m.degrees, true),
+        y: tau_poly(&f[2], m.degrees, true),
+        yaw: tau_poly(&f[3], m.degrees, false),
+        extrema,
+        binding: Binding {
+            constraint,
+            time: at * tf,
+            value,
+            bound,
+        },
+        energy: j * tf,
+    }
+}

@@ -1,0 +1,155 @@
+//! Input checks: every number finite and in range, derivatives the degree can carry, hover
+//! possible with the losses (46), and (under 5/9) the boundary thrusts inside their bounds.
+
+use crate::error::{End, PlanError};
+use crate::{thrust, Degrees, FlatSample, FlatState, Mission, Model, Objective};
+
+fn finite(field: &'static str, index: Option<u8>, v: f64) -> Result<(), PlanError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidInput {
+            field,
+            index,
+            value: v,
+            requirement: "finite",
+        })
+    }
+}
+
+fn positive(field: &'static str, index: Option<u8>, v: f64) -> Result<(), PlanError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidInput {
+            field,
+            index,
+            value: v,
+            requirement: "finite and > 0",
+        })
+    }
+}
+
+fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(), PlanError> {
+    let axes: [(&'static str, &[f64], usize); 4] = [
+        (fields[0], &s.x, degrees.k_xy()),
+        (fields[1], &s.y, degrees.k_xy()),
+        (fields[2], &s.z, degrees.k_z()),
+        (fields[3], &s.yaw, degrees.k_z()),
+    ];
+    for (field, values, k) in axes {
+        for (i, &v) in values.iter().enumerate() {
+            finite(field, Some(i as u8), v)?;
+            if i > k && v != 0.0 {
+                return Err(PlanError::TooManyDerivatives {
+                    field,
+                    order: i as u8,
+                    max_order: k as u8,
+                    degrees,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Check everything about `m` that does not depend on `t_f`.
+pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
+    let v = &m.vehicle;
+    positive("vehicle.mass", None, v.mass)?;
+    positive("vehicle.arm", None, v.arm)?;
+    for (i, &j) in v.inertia.iter().enumerate() {
+        positive("vehicle.inertia", Some(i as u8), j)?;
+    }
+    positive("vehicle.yaw_moment", None, v.yaw_moment)?;
+    positive("vehicle.thrust_max", None, v.thrust_max)?;
+    positive("vehicle.gravity", None, v.gravity)?;
+    positive("horizon", None, m.horizon)?;
+    let l = &m.limits;
+    if !(l.margin.is_finite() && (0.0..0.5).contains(&l.margin)) {
+        return Err(PlanError::InvalidInput {
+            field: "limits.margin",
+            index: None,
+            value: l.margin,
+            requirement: "in [0, 0.5)",
+        });
+    }
+    for (i, &d) in l.loss.iter().enumerate() {
+        if !(d.is_finite() && (0.0..1.0).contains(&d)) {
+            return Err(PlanError::InvalidInput {
+                field: "limits.loss",
+                index: Some(i as u8),
+                value: d,
+                requirement: "in [0, 1)",
+            });
+        }
+    }
+    if let Some(p) = l.pitch_max {
+        positive("limits.pitch_max", None, p)?;
+    }
+    if let Some(r) = l.roll_max {
+        positive("limits.roll_max", None, r)?;
+    }
+    if let Objective::Weighted(a) = m.objective {
+        if !(a.is_finite() && (0.0..=1.0).contains(&a)) {
+            return Err(PlanError::InvalidInput {
+                field: "objective.weighted",
+                index: None,
+                value: a,
+                requirement: "in [0, 1]",
+            });
+        }
+    }
+    state(
+        ["start.x", "start.y", "start.z", "start.yaw"],
+        &m.start,
+        m.degrees,
+    )?;
+    state(
+        ["goal.x", "goal.y", "goal.z", "goal.yaw"],
+        &m.goal,
+        m.degrees,
+    )?;
+
+    // (46)/(47): steady hover needs rho <= m g / (4 T_max) <= 1 - delta_i - rho.
+    let h = v.hover_thrust();
+    for i in 0..4 {
+        let (lo, hi) = l.thrust_bounds(i);
+        let upper_ok = l.skip_upper[i] || h <= hi;
+        if !upper_ok || h < lo {
+            return Err(PlanError::HoverImpossible {
+                rotor: i as u8,
+                hover_thrust: h,
+                loss: l.loss[i],
+                margin: l.margin,
+                max_loss: 1.0 - h - l.margin,
+            });
+        }
+    }
+
+    // Under 5/9 the thrusts at tau = 0 and tau = 1 are fixed by the boundary values.
+    if m.degrees == Degrees::D5_9 && m.model == Model::Hover {
+        for (end, s) in [(End::Start, &m.start), (End::Goal, &m.goal)] {
+            let f = FlatSample {
+                x: s.x,
+                y: s.y,
+                z: [s.z[0], s.z[1], s.z[2], 0.0, 0.0],
+                yaw: [s.yaw[0], s.yaw[1], s.yaw[2], 0.0, 0.0],
+            };
+            let t = thrust::nominal_thrusts(v, Model::Hover, &f);
+            for (i, &ti) in t.iter().enumerate() {
+                let (lo, hi) = l.thrust_bounds(i);
+                if ti < lo || (!l.skip_upper[i] && ti > hi) {
+                    return Err(PlanError::BoundaryViolation {
+                        end,
+                        rotor: i as u8,
+                        thrust: ti,
+                        lower: lo,
+                        upper: hi,
+                    });
+                }
+            }
+        }
+    }
+    Ok(())
+}
