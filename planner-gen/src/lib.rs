@@ -1,121 +1,95 @@
-//! placeholder
-#[cfg(test)]
-mod templates_test {
-    #![allow(dead_code)]
-    include!("templates/roots.rs");
-    include!("templates/extrema.rs");
+//! # planner-gen: the paper's derivations, written out as straight-line Rust
+//!
+//! At build time the `planner` crate's build script calls [`generate`]: the reference
+//! polynomials (17)/(18) are expanded exactly (rationals) in every boundary value and in
+//! `s = 1/t_f`, the normalised thrusts (23) under the hover inputs (28) are collected by the
+//! powers of `tau` and `s`, and the coefficients are lowered through `codegen`'s expression
+//! graph (shared subexpressions, Horner form) to Rust functions without loops. The closed-form
+//! root formulas (templates in `src/templates/`) are parsed and emitted beside them.
+//!
+//! `cargo run -p planner-gen -- --out DIR` writes the same file for reading.
 
-    fn eval(a: &[f64], x: f64) -> f64 {
-        a.iter().rev().fold(0.0, |acc, c| acc * x + c)
-    }
+pub mod hermite;
+pub mod kernel;
+pub mod model;
 
-    /// Roots of a by dense sign changes + bisection (reference for simple roots).
-    fn ref_roots(a: &[f64]) -> Vec<f64> {
-        let n = 20000;
-        let mut out = vec![];
-        for i in 0..n {
-            let (mut lo, mut hi) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
-            let (flo, fhi) = (eval(a, lo), eval(a, hi));
-            if flo == 0.0 {
-                out.push(lo);
-                continue;
-            }
-            if flo * fhi < 0.0 {
-                for _ in 0..200 {
-                    let mid = 0.5 * (lo + hi);
-                    if eval(a, mid) * eval(a, lo) <= 0.0 {
-                        hi = mid
-                    } else {
-                        lo = mid
-                    }
-                }
-                out.push(0.5 * (lo + hi));
-            }
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// The closed-form root templates (quadratic to quartic on [0, 1]).
+pub const ROOTS_TEMPLATE: &str = include_str!("templates/roots.rs");
+/// Polynomial extrema on [0, 1] from those roots.
+pub const EXTREMA_TEMPLATE: &str = include_str!("templates/extrema.rs");
+
+/// Name of the generated file in `OUT_DIR`.
+pub const FILE_NAME: &str = "generated.rs";
+
+/// Errors of the generator.
+#[derive(Debug)]
+pub enum GenError {
+    /// A template or the assembled file did not parse.
+    Parse(syn::Error),
+    /// Writing the file failed.
+    Io(std::io::Error),
+}
+
+impl std::fmt::Display for GenError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GenError::Parse(e) => write!(f, "generated code does not parse: {e}"),
+            GenError::Io(e) => write!(f, "cannot write generated code: {e}"),
         }
-        out
-    }
-
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-        }
-    }
-
-    #[test]
-    fn quartic_candidates_cover_roots() {
-        let mut r = Lcg(7);
-        let mut worst: f64 = 0.0;
-        for case in 0..20000 {
-            // roots in/around [0,1], random scale, sometimes complex pairs, sometimes tiny lead
-            let k = case % 4;
-            let a: [f64; 5] = if k == 0 {
-                let rs: Vec<f64> = (0..4).map(|_| r.next() * 1.4 - 0.2).collect();
-                let s = (r.next() - 0.5) * 1e3;
-                // expand product
-                let mut c = vec![s];
-                for &x in &rs {
-                    let mut n = vec![0.0; c.len() + 1];
-                    for (i, &ci) in c.iter().enumerate() {
-                        n[i + 1] += ci;
-                        n[i] -= ci * x;
-                    }
-                    c = n;
-                }
-                [c[0], c[1], c[2], c[3], c[4]]
-            } else if k == 1 {
-                [
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    (r.next() - 0.5) * 1e-9,
-                ]
-            } else if k == 2 {
-                // double root
-                let x = r.next();
-                let y = r.next();
-                // (t-x)^2 (t-y)(t-0.3)
-                let c2 = [x * x, -2.0 * x, 1.0];
-                let c2b = [y * 0.3, -(y + 0.3), 1.0];
-                let mut c = [0.0; 5];
-                for i in 0..3 {
-                    for j in 0..3 {
-                        c[i + j] += c2[i] * c2b[j];
-                    }
-                }
-                c
-            } else {
-                [
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                    r.next() - 0.5,
-                ]
-            };
-            let cand = unit_roots_quartic(&a);
-            for x in ref_roots(&a) {
-                let d = cand
-                    .iter()
-                    .map(|c| (c - x).abs())
-                    .fold(f64::INFINITY, f64::min);
-                if k != 2 {
-                    if d > 1e-12 {
-                        let dv =
-                            (((4.0 * a[4] * x + 3.0 * a[3]) * x + 2.0 * a[2]) * x + a[1]).abs();
-                        let sc = a.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-                        eprintln!("k={k} d={d:e} root={x} f'/scale={:e}", dv / sc);
-                    }
-                    worst = worst.max(d);
-                    assert!(d < 1e-9, "case {case} a={a:?} root {x} cands {cand:?}");
-                }
-            }
-        }
-        eprintln!("worst {worst:e}");
     }
 }
+
+impl std::error::Error for GenError {}
+
+fn template(src: &str) -> Result<TokenStream, GenError> {
+    let file: syn::File = syn::parse_str(src).map_err(GenError::Parse)?;
+    Ok(quote! { #file })
+}
+
+/// The whole generated file, formatted, with its header.
+pub fn generate() -> Result<String, GenError> {
+    let roots = template(ROOTS_TEMPLATE)?;
+    let extrema = template(EXTREMA_TEMPLATE)?;
+    let sy = model::Syms::new();
+    let pairs: Vec<TokenStream> = model::Pair::ALL
+        .iter()
+        .map(|&p| kernel::emit_pair(&sy, p))
+        .collect();
+    let tokens = quote! {
+        /// Closed-form real roots of polynomials of degree <= 4 on [0, 1].
+        pub mod roots {
+            #roots
+        }
+        /// Extrema of polynomials on [0, 1].
+        pub mod extrema {
+            use super::roots::*;
+            #extrema
+        }
+        #(#pairs)*
+    };
+    let header = format!(
+        "@generated by planner-gen {} (quadplan): the constraint code of Chamseddine et al.,\n\
+         IEEE TAES 48(4) 2012, eq. (17)-(18), (23), (25)-(29), (47), derived exactly with codegen.\n\
+         Do not edit: `cargo build` regenerates it; `cargo run -p planner-gen -- --out DIR` dumps it.",
+        env!("CARGO_PKG_VERSION")
+    );
+    codegen::format_file(&header, tokens).map_err(GenError::Parse)
+}
+
+/// Write [`generate`]'s file into `dir` and return its path.
+pub fn write_to(dir: &std::path::Path) -> Result<std::path::PathBuf, GenError> {
+    let text = generate()?;
+    std::fs::create_dir_all(dir).map_err(GenError::Io)?;
+    let path = dir.join(FILE_NAME);
+    // Write only on change, so that builds stay incremental.
+    if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+        std::fs::write(&path, text).map_err(GenError::Io)?;
+    }
+    Ok(path)
+}
+
+#[cfg(test)]
+mod templates_test;

@@ -27,11 +27,10 @@
 
 mod build;
 mod error;
-mod extremum;
+mod generated;
 mod kernel;
 mod min_time;
 mod mission;
-mod numeric_kernel;
 mod plan;
 mod thrust;
 mod validate;
@@ -59,8 +58,8 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
     match mission.degrees {
-        Degrees::D5_9 => build::min_time::<numeric_kernel::D59, 6>(mission),
-        Degrees::D3_7 => build::min_time::<numeric_kernel::D37, 4>(mission),
+        Degrees::D5_9 => build::min_time::<generated::D59, 6>(mission),
+        Degrees::D3_7 => build::min_time::<generated::D37, 4>(mission),
     }
 }
 
@@ -78,7 +77,7 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
         });
     }
     match mission.degrees {
-        Degrees::D5_9 => Ok(build::at::<numeric_kernel::D59, 6>(mission, 1.0 / tf)),
-        Degrees::D3_7 => Ok(build::at::<numeric_kernel::D37, 4>(mission, 1.0 / tf)),
+        Degrees::D5_9 => Ok(build::at::<generated::D59, 6>(mission, 1.0 / tf)),
+        Degrees::D3_7 => Ok(build::at::<generated::D37, 4>(mission, 1.0 / tf)),
     }
 }

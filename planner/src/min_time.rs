@@ -23,7 +23,7 @@
 //! `s` narrower than the rounding of one quartic root (relative ~1e-13) could be stepped over.
 
 use crate::error::{Constraint, Side};
-use crate::extremum::{unit_roots_quartic, Extremum};
+use crate::generated::{unit_roots_quartic, Extremum};
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 
 /// How much the sweep tightens every bound, so that it stops strictly inside them.

@@ -1,0 +1,194 @@
+//! Emission of one degree pair's kernel: the prepared thrust coefficients, their evaluation
+//! at one `s = 1/t_f`, the flat outputs' coefficients, and the extrema.
+
+use std::collections::HashMap;
+
+use codegen::{Graph, NodeId, Poly, Var};
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+
+use crate::model::{collect_tau_s, powers_in_range, thrusts, Pair, Syms};
+
+/// Input nodes for every symbol of `sy` (by its Rust expression).
+fn inputs(g: &mut Graph, sy: &Syms, vars: impl IntoIterator<Item = Var>) -> HashMap<Var, NodeId> {
+    vars.into_iter()
+        .map(|v| (v, g.input(&sy.rust_expr(v))))
+        .collect()
+}
+
+fn lower(g: &mut Graph, p: &Poly, map: &HashMap<Var, NodeId>, horner: &[Var]) -> NodeId {
+    let f = |v: Var| map[&v];
+    g.poly(p, &f, horner)
+}
+
+/// Nested array literal of `dims` from a flat list of expressions.
+fn array_literal(exprs: &[TokenStream], dims: &[usize]) -> TokenStream {
+    if dims.len() == 1 {
+        return quote! { [#(#exprs),*] };
+    }
+    let inner: usize = dims[1..].iter().product();
+    let parts: Vec<TokenStream> = exprs
+        .chunks(inner)
+        .map(|c| array_literal(c, &dims[1..]))
+        .collect();
+    quote! { [#(#parts),*] }
+}
+
+/// The symbolic thrust coefficients `c[i][j][p]` of `pair`.
+pub fn thrust_coefficients(sy: &Syms, pair: Pair) -> Vec<Vec<[Poly; 5]>> {
+    let nt = pair.nt();
+    thrusts(sy, pair)
+        .iter()
+        .map(|t| {
+            assert!(powers_in_range(sy, t, nt), "thrust powers out of range");
+            collect_tau_s(sy, t, nt)
+        })
+        .collect()
+}
+
+/// `pub fn thrust_coeffs(start, goal, w) -> [[[f64; 5]; NT]; 4]`.
+fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
+    let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
+    let mut g = Graph::new();
+    let mut vars: Vec<Var> = sy.w.to_vec();
+    for a in 0..4 {
+        vars.extend(sy.start[a].iter().copied());
+        vars.extend(sy.goal[a].iter().copied());
+    }
+    let map = inputs(&mut g, sy, vars);
+    // Horner in the weights first: every coefficient is a weight times a linear form.
+    let horner: Vec<Var> = sy.w.to_vec();
+    let mut outs = Vec::new();
+    for ci in c {
+        for cj in ci {
+            for cp in cj {
+                outs.push(lower(&mut g, cp, &map, &horner));
+            }
+        }
+    }
+    let (stmts, exprs) = g.emit(&outs);
+    let body = array_literal(&exprs, &[4, pair.nt(), 5]);
+    let doc = format!(
+        " The prepared thrust coefficients of degrees {}: `c[i][j][p]` multiplies `tau^j s^p`\n in rotor `i`'s normalised thrust (23) under the hover inputs (28), `s = 1/t_f`.\n `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]` (7).",
+        pair.name()
+    );
+    quote! {
+        #[doc = #doc]
+        pub fn thrust_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [[[f64; 5]; #nt]; 4] {
+            #(#stmts)*
+            #body
+        }
+    }
+}
+
+/// `pub fn thrust_at(c, s) -> [[f64; NT]; 4]`: Horner in `s`, structural zeros left out.
+fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
+    let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
+    let mut g = Graph::new();
+    let s_node = g.input("s");
+    let mut outs = Vec::new();
+    for (i, ci) in c.iter().enumerate() {
+        for (j, cj) in ci.iter().enumerate() {
+            // sum_p c[i][j][p] s^p over the symbolically nonzero p, in Horner form.
+            let mut acc: Option<NodeId> = None;
+            for p in (0..5).rev() {
+                if let Some(a) = acc {
+                    acc = Some(g.mul(a, s_node));
+                }
+                if !cj[p].is_zero() {
+                    let term = g.input(&format!("c[{i}][{j}][{p}]"));
+                    acc = Some(match acc {
+                        Some(a) => g.add(a, term),
+                        None => term,
+                    });
+                }
+            }
+            outs.push(acc.unwrap_or_else(|| g.constant(0.0)));
+        }
+    }
+    let (stmts, exprs) = g.emit(&outs);
+    let body = array_literal(&exprs, &[4, pair.nt()]);
+    quote! {
+        /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
+        /// coefficients (the powers that vanish identically are left out).
+        pub fn thrust_at(c: &[[[f64; 5]; #nt]; 4], s: f64) -> [[f64; #nt]; 4] {
+            #(#stmts)*
+            #body
+        }
+    }
+}
+
+/// `pub fn flat_coeffs(start, goal, tf) -> [[f64; 10]; 4]`: the reference polynomials'
+/// coefficients in `tau` for z, x, y, yaw, Horner in `t_f`.
+fn emit_flat_coeffs(sy: &Syms, pair: Pair) -> TokenStream {
+    let mut g = Graph::new();
+    let mut vars: Vec<Var> = vec![sy.tf];
+    for a in 0..4 {
+        vars.extend(sy.start[a].iter().copied());
+        vars.extend(sy.goal[a].iter().copied());
+    }
+    let map = inputs(&mut g, sy, vars);
+    let mut outs = Vec::new();
+    for a in 0..4 {
+        // Replace s^-j by tf^j: F(tau) as a polynomial in (tau, tf).
+        let f = sy.reference(pair, a);
+        let f = f
+            .subst(sy.s, &Poly::monomial(codegen::q(1, 1), &[(sy.tf, -1)]))
+            .expect("s appears with nonpositive powers only");
+        let by_tau = f.coeffs_in(sy.tau);
+        for m in 0..10 {
+            let cm = by_tau.get(&m).cloned().unwrap_or_else(Poly::zero);
+            outs.push(lower(&mut g, &cm, &map, &[sy.tf]));
+        }
+    }
+    let (stmts, exprs) = g.emit(&outs);
+    let body = array_literal(&exprs, &[4, 10]);
+    let doc = format!(
+        " Coefficients in `tau` (lowest first) of the reference polynomials (17)/(18) of z, x, y,\n yaw for degrees {} and duration `tf`: the Hermite basis times the boundary values\n scaled by `tf^j`.",
+        pair.name()
+    );
+    quote! {
+        #[doc = #doc]
+        pub fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {
+            #(#stmts)*
+            #body
+        }
+    }
+}
+
+/// The whole module of one degree pair.
+pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
+    let c = thrust_coefficients(sy, pair);
+    let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
+    let m = format_ident!("{}", pair.module());
+    let coeffs = emit_thrust_coeffs(sy, pair, &c);
+    let at = emit_thrust_at(pair, &c);
+    let flat = emit_flat_coeffs(sy, pair);
+    let ext = match pair {
+        Pair::D59 => quote! { super::extrema::extrema_quintic(p) },
+        Pair::D37 => quote! { super::extrema::extrema_cubic(p) },
+    };
+    let doc = format!(
+        " Constraint kernel of degrees {} (z, yaw / x, y).",
+        pair.name()
+    );
+    let ext_doc = match pair {
+        Pair::D59 => " Extrema over tau in [0, 1] of a thrust quintic: its derivative's quartic roots in closed form.",
+        Pair::D37 => " Extrema over tau in [0, 1] of a thrust cubic: its derivative's quadratic roots in closed form.",
+    };
+    quote! {
+        #[doc = #doc]
+        pub mod #m {
+            use crate::FlatState;
+            /// Number of coefficients in `tau` of a thrust polynomial.
+            pub const NT: usize = #nt;
+            #coeffs
+            #at
+            #flat
+            #[doc = #ext_doc]
+            pub fn extrema(p: &[f64; #nt]) -> super::extrema::Extremum {
+                #ext
+            }
+        }
+    }
+}
