@@ -1,1 +1,24 @@
-fn main() {}
+//! The planner's own speed: `min_time/{5-9,3-7}` (the Table I mission, rest to rest to
+//! (20, 30, 4), rho = 0.1) and `extrema/5-9` (all four rotors' exact extrema at one t_f).
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use planner::{plan_min_time, Degrees, Mission, ThrustConstraints};
+
+fn min_time(c: &mut Criterion) {
+    let mut g = c.benchmark_group("min_time");
+    for (id, d) in [("5-9", Degrees::D5_9), ("3-7", Degrees::D3_7)] {
+        let m = Mission::table_i(d);
+        g.bench_function(id, |b| b.iter(|| plan_min_time(black_box(&m)).unwrap().tf));
+    }
+    g.finish();
+}
+
+fn extrema(c: &mut Criterion) {
+    let mut g = c.benchmark_group("extrema");
+    let k = ThrustConstraints::new(&Mission::table_i(Degrees::D5_9)).unwrap();
+    g.bench_function("5-9", |b| b.iter(|| k.extrema_at(black_box(6.9622))));
+    g.finish();
+}
+
+criterion_group!(benches, min_time, extrema);
+criterion_main!(benches);

@@ -2,7 +2,7 @@
 
 use crate::error::{Constraint, PlanError};
 use crate::kernel::Kernel;
-use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep};
+use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep, MAX_ITER};
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
 use crate::{Degrees, Mission};
 
@@ -32,7 +32,7 @@ pub(crate) fn prepare<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Prepared<N
 pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Plan, PlanError> {
     let p = prepare::<K, NT>(m);
     let s_min = 1.0 / m.horizon;
-    match sweep::<K, NT>(&p, s_min) {
+    match sweep::<K, NT>(&p, s_min, MAX_ITER) {
         Sweep::Feasible(s) => Ok(assemble::<K, NT>(m, &p, s)),
         Sweep::NoMotion => Err(PlanError::NoMotion),
         Sweep::Infeasible => {

@@ -10,7 +10,7 @@ mod code {
 }
 
 pub use code::extrema::Extremum;
-pub use code::roots::{unit_roots_quadratic, unit_roots_quartic};
+pub use code::roots::unit_roots_quartic;
 
 /// Degrees 5/9: thrust quintics in tau.
 pub struct D59;

@@ -46,7 +46,12 @@ pub use vehicle::Vehicle;
 pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
     match mission.objective {
         Objective::Time => plan_min_time(mission),
-        _ => Err(PlanError::NotConverged { tf: 0.0 }),
+        Objective::Energy | Objective::Weighted(_) => Err(PlanError::InvalidInput {
+            field: "objective",
+            index: None,
+            value: f64::NAN,
+            requirement: "\"time\" (the energy objectives (39)-(40) are not implemented yet)",
+        }),
     }
 }
 
@@ -57,6 +62,7 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
+    hover_model_only(mission)?;
     match mission.degrees {
         Degrees::D5_9 => build::min_time::<generated::D59, 6>(mission),
         Degrees::D3_7 => build::min_time::<generated::D37, 4>(mission),
@@ -68,6 +74,7 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
 /// bounds themselves are not enforced (a plan that violates them is returned as it is).
 pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
+    hover_model_only(mission)?;
     if !(tf.is_finite() && tf > 0.0) {
         return Err(PlanError::InvalidInput {
             field: "tf",
@@ -79,5 +86,65 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
     match mission.degrees {
         Degrees::D5_9 => Ok(build::at::<generated::D59, 6>(mission, 1.0 / tf)),
         Degrees::D3_7 => Ok(build::at::<generated::D37, 4>(mission, 1.0 / tf)),
+    }
+}
+
+/// Planning under the small-angle model (5) is not implemented yet.
+fn hover_model_only(mission: &Mission) -> Result<(), PlanError> {
+    match mission.model {
+        Model::Hover => Ok(()),
+        Model::SmallAngle => Err(PlanError::InvalidInput {
+            field: "model",
+            index: None,
+            value: f64::NAN,
+            requirement:
+                "\"hover\" (planning under the small-angle model (5) is not implemented yet)",
+        }),
+    }
+}
+
+/// A mission's prepared thrust constraints (the part that depends on the mission alone),
+/// for evaluating the exact thrust extrema at many candidate durations.
+///
+/// ```
+/// use planner::{Degrees, Mission, ThrustConstraints};
+/// let c = ThrustConstraints::new(&Mission::table_i(Degrees::D5_9)).unwrap();
+/// let e = c.extrema_at(6.9622);
+/// assert!((e[1].max - 0.9).abs() < 1e-4); // rotor 2 binds at its upper bound
+/// ```
+pub struct ThrustConstraints {
+    inner: Prepared,
+}
+
+enum Prepared {
+    D59(min_time::Prepared<6>),
+    D37(min_time::Prepared<4>),
+}
+
+impl ThrustConstraints {
+    /// Validate `mission` and prepare its constraints.
+    pub fn new(mission: &Mission) -> Result<Self, PlanError> {
+        validate::mission(mission)?;
+        hover_model_only(mission)?;
+        let inner = match mission.degrees {
+            Degrees::D5_9 => Prepared::D59(build::prepare::<generated::D59, 6>(mission)),
+            Degrees::D3_7 => Prepared::D37(build::prepare::<generated::D37, 4>(mission)),
+        };
+        Ok(ThrustConstraints { inner })
+    }
+
+    /// Every rotor's exact thrust extrema over `[0, tf]` (times in s).
+    pub fn extrema_at(&self, tf: f64) -> [RotorExtrema; 4] {
+        let s = 1.0 / tf;
+        let e = match &self.inner {
+            Prepared::D59(p) => min_time::all_extrema::<generated::D59, 6>(p, s),
+            Prepared::D37(p) => min_time::all_extrema::<generated::D37, 4>(p, s),
+        };
+        core::array::from_fn(|i| RotorExtrema {
+            min: e[i].min,
+            t_min: e[i].at_min * tf,
+            max: e[i].max,
+            t_max: e[i].at_max * tf,
+        })
     }
 }

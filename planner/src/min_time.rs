@@ -212,7 +212,11 @@ fn asymptotic_start<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>) -> Option<
 }
 
 /// Run the sweep for `s >= s_min`.
-pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>, s_min: f64) -> Sweep {
+pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
+    p: &Prepared<NT>,
+    s_min: f64,
+    max_iter: usize,
+) -> Sweep {
     let Some(mut s) = asymptotic_start::<K, NT>(p) else {
         return Sweep::NoMotion;
     };
@@ -223,7 +227,7 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>, s_min: f64
         p.upper[3] - TIGHTEN,
     ];
     let tight_lower = p.lower + TIGHTEN;
-    for _ in 0..MAX_ITER {
+    for _ in 0..max_iter {
         if !(s >= s_min) {
             return Sweep::Infeasible;
         }
@@ -251,4 +255,23 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>, s_min: f64
         s = next;
     }
     Sweep::Budget(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::build::prepare;
+    use crate::generated::D59;
+    use crate::{Degrees, Mission};
+
+    #[test]
+    fn budget_exhaustion_is_reported() {
+        let m = Mission::table_i(Degrees::D5_9);
+        let p = prepare::<D59, 6>(&m);
+        assert!(matches!(sweep::<D59, 6>(&p, 1e-3, 1), Sweep::Budget(_)));
+        match sweep::<D59, 6>(&p, 1e-3, MAX_ITER) {
+            Sweep::Feasible(s) => assert!((1.0 / s - 6.9622).abs() < 1e-4),
+            _ => panic!("the Table I mission is feasible"),
+        }
+    }
 }
