@@ -7,7 +7,9 @@
 //! form in `1/tau` (one division, shared). Variables not in `horner` are expanded as a sum of
 //! products `c * x^a * y^b`, the powers built by [`Graph::powi`] so they are shared, and the
 //! products built left to right in variable order so that common prefixes are shared.
-//! Coefficients are rounded to the nearest `f64` once, at the leaves.
+//! Coefficients are rounded to the nearest `f64` once, at the leaves. A polynomial whose first
+//! term (in canonical order) is negative is lowered as the negation of its opposite, so `p` and
+//! `-p` share their nodes.
 
 use crate::graph::{Graph, NodeId};
 use crate::{Poly, PowFrac, Var};
@@ -56,6 +58,12 @@ impl Graph {
     fn lower(&mut self, p: &Poly, inputs: &dyn Fn(Var) -> NodeId, horner: &[Var]) -> NodeId {
         if p.is_zero() {
             return self.constant(0.0);
+        }
+        // Sign normalisation: p and -p lower to one node and its negation, so `A + B x` and
+        // `A - B x` share `B x` (the negation then folds into a subtraction).
+        if p.terms().next().is_some_and(|(_, c)| c.is_negative()) {
+            let n = self.lower(&-p, inputs, horner);
+            return self.neg(n);
         }
         let Some((&v, rest)) = horner.split_first() else {
             return self.expand(p, inputs);

@@ -195,12 +195,18 @@ fn powers_and_derivatives_of_monomials() {
     assert_eq!(x3.deriv(X), Poly::monomial(q(3, 1), &[(X, 2)]));
     let xm2 = Poly::monomial(q(1, 1), &[(X, -2)]);
     assert_eq!(xm2.deriv(X), Poly::monomial(q(-2, 1), &[(X, -3)]));
-    assert_eq!(xm2.integrate(X).unwrap(), Poly::monomial(q(-1, 1), &[(X, -1)]));
+    assert_eq!(
+        xm2.integrate(X).unwrap(),
+        Poly::monomial(q(-1, 1), &[(X, -1)])
+    );
     assert_eq!(x3.deriv_n(X, 3), Poly::int(6));
     assert!(x3.deriv_n(X, 4).is_zero());
     // powi of a monomial and of a sum.
     let m = Poly::monomial(q(2, 3), &[(X, 1), (Y, -1)]);
-    assert_eq!(m.powi(-2).unwrap(), Poly::monomial(q(9, 4), &[(X, -2), (Y, 2)]));
+    assert_eq!(
+        m.powi(-2).unwrap(),
+        Poly::monomial(q(9, 4), &[(X, -2), (Y, 2)])
+    );
     let s = Poly::var(X) + Poly::one();
     assert_eq!(
         s.powi(-1),
@@ -212,7 +218,10 @@ fn powers_and_derivatives_of_monomials() {
     assert_eq!(s.pow(3), &s * &s * &s);
     assert_eq!(s.pow(0), Poly::one());
     // monomial normalises repeated variables and zero exponents.
-    assert_eq!(Poly::monomial(q(1, 1), &[(X, 2), (Y, 0), (X, -2)]), Poly::one());
+    assert_eq!(
+        Poly::monomial(q(1, 1), &[(X, 2), (Y, 0), (X, -2)]),
+        Poly::one()
+    );
     assert!(Poly::monomial(q(0, 1), &[(X, 2)]).is_zero());
 }
 

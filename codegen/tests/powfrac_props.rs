@@ -85,7 +85,10 @@ fn eval_is_none_where_the_base_vanishes() {
     assert_eq!(f.eval(&|_| q(3, 1)), Some(q(1, 1)));
     assert_eq!(f.eval(&|_| q(4, 1)), Some(q(1, 4)));
     // k = 0 never divides.
-    assert_eq!(PowFrac::from_poly(Poly::int(5), b).eval(&|_| q(2, 1)), Some(q(5, 1)));
+    assert_eq!(
+        PowFrac::from_poly(Poly::int(5), b).eval(&|_| q(2, 1)),
+        Some(q(5, 1))
+    );
     // eval_f64 agrees.
     assert_eq!(f.eval_f64(&|_| 4.0), 0.25);
 }
