@@ -29,6 +29,8 @@
 //! assert_eq!(g.eval_f64(out, &|_| 0.25), -0.75);
 //! ```
 
+#![warn(missing_docs)]
+
 mod emit;
 mod error;
 mod format;

@@ -7,8 +7,8 @@
 //! form in `1/tau` (one division, shared). Variables not in `horner` are expanded as a sum of
 //! products `c * x^a * y^b`, the powers built by [`Graph::powi`] so they are shared, and the
 //! products built left to right in variable order so that common prefixes are shared.
-//! Coefficients are rounded to the nearest `f64` once, at the leaves. A polynomial whose first
-//! term (in canonical order) is negative is lowered as the negation of its opposite, so `p` and
+//! Coefficients are rounded to the nearest `f64` once, at the leaves. A polynomial whose last
+//! term (in canonical order, the leading term) is negative is lowered as the negation of its opposite, so `p` and
 //! `-p` share their nodes.
 
 use crate::graph::{Graph, NodeId};
@@ -61,7 +61,7 @@ impl Graph {
         }
         // Sign normalisation: p and -p lower to one node and its negation, so `A + B x` and
         // `A - B x` share `B x` (the negation then folds into a subtraction).
-        if p.terms().next().is_some_and(|(_, c)| c.is_negative()) {
+        if p.terms().last().is_some_and(|(_, c)| c.is_negative()) {
             let n = self.lower(&-p, inputs, horner);
             return self.neg(n);
         }

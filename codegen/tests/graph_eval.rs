@@ -132,8 +132,8 @@ fn shared_subexpressions_give_fewer_nodes() {
     assert!(lets.len() >= 2, "{lets:?}");
     let o1s = outs[0].to_string();
     let o2s = outs[1].to_string();
-    // (B = A^2 - 1 starts with a negative constant, so it is lowered as -(1 - A^2) and the signs
-    // of the two outputs swap: which of them has the `+` depends on that, not on sharing.)
+    // (Which of the two has the `+` depends on the sign of B's leading term: a polynomial with a
+    // negative leading term is lowered as the negation of its opposite.)
     assert!(
         (o1s.contains('+') && o2s.contains('-')) || (o1s.contains('-') && o2s.contains('+')),
         "{o1s} | {o2s}"
