@@ -247,7 +247,7 @@ fn explanation(
                 " At the paper's 7.39 s (rho = 0.2) rotor 4 peaks at {r4:.4} against its bound \
                  {bound}{}, while rotor 2 peaks at {r2:.4}, {} 0.8.",
                 if (r4 - bound).abs() < 5e-4 {
-                    ": the paper's t_f is where rotor 4 touches it"
+                    " (the paper's t_f is where rotor 4 touches it)"
                 } else {
                     ""
                 },
