@@ -235,6 +235,35 @@ fn jsonl_input_errors_are_labelled_input() {
 }
 
 #[test]
+fn jsonl_line_that_is_not_utf8() {
+    let mut child = Command::new(BIN)
+        .args(["plan", "--jsonl"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"{\"goal\": {\"x\": [\xff]}}\n{\"goal\": {\"x\": [20]}}\n")
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    assert!(lines[0]["error"]
+        .as_str()
+        .unwrap()
+        .starts_with("line is not UTF-8"));
+    assert!(f(&lines[1]["tf"]) > 0.0);
+}
+
+#[test]
 fn jsonl_empty_input_gives_no_output() {
     let out = quadplan(&["plan", "--jsonl"], "\n\n");
     assert_eq!((out.code, out.stdout.as_str()), (0, ""));
@@ -393,27 +422,52 @@ fn bad_command_lines_exit_2() {
 
 // ---- the paper report ----
 
+/// The report line of `case`.
+fn report_line<'a>(report: &'a str, case: &str) -> &'a str {
+    report
+        .lines()
+        .find(|l| l.starts_with(case))
+        .unwrap_or_else(|| panic!("no line {case:?} in\n{report}"))
+}
+
 #[test]
 fn report_without_arguments() {
     let out = quadplan(&[], "");
     assert_eq!(out.code, 0, "{}", out.stderr);
     let r = &out.stdout;
-    for needle in [
-        "Table I, 3/7, model (6)",
-        "7.5253 s",
-        "Table I, 5/9, model (6)",
-        "6.9622 s",
-        "7.7872 s",
-        "6.8155 s",
-        "0.3875",
+    for (case, paper, ours) in [
+        ("Table I, 3/7, model (6)", "7.52 s", "7.5253 s"),
+        ("Table I, 5/9, model (6), rho = 0.1 ", "6.67 s", "6.9622 s"),
+        ("V-B, 5/9, model (6), rho = 0.2", "7.39 s", "7.7872 s"),
+        ("V-D, xy-plane", "6.81 s", "6.8155 s"),
+        (
+            "V-E, largest loss keeping hover (46), planner",
+            "0.3875",
+            "0.3875     +0.0000",
+        ),
         // Rotor 2's upper bound left out: the paper's numbers.
-        "6.6744 s",
-        "7.3907 s",
+        (
+            "Table I, 5/9, model (6), rotor 2's upper bound left out",
+            "6.67 s",
+            "6.6744 s",
+        ),
+        (
+            "V-B, rho = 0.2, rotor 2's upper bound left out",
+            "7.39 s",
+            "7.3907 s",
+        ),
         // The peaks at the paper's 7.39 s.
-        "0.8414",
-        "0.8001",
+        ("V-B: rotor 2's peak at the paper's 7.39 s", "-", "0.8414"),
+        ("V-B: rotor 4's peak at the paper's 7.39 s", "-", "0.8001"),
     ] {
-        assert!(r.contains(needle), "missing {needle:?} in\n{r}");
+        let line = report_line(r, case);
+        assert!(line.contains(paper) && line.contains(ours), "{line}");
     }
+    // Model (5): the paper's 7.44 s and 6.88 s, planned or pending.
+    let l = report_line(r, "Table I, 3/7, model (5)");
+    assert!(l.contains("7.4484 s") || l.contains("pending"), "{l}");
+    let l = report_line(r, "Table I, 5/9, model (5)");
+    assert!(l.contains("6.8820 s") || l.contains("pending"), "{l}");
+    assert!(r.contains("rotor 2 peaks at 0.8414, above 0.8"), "{r}");
     assert_eq!(quadplan(&["report"], "").stdout, *r);
 }
