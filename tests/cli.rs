@@ -264,6 +264,50 @@ fn jsonl_line_that_is_not_utf8() {
 }
 
 #[test]
+fn jsonl_answers_each_line_before_the_input_ends() {
+    use std::io::{BufRead, BufReader};
+    use std::sync::mpsc;
+    use std::time::Duration;
+
+    let mut child = Command::new(BIN)
+        .args(["plan", "--jsonl"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let (tx, rx) = mpsc::channel();
+    let reader = std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            if tx.send(line.unwrap()).is_err() {
+                break;
+            }
+        }
+    });
+    // A caller that writes one mission and waits for its answer must get it while stdin
+    // is still open.
+    for goal in [20, 25] {
+        writeln!(
+            stdin,
+            "{{\"goal\": {{\"x\": [{goal}], \"y\": [30], \"z\": [4]}}}}"
+        )
+        .unwrap();
+        stdin.flush().unwrap();
+        match rx.recv_timeout(Duration::from_secs(20)) {
+            Ok(line) => assert!(line.starts_with("{\"tf\":"), "{line}"),
+            Err(e) => {
+                let _ = child.kill();
+                panic!("no answer while stdin is open: {e}");
+            }
+        }
+    }
+    drop(stdin);
+    assert_eq!(child.wait().unwrap().code(), Some(0));
+    reader.join().unwrap();
+}
+
+#[test]
 fn jsonl_empty_input_gives_no_output() {
     let out = quadplan(&["plan", "--jsonl"], "\n\n");
     assert_eq!((out.code, out.stdout.as_str()), (0, ""));
