@@ -90,7 +90,7 @@ pub fn reference(k: usize, tau: Var, s: Var, start: &[Var], goal: &[Var]) -> Pol
         let tfj = Poly::monomial(Q::one(), &[(s, -(j as i32))]);
         let pa = tau_poly(&a[j], tau);
         let pb = tau_poly(&b[j], tau);
-        f = f + &(&(&Poly::var(start[j]) * &pa) + &(&Poly::var(goal[j]) * &pb)) * &tfj;
+        f += &(&(&Poly::var(start[j]) * &pa) + &(&Poly::var(goal[j]) * &pb)) * &tfj;
     }
     f
 }
@@ -100,7 +100,7 @@ pub fn tau_poly(c: &[Q], tau: Var) -> Poly {
     let mut p = Poly::zero();
     for (m, cm) in c.iter().enumerate() {
         if !cm.is_zero() {
-            p = p + Poly::monomial(cm.clone(), &[(tau, m as i32)]);
+            p += Poly::monomial(cm.clone(), &[(tau, m as i32)]);
         }
     }
     p

@@ -116,6 +116,7 @@ pub struct ThrustConstraints {
     inner: Prepared,
 }
 
+#[allow(clippy::large_enum_variant)]
 enum Prepared {
     D59(min_time::Prepared<6>),
     D37(min_time::Prepared<4>),
@@ -148,3 +149,7 @@ impl ThrustConstraints {
         })
     }
 }
+
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeDoctests;

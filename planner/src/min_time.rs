@@ -228,7 +228,8 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
     ];
     let tight_lower = p.lower + TIGHTEN;
     for _ in 0..max_iter {
-        if !(s >= s_min) {
+        // Also catches s = NaN.
+        if s.is_nan() || s < s_min {
             return Sweep::Infeasible;
         }
         let ext = all_extrema::<K, NT>(p, s);
