@@ -234,6 +234,11 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
         }
         let ext = all_extrema::<K, NT>(p, s);
         let (_, v, _) = worst(p.lower, &p.upper, &ext);
+        #[cfg(feature = "trace")]
+        {
+            extern crate std;
+            std::eprintln!("s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
+        }
         if v <= 0.0 {
             return Sweep::Feasible(s);
         }
