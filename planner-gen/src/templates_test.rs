@@ -114,3 +114,120 @@ fn quartic_candidates_cover_roots() {
     }
     eprintln!("worst {worst:e}");
 }
+
+/// Expand `scale * prod (x - r)` into coefficients, lowest first.
+fn from_roots(scale: f64, roots: &[f64]) -> Vec<f64> {
+    let mut c = vec![scale];
+    for &x in roots {
+        let mut n = vec![0.0; c.len() + 1];
+        for (i, &ci) in c.iter().enumerate() {
+            n[i + 1] += ci;
+            n[i] -= ci * x;
+        }
+        c = n;
+    }
+    c
+}
+
+fn nearest(c: &[f64], x: f64) -> f64 {
+    c.iter()
+        .map(|c| (c - x).abs())
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn simple_roots_to_about_1e_12() {
+    // Well-separated roots in [0, 1]: polished to the rounding level.
+    for roots in [
+        [0.1, 0.35, 0.6, 0.95],
+        [0.05, 0.5, 1.5, -3.0],
+        [0.25, 0.75, 2.0, 3.0],
+    ] {
+        for scale in [1.0, -1e-3, 250.0] {
+            let c = from_roots(scale, &roots);
+            let cand = unit_roots_quartic(&[c[0], c[1], c[2], c[3], c[4]]);
+            for &r in roots.iter().filter(|r| (0.0..=1.0).contains(*r)) {
+                assert!(nearest(&cand, r) < 1e-12, "{roots:?} {scale}: {cand:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn double_and_near_double_roots_are_not_lost() {
+    for gap in [0.0, 1e-9, 1e-6, 1e-4] {
+        let c = from_roots(1.0, &[0.4, 0.4 + gap, 0.8, -1.0]);
+        let cand = unit_roots_quartic(&[c[0], c[1], c[2], c[3], c[4]]);
+        // A double root is ill-conditioned: sqrt(eps) accuracy is what f64 allows.
+        assert!(nearest(&cand, 0.4) < 1e-7, "gap {gap}: {cand:?}");
+        assert!(nearest(&cand, 0.4 + gap) < 1e-7, "gap {gap}: {cand:?}");
+        assert!(nearest(&cand, 0.8) < 1e-12, "gap {gap}: {cand:?}");
+    }
+    // A complex pair very close to the real axis still gives its real part.
+    let c = from_roots(1.0, &[0.9, -2.0]);
+    // (x - 0.5)^2 + 1e-12, times (x - 0.9)(x + 2)
+    let q = [0.25 + 1e-12, -1.0, 1.0];
+    let mut a = [0.0; 5];
+    for i in 0..3 {
+        for j in 0..3 {
+            a[i + j] += q[i] * c[j];
+        }
+    }
+    let cand = unit_roots_quartic(&a);
+    assert!(nearest(&cand, 0.5) < 1e-5, "{cand:?}");
+}
+
+#[test]
+fn vanishing_leading_coefficients_degrade_gracefully() {
+    // Exactly zero and tiny leading coefficients: cubic, quadratic and linear cases.
+    // A tiny leading coefficient is a fourth root far outside [0, 1].
+    for lead in [0.0, 1e-13, 1e-9, 1e-6] {
+        let c = if lead == 0.0 {
+            let mut c = from_roots(1.0, &[0.2, 0.45, 0.9]);
+            c.push(0.0);
+            c
+        } else {
+            from_roots(lead, &[0.2, 0.45, 0.9, -1.0 / lead])
+        };
+        let a = [c[0], c[1], c[2], c[3], c[4]];
+        let cand = unit_roots_quartic(&a);
+        for r in [0.2, 0.45, 0.9] {
+            assert!(nearest(&cand, r) < 1e-12, "lead {lead}: {cand:?}");
+        }
+    }
+    let cand = unit_roots_quartic(&[0.3, -1.0, 0.0, 0.0, 0.0]);
+    assert!(nearest(&cand, 0.3) < 1e-15);
+    let cand = unit_roots_quadratic(&[0.3, -1.0, 0.0]);
+    assert!(nearest(&cand, 0.3) < 1e-15);
+    let c = from_roots(2.0, &[0.3, 0.6]);
+    let cand = unit_roots_quadratic(&[c[0], c[1], c[2]]);
+    assert!(nearest(&cand, 0.3) < 1e-15 && nearest(&cand, 0.6) < 1e-15);
+}
+
+#[test]
+fn constant_and_zero_polynomials() {
+    assert_eq!(unit_roots_quartic(&[0.0; 5]), [0.0; 4]);
+    let e = extrema_quintic(&[0.6125, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!((e.min, e.max), (0.6125, 0.6125));
+    let e = extrema_cubic(&[0.5, 0.0, 0.0, 0.0]);
+    assert_eq!((e.min, e.max), (0.5, 0.5));
+}
+
+#[test]
+fn extrema_of_a_quintic_against_a_dense_scan() {
+    let mut r = Lcg(99);
+    for _ in 0..2000 {
+        let p: [f64; 6] = core::array::from_fn(|_| r.next() * 2.0 - 1.0);
+        let e = extrema_quintic(&p);
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..=20000 {
+            let v = eval(&p, k as f64 / 20000.0);
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        // The exact extrema are at least the sampled ones and within the grid's resolution.
+        assert!(e.max >= hi - 1e-15 && e.max - hi < 1e-7, "{p:?}");
+        assert!(e.min <= lo + 1e-15 && lo - e.min < 1e-7, "{p:?}");
+        assert!((eval(&p, e.at_max) - e.max).abs() < 1e-15);
+    }
+}

@@ -7,9 +7,11 @@
 // function there. Each candidate is polished by guarded Newton steps on the original
 // polynomial. No loops, no allocation, no panics.
 
-/// Relative size under which a leading coefficient is treated as zero. Below it the roots
-/// it would add lie outside [0, 1] (|root| > (1/EPS_LEAD)^(1/4) > 1).
-const EPS_LEAD: f64 = 1e-7;
+/// Relative size under which a leading coefficient is treated as zero: the lower-degree
+/// formula then gives starting points for the roots in [0, 1] (the root the leading term
+/// adds lies far outside), which extra Newton steps on the full polynomial refine. Above it
+/// the closed form is well conditioned enough (monic coefficients below 1e3) for two steps.
+const EPS_LEAD: f64 = 1e-3;
 
 /// Clamp to [0, 1]; NaN goes to 0.
 #[inline(always)]
@@ -119,18 +121,23 @@ fn quartic_real_parts(b: f64, c: f64, d: f64, e: f64) -> [f64; 4] {
     [y1 - b4, y2 - b4, y3 - b4, y4 - b4]
 }
 
-/// One guarded Newton step on `a0 + a1 x + a2 x^2 + a3 x^3 + a4 x^4`: taken only if it
-/// lowers |p| and stays finite.
+/// `p(x)` for `p = a0 + a1 x + a2 x^2 + a3 x^3 + a4 x^4`.
 #[inline(always)]
-fn polish4(a: &[f64; 5], x: f64) -> f64 {
-    let f = (((a[4] * x + a[3]) * x + a[2]) * x + a[1]) * x + a[0];
+fn eval4(a: &[f64; 5], x: f64) -> f64 {
+    (((a[4] * x + a[3]) * x + a[2]) * x + a[1]) * x + a[0]
+}
+
+/// One guarded Newton step on `a0 + a1 x + ... + a4 x^4` from `(x, p(x))`: taken only if it
+/// lowers |p| and stays finite. Returns the new point and `p` there.
+#[inline(always)]
+fn polish4(a: &[f64; 5], (x, f): (f64, f64)) -> (f64, f64) {
     let d = ((4.0 * a[4] * x + 3.0 * a[3]) * x + 2.0 * a[2]) * x + a[1];
     let n = if d != 0.0 { x - f / d } else { x };
-    let fnew = (((a[4] * n + a[3]) * n + a[2]) * n + a[1]) * n + a[0];
+    let fnew = eval4(a, n);
     if n.is_finite() && libm::fabs(fnew) < libm::fabs(f) {
-        n
+        (n, fnew)
     } else {
-        x
+        (x, f)
     }
 }
 
@@ -160,21 +167,32 @@ pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
     } else {
         [0.0; 4]
     };
-    [
+    let degraded = libm::fabs(n[4]) < EPS_LEAD;
+    let r = [
         polish_unit(&n, raw[0]),
         polish_unit(&n, raw[1]),
         polish_unit(&n, raw[2]),
         polish_unit(&n, raw[3]),
-    ]
+    ];
+    if degraded {
+        [
+            polish_unit(&n, polish_unit(&n, r[0])),
+            polish_unit(&n, polish_unit(&n, r[1])),
+            polish_unit(&n, polish_unit(&n, r[2])),
+            polish_unit(&n, polish_unit(&n, r[3])),
+        ]
+    } else {
+        r
+    }
 }
 
-/// Clamp into [0, 1], then three guarded Newton steps, then clamp again.
+/// Clamp into [0, 1], then two guarded Newton steps (the closed form is accurate enough that
+/// one step is quadratic convergence already), then clamp again.
 #[inline(always)]
 fn polish_unit(n: &[f64; 5], x: f64) -> f64 {
     let x = clamp01(x);
-    let x = polish4(n, x);
-    let x = polish4(n, x);
-    let x = polish4(n, x);
+    let xf = polish4(n, (x, eval4(n, x)));
+    let (x, _) = polish4(n, xf);
     clamp01(x)
 }
 
@@ -205,5 +223,14 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
     } else {
         [0.0; 2]
     };
-    [polish_unit(&n, raw[0]), polish_unit(&n, raw[1])]
+    let degraded = libm::fabs(n[2]) < EPS_LEAD;
+    let r = [polish_unit(&n, raw[0]), polish_unit(&n, raw[1])];
+    if degraded {
+        [
+            polish_unit(&n, polish_unit(&n, r[0])),
+            polish_unit(&n, polish_unit(&n, r[1])),
+        ]
+    } else {
+        r
+    }
 }
