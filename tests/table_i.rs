@@ -301,3 +301,33 @@ fn json_has_every_cell_keyed_as_the_bench() {
     let text = t.text();
     assert!(text.contains("Model (5) (no algebraic constraints)") && text.contains("23.67 s"));
 }
+
+#[test]
+fn generated_planner_minimal_time() {
+    for (d, want) in MODEL6 {
+        let plan = planner::plan_min_time(&Mission::table_i(d)).unwrap();
+        assert!(near4(plan.tf, want), "{d:?}: {}", plan.tf);
+    }
+}
+
+#[test]
+fn numeric_roots_agree_with_the_generated_planner() {
+    let mut missions: Vec<Mission> = MODEL6.iter().map(|&(d, _)| Mission::table_i(d)).collect();
+    missions.extend(general_missions());
+    for mut m in missions {
+        // Pitch/roll bounds (32) left out: plan_min_time does not enforce them (yet).
+        m.limits.pitch_max = None;
+        m.limits.roll_max = None;
+        let exact = Model6NumericRoots::new(&m).unwrap().solve(8.0);
+        let plan = planner::plan_min_time(&m);
+        match (exact, plan) {
+            (Ok(e), Ok(p)) => assert!(
+                (e.tf - p.tf).abs() < 1e-8 * p.tf,
+                "{} vs {} for {m:?}",
+                e.tf,
+                p.tf
+            ),
+            (e, p) => panic!("{m:?}: numeric roots {e:?}, planner {p:?}"),
+        }
+    }
+}

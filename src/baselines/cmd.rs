@@ -106,3 +106,9 @@ pub fn report_section() -> (String, String) {
         Err(e) => (title, format!("not measured: {e}\n")),
     }
 }
+
+/// [`report_section`] as a section of the default report ([`crate::report::SECTIONS`]).
+pub fn table1_section() -> crate::report::Section {
+    let (title, body) = report_section();
+    crate::report::Section::new(title, body)
+}
