@@ -276,6 +276,7 @@ fn json_has_every_cell_keyed_as_the_bench() {
         },
         std::time::Duration::from_millis(1),
     );
+    assert!(t.complete());
     let j = t.json();
     for a in [
         "model5-sampled",
@@ -286,10 +287,9 @@ fn json_has_every_cell_keyed_as_the_bench() {
         for d in ["3-7", "5-9"] {
             let c = &j["cells"][format!("table_i/{a}/{d}")];
             assert!(c.is_object(), "{a}/{d}");
-            if a != "model6-algebraic" {
-                assert!(c["time_s"].as_f64().unwrap() > 0.0);
-                assert!(c["tf_s"].as_f64().unwrap() > 6.8);
-            }
+            assert!(c["time_s"].as_f64().unwrap() > 0.0, "{a}/{d}");
+            assert!(c["tf_s"].as_f64().unwrap() > 6.8);
+            assert!(c["time_per_run_s"].as_f64().unwrap() > 0.0);
         }
     }
     assert_eq!(
@@ -297,6 +297,12 @@ fn json_has_every_cell_keyed_as_the_bench() {
             .as_f64()
             .map(|r| r.round()),
         Some(86.0)
+    );
+    assert!(
+        j["ratios"]["model5-sampled/model6-algebraic"]["5-9"]["ours"]
+            .as_f64()
+            .unwrap()
+            > 0.0
     );
     let text = t.text();
     assert!(text.contains("Model (5) (no algebraic constraints)") && text.contains("23.67 s"));
@@ -330,4 +336,33 @@ fn numeric_roots_agree_with_the_generated_planner() {
             (e, p) => panic!("{m:?}: numeric roots {e:?}, planner {p:?}"),
         }
     }
+}
+
+#[test]
+fn command_arguments() {
+    use clap::Parser;
+    use quadplan::baselines::Table1Args;
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        args: Table1Args,
+    }
+    let a = Cli::try_parse_from(["t", "--json", "--seed", "5", "--grid-step", "0.02"])
+        .unwrap()
+        .args;
+    assert!(a.json && a.seed == 5 && a.grid_step == 0.02);
+    assert_eq!(
+        Cli::try_parse_from(["t"]).unwrap().args,
+        Table1Args::default()
+    );
+    let bad = Table1Args {
+        grid_step: -1.0,
+        ..Table1Args::default()
+    };
+    assert_eq!(quadplan::baselines::cmd::run(&bad), 2);
+    let bad = Table1Args {
+        time_per_cell: f64::INFINITY,
+        ..Table1Args::default()
+    };
+    assert_eq!(quadplan::baselines::cmd::run(&bad), 2);
 }

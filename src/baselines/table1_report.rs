@@ -237,6 +237,34 @@ impl Table1 {
             }
         }
         let _ = writeln!(o);
+        let _ = writeln!(o, "Where the time goes (ours): per run, and per constraint evaluation of the outer solver:");
+        for approach in Approach::ALL {
+            let _ = write!(o, "  {:<22}", approach.id());
+            for degrees in DEGREES {
+                match self.cell(approach, degrees) {
+                    Some(d) => {
+                        let per_run = d.time_s / runs.max(1) as f64;
+                        let per_eval = if d.evaluations_per_run > 0.0 {
+                            format!("{:>10}/eval", fmt_time(per_run / d.evaluations_per_run))
+                        } else {
+                            format!("{:>15}", "search internal")
+                        };
+                        let _ = write!(
+                            o,
+                            "  {}: {:>10}/run {}",
+                            degrees.name(),
+                            fmt_time(per_run),
+                            per_eval
+                        );
+                    }
+                    None => {
+                        let _ = write!(o, "  {}: {:>30}", degrees.name(), "n/a");
+                    }
+                }
+            }
+            let _ = writeln!(o);
+        }
+        let _ = writeln!(o);
         let _ = writeln!(o, "Speed-up ratios (time / time), ours (paper's):");
         for (num, den) in RATIOS {
             let _ = write!(o, "  {:<42}", format!("{} / {}", num.id(), den.id()));
@@ -288,6 +316,9 @@ impl Table1 {
                     "tf_s": d.tf_s,
                     "tf_spread_s": d.tf_spread_s,
                     "evaluations_per_run": d.evaluations_per_run,
+                    "time_per_run_s": d.time_s / self.config.runs.max(1) as f64,
+                    "time_per_evaluation_s": (d.evaluations_per_run > 0.0)
+                        .then(|| d.time_s / self.config.runs.max(1) as f64 / d.evaluations_per_run),
                 }),
                 Err(e) => json!({ "error": e }),
             };
