@@ -8,9 +8,9 @@
 //! [`GUESS_INTERVAL`] times the cell's own optimum (ChaCha8, seeded), the paper's "random
 //! initial guesses in an interval around the optimal solution"; the generated planner
 //! ([`planner::plan_min_time`]) takes no initial guess, so its runs repeat the same call.
-//! A cell's time is that of its batch of 100 runs; [`time_batch`] takes the median of
-//! repeated batches, which is what criterion does in `benches/table_i.rs` with the same
-//! [`Batch::run`].
+//! A cell's time is that of its batch of 100 runs; [`time_interleaved`] takes the median of
+//! repeated batches (of all cells in turn), as criterion does in `benches/table_i.rs` with
+//! the same [`Batch::run`].
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -228,31 +228,83 @@ pub struct Timing {
     pub batches: usize,
 }
 
+/// Each cell runs batches for at least this long per round of [`time_interleaved`].
+pub const SLICE: Duration = Duration::from_millis(20);
+
 /// Times `batch.run()` after one warm-up batch: at least `min_batches` batches and at
-/// least `budget` in all (at most 100 000 batches).
+/// least `budget` in all.
 pub fn time_batch(
     batch: &Batch,
     budget: Duration,
     min_batches: usize,
 ) -> Result<Timing, PlanError> {
-    black_box(batch.run()?);
-    let mut times = Vec::new();
+    time_interleaved(core::slice::from_ref(batch), budget, min_batches)
+        .pop()
+        .unwrap_or(Err(PlanError::NotConverged { tf: 0.0 }))
+}
+
+/// Times several cells together, so that a change of load on a shared machine affects
+/// them alike (their ratios are measured in one run): after one warm-up batch each, rounds
+/// in which every cell runs batches for at least [`SLICE`] (at least one batch), until
+/// every cell has `min_batches` batches and the rounds have taken `budget` per cell.
+/// Each cell's median is over its own batches.
+pub fn time_interleaved(
+    batches: &[Batch],
+    budget: Duration,
+    min_batches: usize,
+) -> Vec<Result<Timing, PlanError>> {
+    let mut times: Vec<Result<Vec<f64>, PlanError>> = batches
+        .iter()
+        .map(|b| b.run().map(|_| Vec::new()))
+        .collect();
+    let total = budget.saturating_mul(batches.len().max(1) as u32);
     let start = Instant::now();
-    while times.len() < min_batches.max(1) || (start.elapsed() < budget && times.len() < 100_000) {
-        let t0 = Instant::now();
-        black_box(batch.run()?);
-        times.push(t0.elapsed().as_secs_f64());
+    loop {
+        let mut live = false;
+        for (b, t) in batches.iter().zip(times.iter_mut()) {
+            let Ok(list) = t else { continue };
+            live = true;
+            let slice = Instant::now();
+            loop {
+                let t0 = Instant::now();
+                match b.run() {
+                    Ok(v) => {
+                        black_box(v);
+                        list.push(t0.elapsed().as_secs_f64());
+                    }
+                    Err(e) => {
+                        *t = Err(e);
+                        break;
+                    }
+                }
+                if slice.elapsed() >= SLICE || list.len() >= 1_000_000 {
+                    break;
+                }
+            }
+        }
+        let enough = times
+            .iter()
+            .all(|t| t.as_ref().map_or(true, |l| l.len() >= min_batches.max(1)));
+        if !live || (enough && start.elapsed() >= total) {
+            break;
+        }
     }
-    times.sort_by(f64::total_cmp);
-    let n = times.len();
-    let median_s = if n % 2 == 1 {
-        times[n / 2]
-    } else {
-        0.5 * (times[n / 2 - 1] + times[n / 2])
-    };
-    Ok(Timing {
-        median_s,
-        min_s: times[0],
-        batches: n,
-    })
+    times
+        .into_iter()
+        .map(|t| {
+            let mut t = t?;
+            t.sort_by(f64::total_cmp);
+            let n = t.len();
+            let median_s = if n % 2 == 1 {
+                t[n / 2]
+            } else {
+                0.5 * (t[n / 2 - 1] + t[n / 2])
+            };
+            Ok(Timing {
+                median_s,
+                min_s: t[0],
+                batches: n,
+            })
+        })
+        .collect()
 }

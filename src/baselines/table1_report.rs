@@ -10,7 +10,8 @@ use serde_json::{json, Map, Value};
 use super::grid::PAPER_STEP;
 use super::solver::{BRACKET_FACTOR, REL_TOL};
 use super::table1::{
-    bench_id, degrees_id, time_batch, Approach, Batch, Config, DEGREES, GUESS_INTERVAL,
+    bench_id, degrees_id, time_interleaved, Approach, Batch, Config, Timing, DEGREES,
+    GUESS_INTERVAL,
 };
 
 /// The ratios reported: `(numerator, denominator)`, time over time.
@@ -86,15 +87,8 @@ pub fn machine() -> String {
     format!("{model}, {cpus} logical CPUs, {}", std::env::consts::OS)
 }
 
-fn measure_cell(
-    approach: Approach,
-    degrees: Degrees,
-    config: &Config,
-    budget: Duration,
-) -> Result<CellData, String> {
-    let batch = Batch::new(approach, degrees, config).map_err(|e| e.to_string())?;
+fn cell_data(batch: &Batch, timing: Timing) -> Result<CellData, String> {
     let runs = batch.runs().map_err(|e| e.to_string())?;
-    let timing = time_batch(&batch, budget, MIN_BATCHES).map_err(|e| e.to_string())?;
     let (mut lo, mut hi, mut evals) = (f64::INFINITY, f64::NEG_INFINITY, 0u64);
     for r in &runs {
         lo = lo.min(r.tf);
@@ -122,18 +116,39 @@ fn fmt_time(s: f64) -> String {
 }
 
 impl Table1 {
-    /// Measures every cell, `budget` of batches each (plus one warm-up batch).
+    /// Measures every cell, `budget` of batches each (plus one warm-up batch), all cells
+    /// in turn ([`time_interleaved`]).
     pub fn measure(config: &Config, budget: Duration) -> Table1 {
-        let mut cells = Vec::new();
+        let mut made = Vec::new();
         for approach in Approach::ALL {
             for degrees in DEGREES {
-                cells.push(Cell {
-                    approach,
-                    degrees,
-                    outcome: measure_cell(approach, degrees, config, budget),
-                });
+                made.push((approach, degrees, Batch::new(approach, degrees, config)));
             }
         }
+        let ready: Vec<Batch> = made
+            .iter()
+            .filter_map(|(_, _, b)| b.as_ref().ok().cloned())
+            .collect();
+        let mut timings = time_interleaved(&ready, budget, MIN_BATCHES).into_iter();
+        let mut ready = ready.iter();
+        let cells = made
+            .into_iter()
+            .map(|(approach, degrees, b)| {
+                let outcome = match b {
+                    Err(e) => Err(e.to_string()),
+                    Ok(_) => match (ready.next(), timings.next()) {
+                        (Some(batch), Some(Ok(t))) => cell_data(batch, t),
+                        (_, Some(Err(e))) => Err(e.to_string()),
+                        _ => Err("not timed".to_string()),
+                    },
+                };
+                Cell {
+                    approach,
+                    degrees,
+                    outcome,
+                }
+            })
+            .collect();
         Table1 {
             cells,
             machine: machine(),
@@ -288,7 +303,7 @@ impl Table1 {
              plus t_f. Rows 1, 2, 4 share one outer solver: bracketing by factor {BRACKET_FACTOR} from the guess,\n\
              then Illinois regula falsi on the largest violation to {REL_TOL:e} relative; evals = constraint\n\
              evaluations per run. The paper's 5/9 model (6) t_f of 6.67 s leaves rotor 2's upper bound out\n\
-             (all four rotors: 6.9622 s). Measured {:.2} s per cell, at least {MIN_BATCHES} batches.",
+             (all four rotors: 6.9622 s). Measured {:.2} s per cell, all cells in turn, at least {MIN_BATCHES} batches each.",
             self.config.seed,
             self.config.grid_step,
             self.budget_s
