@@ -148,6 +148,11 @@ pub enum PlanError {
         /// The smallest `F1'' + g` there.
         value: f64,
     },
+    /// The mission asks for something this version does not plan yet.
+    Unsupported {
+        /// What, for the message (`"the energy objective"` ...).
+        feature: &'static str,
+    },
     /// The search for `t_f` did not settle within its fixed iteration budget.
     NotConverged {
         /// The last candidate `t_f`, s.
@@ -235,6 +240,9 @@ impl fmt::Display for PlanError {
                 f,
                 "model (5) is singular: F1'' + g reaches {value:.6} <= 0 at t_f = {tf} s"
             ),
+            PlanError::Unsupported { feature } => {
+                write!(f, "{feature} is not implemented yet")
+            }
             PlanError::NotConverged { tf } => write!(
                 f,
                 "the t_f search did not settle within its iteration budget (last candidate {tf} s)"

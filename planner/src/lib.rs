@@ -46,11 +46,8 @@ pub use vehicle::Vehicle;
 pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
     match mission.objective {
         Objective::Time => plan_min_time(mission),
-        Objective::Energy | Objective::Weighted(_) => Err(PlanError::InvalidInput {
-            field: "objective",
-            index: None,
-            value: f64::NAN,
-            requirement: "\"time\" (the energy objectives (39)-(40) are not implemented yet)",
+        Objective::Energy | Objective::Weighted(_) => Err(PlanError::Unsupported {
+            feature: "planning for the energy objectives (39)-(40)",
         }),
     }
 }
@@ -89,18 +86,19 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
     }
 }
 
-/// Planning under the small-angle model (5) is not implemented yet.
+/// What this version plans: the hover model (6) without angle bounds.
 fn hover_model_only(mission: &Mission) -> Result<(), PlanError> {
-    match mission.model {
-        Model::Hover => Ok(()),
-        Model::SmallAngle => Err(PlanError::InvalidInput {
-            field: "model",
-            index: None,
-            value: f64::NAN,
-            requirement:
-                "\"hover\" (planning under the small-angle model (5) is not implemented yet)",
-        }),
+    if mission.model == Model::SmallAngle {
+        return Err(PlanError::Unsupported {
+            feature: "planning under the small-angle model (5)",
+        });
     }
+    if mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some() {
+        return Err(PlanError::Unsupported {
+            feature: "the pitch and roll bounds (32)",
+        });
+    }
+    Ok(())
 }
 
 /// A mission's prepared thrust constraints (the part that depends on the mission alone),
