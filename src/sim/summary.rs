@@ -1,0 +1,216 @@
+//! What a run shows, in numbers: final error, thrust ranges, the replanned `t_f`.
+
+use serde::Serialize;
+
+use super::scenario::PaperFile;
+use super::{Scenario, SimRun};
+
+/// One rotor's thrusts over the run (normalised by `T_max`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RotorSummary {
+    /// 1-based rotor number, as in the paper.
+    pub rotor: u8,
+    /// Smallest delivered thrust `(1 - delta_i) sat(c_i)` (41).
+    pub min: f64,
+    /// Largest delivered thrust.
+    pub max: f64,
+    /// Smallest command sent (after accommodation, before saturation).
+    pub command_min: f64,
+    /// Largest command sent.
+    pub command_max: f64,
+    /// Steps at which the command was clipped to `[0, 1]`.
+    pub saturated_steps: usize,
+    /// The rotor's loss `delta_i` at the end of the run.
+    pub final_loss: f64,
+}
+
+/// The replanning, in numbers.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReplanSummary {
+    /// When, s.
+    pub time: f64,
+    /// The replanned `t_f` (from the replanning instant), s, if a plan was found.
+    pub tf: Option<f64>,
+    /// When the replanned reference ends, s.
+    pub end: Option<f64>,
+    /// Why no plan was found.
+    pub error: Option<String>,
+    /// The vehicle's flat state it started from: x, y (0..=4), z, yaw (0..=2).
+    pub start_x: [f64; 5],
+    /// y and its derivatives.
+    pub start_y: [f64; 5],
+    /// z and its derivatives.
+    pub start_z: [f64; 3],
+    /// yaw and its derivatives.
+    pub start_yaw: [f64; 3],
+    /// The margin `rho` of (47).
+    pub margin: f64,
+    /// The losses `delta_i` of (47).
+    pub loss: [f64; 4],
+}
+
+/// A run's summary (`quadplan simulate --json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// `"nonlinear"` or `"linear"`.
+    pub plant: &'static str,
+    /// `"euler"` or `"rk4"`.
+    pub integrator: &'static str,
+    /// Controller design model.
+    pub controller: &'static str,
+    /// Step, s.
+    pub step: f64,
+    /// End of the run, s.
+    pub t_end: f64,
+    /// The planned `t_f` of each segment, s.
+    pub planned_tf: Vec<f64>,
+    /// The final waypoint.
+    pub goal: [f64; 3],
+    /// The vehicle's final position.
+    pub final_position: [f64; 3],
+    /// `|final position - goal|`, m.
+    pub final_position_error: f64,
+    /// The tolerance for `goal_reached`, m.
+    pub goal_tolerance: f64,
+    /// `final_position_error <= goal_tolerance`.
+    pub goal_reached: bool,
+    /// Largest `|position - reference position|` over the run, m.
+    pub max_tracking_error: f64,
+    /// Each rotor's thrusts.
+    pub rotors: [RotorSummary; 4],
+    /// Smallest delivered thrust of all rotors.
+    pub thrust_min: f64,
+    /// Largest delivered thrust of all rotors.
+    pub thrust_max: f64,
+    /// The replanning, if configured.
+    pub replan: Option<ReplanSummary>,
+    /// The paper's numbers for this scenario.
+    pub paper: PaperFile,
+}
+
+impl Summary {
+    /// The summary of `run`, a flight of `scenario`.
+    pub fn new(scenario: &Scenario, run: &SimRun) -> Self {
+        let last = run.records.last().copied();
+        let final_position = last.map(|r| r.state.pos).unwrap_or([f64::NAN; 3]);
+        let e = dist(&final_position, &scenario.goal);
+        let max_tracking_error = run
+            .records
+            .iter()
+            .map(|r| dist(&r.state.pos, &[r.reference.x[0], r.reference.y[0], r.reference.z[0]]))
+            .fold(0.0, f64::max);
+        let mut rotors = [0u8, 1, 2, 3].map(|i| RotorSummary {
+            rotor: i + 1,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+            command_min: f64::INFINITY,
+            command_max: f64::NEG_INFINITY,
+            saturated_steps: 0,
+            final_loss: last.map(|r| r.loss[i as usize]).unwrap_or(0.0),
+        });
+        // The final record's control is not applied: leave it out of the ranges.
+        let applied = &run.records[..run.records.len().saturating_sub(1)];
+        for r in applied {
+            for (i, s) in rotors.iter_mut().enumerate() {
+                s.min = s.min.min(r.rotors.thrust[i]);
+                s.max = s.max.max(r.rotors.thrust[i]);
+                s.command_min = s.command_min.min(r.rotors.command[i]);
+                s.command_max = s.command_max.max(r.rotors.command[i]);
+                s.saturated_steps += r.rotors.saturated[i] as usize;
+            }
+        }
+        let thrust_min = rotors.iter().map(|r| r.min).fold(f64::INFINITY, f64::min);
+        let thrust_max = rotors.iter().map(|r| r.max).fold(f64::NEG_INFINITY, f64::max);
+        let replan = run.replan.as_ref().map(|o| ReplanSummary {
+            time: o.time,
+            tf: o.result.as_ref().ok().map(|p| p.tf),
+            end: o.result.as_ref().ok().map(|p| o.time + p.tf),
+            error: o.result.as_ref().err().map(|e| e.to_string()),
+            start_x: o.mission.start.x,
+            start_y: o.mission.start.y,
+            start_z: o.mission.start.z,
+            start_yaw: o.mission.start.yaw,
+            margin: o.mission.limits.margin,
+            loss: o.mission.limits.loss,
+        });
+        let c = &scenario.config;
+        Summary {
+            scenario: scenario.name.clone(),
+            plant: c.plant.name(),
+            integrator: c.integrator.name(),
+            controller: c.controller.design.name(),
+            step: c.step,
+            t_end: last.map(|r| r.t).unwrap_or(0.0),
+            planned_tf: scenario.reference.segments().map(|(_, p)| p.tf).collect(),
+            goal: scenario.goal,
+            final_position,
+            final_position_error: e,
+            goal_tolerance: scenario.goal_tolerance,
+            goal_reached: e <= scenario.goal_tolerance,
+            max_tracking_error,
+            rotors,
+            thrust_min,
+            thrust_max,
+            replan,
+            paper: scenario.paper,
+        }
+    }
+
+    /// A few lines for people.
+    pub fn text(&self) -> String {
+        let mut s = format!(
+            "{}: {} plant, {} at {} s, controller from model {}\n",
+            self.scenario,
+            self.plant,
+            self.integrator,
+            self.step,
+            if self.controller == "hover" { "(6)" } else { "(4)" }
+        );
+        let tfs: Vec<String> = self.planned_tf.iter().map(|t| format!("{t:.4}")).collect();
+        s += &format!("  planned t_f: {} s", tfs.join(" + "));
+        if let Some(p) = self.paper.tf {
+            s += &format!(" (paper: {p} s)");
+        }
+        s += "\n";
+        if let Some(r) = &self.replan {
+            match (r.tf, &r.error) {
+                (Some(tf), _) => {
+                    s += &format!(
+                        "  replanned at {:.2} s (47) with rho = {}, delta = {:?}: t_f = {tf:.4} s",
+                        r.time, r.margin, r.loss
+                    );
+                    if let Some(p) = self.paper.replanned_tf {
+                        s += &format!(" (paper: {p} s)");
+                    }
+                    s += &format!(
+                        "; from x = {:.3} m, x' = {:.3} m/s, y = {:.3} m, y' = {:.3} m/s\n",
+                        r.start_x[0], r.start_x[1], r.start_y[0], r.start_y[1]
+                    );
+                }
+                (None, Some(e)) => s += &format!("  replanning at {:.2} s failed: {e}\n", r.time),
+                _ => {}
+            }
+        }
+        s += &format!(
+            "  final position error {:.4} m at t = {:.2} s: goal {}reached (tolerance {} m); largest tracking error {:.3} m\n",
+            self.final_position_error,
+            self.t_end,
+            if self.goal_reached { "" } else { "NOT " },
+            self.goal_tolerance,
+            self.max_tracking_error
+        );
+        for r in &self.rotors {
+            s += &format!(
+                "  rotor {}: thrust in [{:.4}, {:.4}], command in [{:.4}, {:.4}], saturated {} steps, loss {}\n",
+                r.rotor, r.min, r.max, r.command_min, r.command_max, r.saturated_steps, r.final_loss
+            );
+        }
+        s
+    }
+}
+
+fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
