@@ -1,4 +1,3 @@
-
 #![allow(dead_code)]
 include!("templates/roots.rs");
 include!("templates/extrema.rs");

@@ -1,1 +1,209 @@
-//! todo
+//! `quadplan simulate SCENARIO.toml --out DIR [--json]`, and the §V-E section of the default
+//! report.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use super::{write_csv, write_figures, Event, Scenario, ScenarioOutcome};
+
+/// Arguments of `quadplan simulate`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SimulateArgs {
+    /// The scenario file (TOML; see scenarios/README.md).
+    pub scenario: PathBuf,
+    /// Folder for the CSV log and the SVG figures (created if missing).
+    #[arg(long, default_value = "sim-out")]
+    pub out: PathBuf,
+    /// Print the summary as JSON on stdout instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Override the scenario's integrator: "euler" or "rk4".
+    #[arg(long)]
+    pub integrator: Option<String>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs `quadplan simulate`; returns the exit code (errors as one `error: ...` line on stderr).
+pub fn run(args: &SimulateArgs) -> i32 {
+    match simulate(args) {
+        Ok(()) => 0,
+        Err(msg) => {
+            eprintln!("error: {msg}");
+            1
+        }
+    }
+}
+
+fn simulate(args: &SimulateArgs) -> Result<(), String> {
+    let mut scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+    if let Some(i) = &args.integrator {
+        scenario.config.integrator = match i.as_str() {
+            "euler" => super::Integrator::Euler,
+            "rk4" => super::Integrator::Rk4,
+            o => {
+                return Err(format!(
+                    "invalid --integrator \"{o}\": must be \"euler\" or \"rk4\""
+                ))
+            }
+        };
+    }
+    let outcome = fly(&scenario, !args.quiet)?;
+    let files = write_outputs(&scenario, &outcome, &args.out)?;
+    if args.json {
+        let json = serde_json::to_string_pretty(&outcome.summary)
+            .map_err(|e| format!("cannot write JSON: {e}"))?;
+        println!("{json}");
+    } else {
+        print!("{}", outcome.summary.text());
+        for f in files {
+            println!("  wrote {}", f.display());
+        }
+    }
+    if let Some(r) = &outcome.summary.replan {
+        if let Some(e) = &r.error {
+            eprintln!("warning: replanning at {:.2} s found no plan ({e}); the original reference was kept", r.time);
+        }
+    }
+    Ok(())
+}
+
+/// Flies `scenario`, with a progress bar on stderr for runs of more than 2000 steps if
+/// `progress` (hidden when stderr is not a terminal).
+fn fly(scenario: &Scenario, progress: bool) -> Result<ScenarioOutcome, String> {
+    let bar = indicatif::ProgressBar::hidden();
+    let estimate = (scenario.config.duration / scenario.config.step) as u64;
+    if progress && estimate > 2000 {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} steps")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        bar.set_prefix(scenario.name.clone());
+    }
+    let outcome = scenario
+        .run(|k, n| {
+            if k % 50 == 0 {
+                bar.set_length(n as u64);
+                bar.set_position(k as u64);
+            }
+        })
+        .map_err(|e| e.to_string());
+    bar.finish_and_clear();
+    outcome
+}
+
+/// The fault and replanning instants of a scenario, for the figures.
+fn events(scenario: &Scenario, outcome: &ScenarioOutcome) -> Vec<Event> {
+    let mut ev: Vec<Event> = scenario
+        .config
+        .actuators
+        .faults
+        .iter()
+        .map(|f| Event {
+            t: f.time,
+            label: format!("fault: delta_{} = {}", f.rotor + 1, f.loss),
+        })
+        .collect();
+    if let Some(r) = &outcome.run.replan {
+        ev.push(Event {
+            t: r.time,
+            label: match &r.result {
+                Ok(p) => format!("replanned, t_f = {:.2} s", p.tf),
+                Err(_) => "replanning failed".into(),
+            },
+        });
+    }
+    ev
+}
+
+/// Writes `log.csv`, `summary.json` and the three SVG figures into `out`; returns their paths.
+fn write_outputs(
+    scenario: &Scenario,
+    outcome: &ScenarioOutcome,
+    out: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let csv = out.join("log.csv");
+    let mut f = std::io::BufWriter::new(
+        std::fs::File::create(&csv).map_err(|e| format!("cannot create {}: {e}", csv.display()))?,
+    );
+    write_csv(&mut f, &outcome.run.records)
+        .and_then(|_| f.flush())
+        .map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
+    let json = out.join("summary.json");
+    let text = serde_json::to_string_pretty(&outcome.summary)
+        .map_err(|e| format!("cannot write JSON: {e}"))?;
+    std::fs::write(&json, text + "\n")
+        .map_err(|e| format!("cannot write {}: {e}", json.display()))?;
+    let mut files = vec![csv, json];
+    files.extend(write_figures(
+        out,
+        &scenario.name,
+        &outcome.run,
+        &events(scenario, outcome),
+    )?);
+    Ok(files)
+}
+
+/// The §V-E scenario with accommodation and replanning, as shipped.
+pub const V_E_REPLAN_TOML: &str = include_str!("../../scenarios/v-e-fault-replan.toml");
+
+/// The folder the default report's §V-E figures go to.
+pub const REPORT_FIGURES: &str = "quadplan-report/sim-v-e";
+
+/// The §V-E section of the default report: flies the shipped fault scenario with
+/// accommodation and replanning (a second or two), writes its figures into
+/// [`REPORT_FIGURES`], and returns `(title, body)` with the replanned `t_f` beside the
+/// paper's 10.06 s.
+pub fn report_section() -> (String, String) {
+    let title =
+        "Fault-tolerant replanning (paper §V-E): delta_4 = 0.25 at 2 s, replanning at 2.5 s"
+            .to_string();
+    let body = match report_body(Path::new(REPORT_FIGURES)) {
+        Ok(b) => b,
+        Err(e) => format!("error: {e}\n"),
+    };
+    (title, body)
+}
+
+fn report_body(dir: &Path) -> Result<String, String> {
+    let scenario =
+        Scenario::from_toml(V_E_REPLAN_TOML, "v-e-fault-replan").map_err(|e| e.to_string())?;
+    let outcome = fly(&scenario, false)?;
+    let s = &outcome.summary;
+    let mut b = String::new();
+    match &s.replan {
+        Some(r) => match (r.tf, &r.error) {
+            (Some(tf), _) => b += &format!(
+                "replanned t_f = {tf:.4} s (paper: 10.06 s), from the simulated state at {:.2} s: \
+                 x = {:.3} m, x' = {:.3} m/s, x'' = {:.3} m/s^2, y = {:.3} m, y' = {:.3} m/s, y'' = {:.3} m/s^2; \
+                 (47) with rho = {} and delta_4 = {}. The replanned t_f depends on that state (the paper \
+                 does not give it: its controller gains and noise are unknown), hence the difference.\n",
+                r.time, r.start_x[0], r.start_x[1], r.start_x[2], r.start_y[0], r.start_y[1], r.start_y[2],
+                r.margin, r.loss[3]
+            ),
+            (None, Some(e)) => b += &format!("replanning at {:.2} s found no plan: {e}\n", r.time),
+            _ => {}
+        },
+        None => b += "the scenario does not replan\n",
+    }
+    b += &format!(
+        "goal {}reached: final position error {:.4} m; delivered thrusts in [{:.4}, {:.4}], rotor 4 at most {:.4} (bound 1 - delta_4 = {})\n",
+        if s.goal_reached { "" } else { "NOT " },
+        s.final_position_error,
+        s.thrust_min,
+        s.thrust_max,
+        s.rotors[3].max,
+        1.0 - s.rotors[3].final_loss
+    );
+    let files = write_outputs(&scenario, &outcome, dir)?;
+    b += &format!(
+        "figures and log in {}/ ({} files)\n",
+        dir.display(),
+        files.len()
+    );
+    Ok(b)
+}

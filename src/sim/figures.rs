@@ -23,8 +23,11 @@ const REF: RGBColor = RGBColor(255, 127, 14);
 const CMD: RGBColor = RGBColor(150, 150, 150);
 const BOUND: RGBColor = BLACK;
 const MARGIN: RGBColor = RGBColor(214, 39, 40);
-const EVENT: [RGBColor; 3] = [RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(140, 86, 75)];
-
+const EVENT: [RGBColor; 3] = [
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
 
 fn e<E: std::fmt::Debug>(what: &str) -> impl Fn(E) -> String + '_ {
     move |err| format!("cannot draw {what}: {err:?}")
@@ -32,13 +35,23 @@ fn e<E: std::fmt::Debug>(what: &str) -> impl Fn(E) -> String + '_ {
 
 /// Writes `flat_outputs.svg`, `thrusts.svg` and `path.svg` of `run` into `dir` (created if
 /// missing) and returns their paths.
-pub fn write_figures(dir: &Path, title: &str, run: &SimRun, events: &[Event]) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|err| format!("cannot create {}: {err}", dir.display()))?;
+pub fn write_figures(
+    dir: &Path,
+    title: &str,
+    run: &SimRun,
+    events: &[Event],
+) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|err| format!("cannot create {}: {err}", dir.display()))?;
     let r = &run.records;
     if r.len() < 2 {
         return Err("cannot draw figures: the run has fewer than two records".into());
     }
-    let paths = [dir.join("flat_outputs.svg"), dir.join("thrusts.svg"), dir.join("path.svg")];
+    let paths = [
+        dir.join("flat_outputs.svg"),
+        dir.join("thrusts.svg"),
+        dir.join("path.svg"),
+    ];
     flat_outputs(&paths[0], title, r, events)?;
     thrusts(&paths[1], title, r, events)?;
     path3d(&paths[2], title, r)?;
@@ -63,7 +76,10 @@ fn flat_outputs(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Res
     let root = SVGBackend::new(path, (1100, 760)).into_drawing_area();
     root.fill(&WHITE).map_err(e("background"))?;
     let root = root
-        .titled(&format!("{title}: flat outputs (solid) and references (dashed)"), (FONT, 20))
+        .titled(
+            &format!("{title}: flat outputs (solid) and references (dashed)"),
+            (FONT, 20),
+        )
         .map_err(e("title"))?;
     let panels = root.split_evenly((2, 2));
     let t_end = r.last().map(|x| x.t).unwrap_or(1.0);
@@ -75,10 +91,13 @@ fn flat_outputs(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Res
         ("F4 = yaw", "rad", |x| (x.state.att[2], x.reference.yaw[0])),
     ];
     for (area, (name, unit, pick)) in panels.iter().zip(channels) {
-        let (lo, hi) = range(r.iter().flat_map(|x| {
-            let (a, b) = pick(x);
-            [a, b]
-        }), 0.2);
+        let (lo, hi) = range(
+            r.iter().flat_map(|x| {
+                let (a, b) = pick(x);
+                [a, b]
+            }),
+            0.2,
+        );
         let mut chart = ChartBuilder::on(area)
             .caption(name, (FONT, 16))
             .margin(10)
@@ -93,7 +112,10 @@ fn flat_outputs(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Res
             .draw()
             .map_err(e(name))?;
         chart
-            .draw_series(LineSeries::new(r.iter().map(|x| (x.t, pick(x).0)), SIM.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                r.iter().map(|x| (x.t, pick(x).0)),
+                SIM.stroke_width(2),
+            ))
             .map_err(e(name))?
             .label("simulated")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], SIM.stroke_width(2)));
@@ -120,7 +142,11 @@ fn flat_outputs(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Res
 }
 
 fn draw_events<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
     events: &[Event],
     lo: f64,
     hi: f64,
@@ -129,7 +155,12 @@ fn draw_events<DB: DrawingBackend>(
     for (i, ev) in events.iter().enumerate() {
         let c = EVENT[i % EVENT.len()];
         chart
-            .draw_series(DashedLineSeries::new(vec![(ev.t, lo), (ev.t, hi)], 4, 4, c.stroke_width(1)))
+            .draw_series(DashedLineSeries::new(
+                vec![(ev.t, lo), (ev.t, hi)],
+                4,
+                4,
+                c.stroke_width(1),
+            ))
             .map_err(|err| format!("cannot draw {name}: {err:?}"))?
             .label(ev.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
@@ -168,35 +199,58 @@ fn thrusts(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Result<(
             .map_err(e(&name))?;
         // Physical bounds: 0 and 1 - delta_i(t) (42).
         chart
-            .draw_series(LineSeries::new(applied.iter().map(|x| (x.t, 1.0 - x.loss[i])), BOUND.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                applied.iter().map(|x| (x.t, 1.0 - x.loss[i])),
+                BOUND.stroke_width(1),
+            ))
             .map_err(e(&name))?
             .label("bounds 0, 1 - delta_i")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BOUND.stroke_width(1)));
         chart
-            .draw_series(LineSeries::new(vec![(0.0, 0.0), (t_end, 0.0)], BOUND.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                vec![(0.0, 0.0), (t_end, 0.0)],
+                BOUND.stroke_width(1),
+            ))
             .map_err(e(&name))?;
         // Planning margins rho, 1 - delta_i - rho (29)/(47), where known.
-        let lower: Vec<(f64, f64)> = applied.iter().filter_map(|x| x.plan_bounds.map(|b| (x.t, b[i].0))).collect();
-        let upper: Vec<(f64, f64)> = applied.iter().filter_map(|x| x.plan_bounds.map(|b| (x.t, b[i].1))).collect();
+        let lower: Vec<(f64, f64)> = applied
+            .iter()
+            .filter_map(|x| x.plan_bounds.map(|b| (x.t, b[i].0)))
+            .collect();
+        let upper: Vec<(f64, f64)> = applied
+            .iter()
+            .filter_map(|x| x.plan_bounds.map(|b| (x.t, b[i].1)))
+            .collect();
         if !upper.is_empty() {
             chart
                 .draw_series(DashedLineSeries::new(upper, 6, 4, MARGIN.stroke_width(1)))
                 .map_err(e(&name))?
                 .label("margins rho, 1 - delta_i - rho")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], MARGIN.stroke_width(1)));
+                .legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], MARGIN.stroke_width(1))
+                });
             chart
                 .draw_series(DashedLineSeries::new(lower, 6, 4, MARGIN.stroke_width(1)))
                 .map_err(e(&name))?;
         }
-        if applied.iter().any(|x| (x.rotors.command[i] - x.rotors.thrust[i]).abs() > 1e-9) {
+        if applied
+            .iter()
+            .any(|x| (x.rotors.command[i] - x.rotors.thrust[i]).abs() > 1e-9)
+        {
             chart
-                .draw_series(LineSeries::new(applied.iter().map(|x| (x.t, clip(x.rotors.command[i]))), CMD.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    applied.iter().map(|x| (x.t, clip(x.rotors.command[i]))),
+                    CMD.stroke_width(1),
+                ))
                 .map_err(e(&name))?
                 .label("command (before saturation)")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], CMD.stroke_width(1)));
         }
         chart
-            .draw_series(LineSeries::new(applied.iter().map(|x| (x.t, clip(x.rotors.thrust[i]))), SIM.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                applied.iter().map(|x| (x.t, clip(x.rotors.thrust[i]))),
+                SIM.stroke_width(2),
+            ))
             .map_err(e(&name))?
             .label("delivered thrust")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], SIM.stroke_width(2)));
@@ -217,7 +271,10 @@ fn path3d(path: &Path, title: &str, r: &[Record]) -> Result<(), String> {
     let root = SVGBackend::new(path, (1100, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(e("background"))?;
     let root = root
-        .titled(&format!("{title}: path (solid) and reference (dashed)"), (FONT, 20))
+        .titled(
+            &format!("{title}: path (solid) and reference (dashed)"),
+            (FONT, 20),
+        )
         .map_err(e("title"))?;
     let panels = root.split_evenly((2, 2));
     let sim = |x: &Record| x.state.pos;
@@ -240,19 +297,35 @@ fn path3d(path: &Path, title: &str, r: &[Record]) -> Result<(), String> {
         });
         chart
             .configure_axes()
-            .x_formatter(&|v| format!("x {v:.0}"))
-            .y_formatter(&|v| format!("z {v:.0}"))
-            .z_formatter(&|v| format!("y {v:.0}"))
+            .x_formatter(&|v| format!("x {v:.1}"))
+            .y_formatter(&|v| format!("z {v:.1}"))
+            .z_formatter(&|v| format!("y {v:.1}"))
             .draw()
             .map_err(e("3D path"))?;
         chart
-            .draw_series(LineSeries::new(r.iter().map(|x| { let p = refp(x); (p[0], p[2], p[1]) }), REF.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                r.iter().map(|x| {
+                    let p = refp(x);
+                    (p[0], p[2], p[1])
+                }),
+                REF.stroke_width(2),
+            ))
             .map_err(e("3D path"))?;
         chart
-            .draw_series(LineSeries::new(r.iter().map(|x| { let p = sim(x); (p[0], p[2], p[1]) }), SIM.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                r.iter().map(|x| {
+                    let p = sim(x);
+                    (p[0], p[2], p[1])
+                }),
+                SIM.stroke_width(2),
+            ))
             .map_err(e("3D path"))?;
     }
-    let projections: [(&str, usize, usize); 3] = [("x-y plane", 0, 1), ("x-z plane", 0, 2), ("y-z plane", 1, 2)];
+    let projections: [(&str, usize, usize); 3] = [
+        ("x-y plane", 0, 1),
+        ("x-z plane", 0, 2),
+        ("y-z plane", 1, 2),
+    ];
     let ranges = [xr, yr, zr];
     let names = ["x (m)", "y (m)", "z (m)"];
     for (area, (name, a, b)) in panels[1..].iter().zip(projections) {
@@ -270,19 +343,30 @@ fn path3d(path: &Path, title: &str, r: &[Record]) -> Result<(), String> {
             .draw()
             .map_err(e(name))?;
         chart
-            .draw_series(DashedLineSeries::new(r.iter().map(|x| (refp(x)[a], refp(x)[b])), 8, 5, REF.stroke_width(2)))
+            .draw_series(DashedLineSeries::new(
+                r.iter().map(|x| (refp(x)[a], refp(x)[b])),
+                8,
+                5,
+                REF.stroke_width(2),
+            ))
             .map_err(e(name))?
             .label("reference")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], REF.stroke_width(2)));
         chart
-            .draw_series(LineSeries::new(r.iter().map(|x| (sim(x)[a], sim(x)[b])), SIM.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                r.iter().map(|x| (sim(x)[a], sim(x)[b])),
+                SIM.stroke_width(2),
+            ))
             .map_err(e(name))?
             .label("simulated")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], SIM.stroke_width(2)));
         let first = r[0].state.pos;
         let last = r[r.len() - 1].state.pos;
         chart
-            .draw_series([Circle::new((first[a], first[b]), 4, BLACK.filled()), Circle::new((last[a], last[b]), 4, MARGIN.filled())])
+            .draw_series([
+                Circle::new((first[a], first[b]), 4, BLACK.filled()),
+                Circle::new((last[a], last[b]), 4, MARGIN.filled()),
+            ])
             .map_err(e(name))?;
         chart
             .configure_series_labels()

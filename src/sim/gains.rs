@@ -5,9 +5,11 @@
 //! `e4'' + K41 e4' + K42 e4 = 0` for yaw. The gains are the coefficients of the monic
 //! polynomial whose roots are the chosen closed-loop poles: `prod (s - p_i)`.
 //!
-//! Default: every pole of the z and yaw channels at `-3`, of the x and y channels at `-2`
-//! (the x/y chain is of order 4 and drives the thrust differences through the 4th derivative,
-//! so it is kept slower).
+//! Default: every pole of the z channel at `-2`, of the x and y channels at `-4`, of the yaw
+//! channel at `-3`. Chosen on the shipped scenarios: faster x/y poles cut the tracking error
+//! that the mismatch between model (4) and the nonlinear model (1) causes at large angles
+//! (§V-D on model (1): thrust commands up to 1.9 with x/y poles at -2, about 1.06 at -4),
+//! a slower z channel keeps the collective `u1` and its derivatives smooth.
 
 /// A closed-loop pole: a real pole, or a complex-conjugate pair `re ± i im`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -124,8 +126,8 @@ pub struct Poles {
 impl Default for Poles {
     fn default() -> Self {
         Poles {
-            z: vec![Pole::Real(-3.0); 2],
-            xy: vec![Pole::Real(-2.0); 4],
+            z: vec![Pole::Real(-2.0); 2],
+            xy: vec![Pole::Real(-4.0); 4],
             yaw: vec![Pole::Real(-3.0); 2],
         }
     }

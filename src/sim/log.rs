@@ -51,7 +51,7 @@ pub fn write_csv(out: &mut dyn Write, records: &[Record]) -> std::io::Result<()>
                     row.push(format!("{hi}"));
                 }
             }
-            None => row.extend(std::iter::repeat(String::new()).take(8)),
+            None => row.extend((0..8).map(|_| String::new())),
         }
         writeln!(out, "{}", row.join(","))?;
     }

@@ -52,6 +52,7 @@ mod vehicle;
 pub use actuators::{Accommodation, Actuators, Fault, RotorOutput};
 pub use controller::{ControlOutput, DesignModel, FlatnessController, MIN_COLLECTIVE};
 
+pub use figures::{write_figures, Event};
 pub use flat_state::{truncate_to, vehicle_flat_state};
 pub use gains::{gains_from_poles, Gains, Pole, PoleError, Poles};
 pub use integrator::Integrator;

@@ -47,14 +47,7 @@ impl Plant {
                     u[3] - kc * s.rate[2],
                 ]
             }
-            Plant::Linear => [
-                g * s.att[0],
-                -g * s.att[1],
-                u[0] - g,
-                u[1],
-                u[2],
-                u[3],
-            ],
+            Plant::Linear => [g * s.att[0], -g * s.att[1], u[0] - g, u[1], u[2], u[3]],
         };
         State {
             pos: s.vel,

@@ -37,8 +37,8 @@
 //!
 //! [controller]              # (14)-(15)
 //! model = "small-angle"     # design model: "small-angle" (4) (default) or "hover" (6)
-//! pole_z = 3.0              # every pole of the z channel at -3 (default), likewise:
-//! pole_xy = 2.0             # x and y channels (default 2)
+//! pole_z = 2.0              # every pole of the z channel at -2 (default), likewise:
+//! pole_xy = 4.0             # x and y channels (default 4)
 //! pole_yaw = 3.0            # yaw channel (default 3)
 //! # or explicit poles, a real or a complex pair [re, im]: poles_xy = [-1.0, -2.0, [-1.5, 0.5]]
 //!
@@ -258,7 +258,13 @@ fn err<T>(msg: String) -> Result<T, ScenarioError> {
     Err(ScenarioError(msg))
 }
 
-fn num(field: &str, v: Option<f64>, default: f64, ok: fn(f64) -> bool, req: &str) -> Result<f64, ScenarioError> {
+fn num(
+    field: &str,
+    v: Option<f64>,
+    default: f64,
+    ok: fn(f64) -> bool,
+    req: &str,
+) -> Result<f64, ScenarioError> {
     let x = v.unwrap_or(default);
     if x.is_finite() && ok(x) {
         Ok(x)
@@ -277,7 +283,13 @@ fn unit_loss(x: f64) -> bool {
     (0.0..1.0).contains(&x)
 }
 
-fn poles(field: &str, list: &Option<Vec<PoleFile>>, uniform: Option<f64>, n: usize, default: f64) -> Result<Vec<Pole>, ScenarioError> {
+fn poles(
+    field: &str,
+    list: &Option<Vec<PoleFile>>,
+    uniform: Option<f64>,
+    n: usize,
+    default: f64,
+) -> Result<Vec<Pole>, ScenarioError> {
     match (list, uniform) {
         (Some(_), Some(_)) => err(format!(
             "controller.pole_{field} and controller.poles_{field} are both given: use one"
@@ -290,7 +302,13 @@ fn poles(field: &str, list: &Option<Vec<PoleFile>>, uniform: Option<f64>, n: usi
             })
             .collect()),
         (None, u) => {
-            let p = num(&format!("controller.pole_{field}"), u, default, positive, "finite and > 0 (every pole at -p)")?;
+            let p = num(
+                &format!("controller.pole_{field}"),
+                u,
+                default,
+                positive,
+                "finite and > 0 (every pole at -p)",
+            )?;
             Ok(vec![Pole::Real(-p); n])
         }
     }
@@ -301,7 +319,10 @@ impl Scenario {
     pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| ScenarioError(format!("cannot read {}: {e}", path.display())))?;
-        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario");
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("scenario");
         Self::from_toml(&text, stem)
             .map_err(|e| ScenarioError(format!("{}: {}", path.display(), e.0)))
     }
@@ -326,20 +347,52 @@ impl Scenario {
         let plant = match f.plant.as_deref() {
             None | Some("nonlinear") => Plant::Nonlinear,
             Some("linear") => Plant::Linear,
-            Some(o) => return err(format!("invalid plant = \"{o}\": must be \"nonlinear\" or \"linear\"")),
+            Some(o) => {
+                return err(format!(
+                    "invalid plant = \"{o}\": must be \"nonlinear\" or \"linear\""
+                ))
+            }
         };
         let integrator = match f.integrator.as_deref() {
             None | Some("euler") => Integrator::Euler,
             Some("rk4") => Integrator::Rk4,
-            Some(o) => return err(format!("invalid integrator = \"{o}\": must be \"euler\" or \"rk4\"")),
+            Some(o) => {
+                return err(format!(
+                    "invalid integrator = \"{o}\": must be \"euler\" or \"rk4\""
+                ))
+            }
         };
-        let step = num("step", f.step, 0.01, |x| x > 0.0 && x <= 0.1, "in (0, 0.1] s")?;
+        let step = num(
+            "step",
+            f.step,
+            0.01,
+            |x| x > 0.0 && x <= 0.1,
+            "in (0, 0.1] s",
+        )?;
         let duration = match f.duration {
             None => None,
-            Some(d) => Some(num("duration", Some(d), 0.0, |x| x > 0.0 && x <= 1e4, "in (0, 10000] s")?),
+            Some(d) => Some(num(
+                "duration",
+                Some(d),
+                0.0,
+                |x| x > 0.0 && x <= 1e4,
+                "in (0, 10000] s",
+            )?),
         };
-        let hold = num("hold", f.hold, 3.0, |x| (0.0..=1e4).contains(&x), "in [0, 10000] s")?;
-        let goal_tolerance = num("goal_tolerance", f.goal_tolerance, 0.05, positive, "finite and > 0 m")?;
+        let hold = num(
+            "hold",
+            f.hold,
+            3.0,
+            |x| (0.0..=1e4).contains(&x),
+            "in [0, 10000] s",
+        )?;
+        let goal_tolerance = num(
+            "goal_tolerance",
+            f.goal_tolerance,
+            0.05,
+            positive,
+            "finite and > 0 m",
+        )?;
 
         // Vehicle.
         let d = Vehicle::default();
@@ -354,19 +407,49 @@ impl Scenario {
         });
         let inertia = vf.inertia.unwrap_or(d.inertia);
         for (i, j) in inertia.iter().enumerate() {
-            num(&format!("vehicle.inertia[{i}]"), Some(*j), 0.0, positive, "finite and > 0")?;
+            num(
+                &format!("vehicle.inertia[{i}]"),
+                Some(*j),
+                0.0,
+                positive,
+                "finite and > 0",
+            )?;
         }
         let drag = vf.drag.unwrap_or(DEFAULT_DRAG);
         for (i, k) in drag.iter().enumerate() {
-            num(&format!("vehicle.drag[{i}]"), Some(*k), 0.0, |x| x >= 0.0, "finite and >= 0")?;
+            num(
+                &format!("vehicle.drag[{i}]"),
+                Some(*k),
+                0.0,
+                |x| x >= 0.0,
+                "finite and >= 0",
+            )?;
         }
         let vehicle = Vehicle {
             mass: num("vehicle.mass", vf.mass, d.mass, positive, "finite and > 0")?,
             arm: num("vehicle.arm", vf.arm, d.arm, positive, "finite and > 0")?,
             inertia,
-            yaw_moment: num("vehicle.yaw_moment", vf.yaw_moment, d.yaw_moment, positive, "finite and > 0")?,
-            thrust_max: num("vehicle.thrust_max", vf.thrust_max, d.thrust_max, positive, "finite and > 0")?,
-            gravity: num("vehicle.gravity", vf.gravity, d.gravity, positive, "finite and > 0")?,
+            yaw_moment: num(
+                "vehicle.yaw_moment",
+                vf.yaw_moment,
+                d.yaw_moment,
+                positive,
+                "finite and > 0",
+            )?,
+            thrust_max: num(
+                "vehicle.thrust_max",
+                vf.thrust_max,
+                d.thrust_max,
+                positive,
+                "finite and > 0",
+            )?,
+            gravity: num(
+                "vehicle.gravity",
+                vf.gravity,
+                d.gravity,
+                positive,
+                "finite and > 0",
+            )?,
         };
         let sim_vehicle = SimVehicle { vehicle, drag };
 
@@ -375,14 +458,28 @@ impl Scenario {
         let degrees = match t.degrees.as_deref() {
             None | Some("5/9") => Degrees::D5_9,
             Some("3/7") => Degrees::D3_7,
-            Some(o) => return err(format!("invalid trajectory.degrees = \"{o}\": must be \"5/9\" or \"3/7\"")),
+            Some(o) => {
+                return err(format!(
+                    "invalid trajectory.degrees = \"{o}\": must be \"5/9\" or \"3/7\""
+                ))
+            }
         };
         let model = match t.model.as_deref() {
             None | Some("hover") => Model::Hover,
             Some("small-angle") => Model::SmallAngle,
-            Some(o) => return err(format!("invalid trajectory.model = \"{o}\": must be \"hover\" or \"small-angle\"")),
+            Some(o) => {
+                return err(format!(
+                    "invalid trajectory.model = \"{o}\": must be \"hover\" or \"small-angle\""
+                ))
+            }
         };
-        let margin = num("trajectory.margin", t.margin, 0.1, |x| (0.0..0.5).contains(&x), "in [0, 0.5)")?;
+        let margin = num(
+            "trajectory.margin",
+            t.margin,
+            0.1,
+            |x| (0.0..0.5).contains(&x),
+            "in [0, 0.5)",
+        )?;
         let point = |field: &str, p: &Point| -> Result<[f64; 4], ScenarioError> {
             Ok([
                 num(&format!("{field}.x"), p.x, 0.0, any, "finite")?,
@@ -394,7 +491,10 @@ impl Scenario {
         let start = match &t.start {
             Some(p) => {
                 if p.duration.is_some() {
-                    return err("trajectory.start.duration is not allowed: durations belong to waypoints".into());
+                    return err(
+                        "trajectory.start.duration is not allowed: durations belong to waypoints"
+                            .into(),
+                    );
                 }
                 point("trajectory.start", p)?
             }
@@ -424,7 +524,13 @@ impl Scenario {
             };
             let plan = match w.duration {
                 Some(tf) => {
-                    let tf = num(&format!("{field}.duration"), Some(tf), 0.0, positive, "finite and > 0 s")?;
+                    let tf = num(
+                        &format!("{field}.duration"),
+                        Some(tf),
+                        0.0,
+                        positive,
+                        "finite and > 0 s",
+                    )?;
                     planner::evaluate_at(&mission, tf)
                 }
                 None => planner::plan_min_time(&mission),
@@ -444,10 +550,21 @@ impl Scenario {
             None => ([0.0; 3], None),
         };
         for (i, o) in offset.iter().enumerate() {
-            num(&format!("initial.offset[{i}]"), Some(*o), 0.0, any, "finite")?;
+            num(
+                &format!("initial.offset[{i}]"),
+                Some(*o),
+                0.0,
+                any,
+                "finite",
+            )?;
         }
         let yaw0 = num("initial.yaw", yaw0, start[3], any, "finite")?;
-        let initial = State::at_rest(start[0] + offset[0], start[1] + offset[1], start[2] + offset[2], yaw0);
+        let initial = State::at_rest(
+            start[0] + offset[0],
+            start[1] + offset[1],
+            start[2] + offset[2],
+            yaw0,
+        );
 
         // Controller.
         let (design, pz, pxy, pyaw) = match &f.controller {
@@ -455,12 +572,14 @@ impl Scenario {
                 let design = match c.model.as_deref() {
                     None | Some("small-angle") => DesignModel::SmallAngle,
                     Some("hover") => DesignModel::Hover,
-                    Some(o) => return err(format!("invalid controller.model = \"{o}\": must be \"small-angle\" or \"hover\"")),
+                    Some(o) => return err(format!(
+                        "invalid controller.model = \"{o}\": must be \"small-angle\" or \"hover\""
+                    )),
                 };
                 (
                     design,
-                    poles("z", &c.poles_z, c.pole_z, 2, 3.0)?,
-                    poles("xy", &c.poles_xy, c.pole_xy, 4, 2.0)?,
+                    poles("z", &c.poles_z, c.pole_z, 2, 2.0)?,
+                    poles("xy", &c.poles_xy, c.pole_xy, 4, 4.0)?,
                     poles("yaw", &c.poles_yaw, c.pole_yaw, 2, 3.0)?,
                 )
             }
@@ -469,21 +588,40 @@ impl Scenario {
                 (DesignModel::SmallAngle, d.z, d.xy, d.yaw)
             }
         };
-        let gains = Poles { z: pz, xy: pxy, yaw: pyaw }
-            .gains()
-            .map_err(|e| ScenarioError(e.0))?;
+        let gains = Poles {
+            z: pz,
+            xy: pxy,
+            yaw: pyaw,
+        }
+        .gains()
+        .map_err(|e| ScenarioError(e.0))?;
         let controller = FlatnessController::new(sim_vehicle, design, gains);
 
         // Faults, accommodation, replanning.
         let mut faults = Vec::new();
         for (i, fl) in f.fault.iter().flatten().enumerate() {
             if !(1..=4).contains(&fl.rotor) {
-                return err(format!("invalid fault[{i}].rotor = {}: must be 1, 2, 3 or 4", fl.rotor));
+                return err(format!(
+                    "invalid fault[{i}].rotor = {}: must be 1, 2, 3 or 4",
+                    fl.rotor
+                ));
             }
             faults.push(Fault {
                 rotor: (fl.rotor - 1) as usize,
-                loss: num(&format!("fault[{i}].loss"), Some(fl.loss), 0.0, |x| (0.0..=1.0).contains(&x), "in [0, 1]")?,
-                time: num(&format!("fault[{i}].time"), Some(fl.time), 0.0, |x| x >= 0.0, "finite and >= 0 s")?,
+                loss: num(
+                    &format!("fault[{i}].loss"),
+                    Some(fl.loss),
+                    0.0,
+                    |x| (0.0..=1.0).contains(&x),
+                    "in [0, 1]",
+                )?,
+                time: num(
+                    &format!("fault[{i}].time"),
+                    Some(fl.time),
+                    0.0,
+                    |x| x >= 0.0,
+                    "finite and >= 0 s",
+                )?,
             });
         }
         let mut fault_loss = [0.0; 4];
@@ -496,24 +634,58 @@ impl Scenario {
             Some(a) => {
                 let loss = a.loss.unwrap_or(fault_loss);
                 for (i, d) in loss.iter().enumerate() {
-                    num(&format!("accommodation.loss[{i}]"), Some(*d), 0.0, unit_loss, "in [0, 1)")?;
+                    num(
+                        &format!("accommodation.loss[{i}]"),
+                        Some(*d),
+                        0.0,
+                        unit_loss,
+                        "in [0, 1)",
+                    )?;
                 }
-                let default_time = if first_fault.is_finite() { first_fault } else { 0.0 };
-                let time = num("accommodation.time", a.time, default_time, |x| x >= 0.0, "finite and >= 0 s")?;
+                let default_time = if first_fault.is_finite() {
+                    first_fault
+                } else {
+                    0.0
+                };
+                let time = num(
+                    "accommodation.time",
+                    a.time,
+                    default_time,
+                    |x| x >= 0.0,
+                    "finite and >= 0 s",
+                )?;
                 Some(Accommodation { time, loss })
             }
         };
         let replan = match f.replan {
             None => None,
             Some(r) => {
-                let time = num("replan.time", Some(r.time), 0.0, |x| x >= 0.0, "finite and >= 0 s")?;
-                let margin = num("replan.margin", r.margin, 0.0, |x| (0.0..0.5).contains(&x), "in [0, 0.5)")?;
+                let time = num(
+                    "replan.time",
+                    Some(r.time),
+                    0.0,
+                    |x| x >= 0.0,
+                    "finite and >= 0 s",
+                )?;
+                let margin = num(
+                    "replan.margin",
+                    r.margin,
+                    0.0,
+                    |x| (0.0..0.5).contains(&x),
+                    "in [0, 0.5)",
+                )?;
                 let loss = r
                     .loss
                     .or(accommodation.map(|a| a.loss))
                     .unwrap_or(fault_loss);
                 for (i, d) in loss.iter().enumerate() {
-                    num(&format!("replan.loss[{i}]"), Some(*d), 0.0, unit_loss, "in [0, 1)")?;
+                    num(
+                        &format!("replan.loss[{i}]"),
+                        Some(*d),
+                        0.0,
+                        unit_loss,
+                        "in [0, 1)",
+                    )?;
                 }
                 Some(Replan {
                     time,
@@ -536,10 +708,18 @@ impl Scenario {
         let noise = match f.noise {
             None => None,
             Some(n) => {
-                let sd = |field: &str, v: Option<f64>| num(field, v, 0.0, |x| x >= 0.0, "finite and >= 0");
+                let sd = |field: &str, v: Option<f64>| {
+                    num(field, v, 0.0, |x| x >= 0.0, "finite and >= 0")
+                };
                 Some(NoiseConfig {
                     seed: n.seed.unwrap_or(1),
-                    sample_time: num("noise.sample_time", n.sample_time, step, positive, "finite and > 0 s")?,
+                    sample_time: num(
+                        "noise.sample_time",
+                        n.sample_time,
+                        step,
+                        positive,
+                        "finite and > 0 s",
+                    )?,
                     position: sd("noise.position", n.position)?,
                     velocity: sd("noise.velocity", n.velocity)?,
                     angle: sd("noise.angle", n.angle)?,
@@ -555,7 +735,10 @@ impl Scenario {
             step,
             duration: duration.unwrap_or(reference_end(&reference) + hold),
             controller,
-            actuators: Actuators { faults, accommodation },
+            actuators: Actuators {
+                faults,
+                accommodation,
+            },
             noise,
             initial,
             replan,
@@ -575,7 +758,10 @@ impl Scenario {
     }
 
     /// Flies the scenario; `progress(step, estimated_total)` after each step.
-    pub fn run(&self, mut progress: impl FnMut(usize, usize)) -> Result<ScenarioOutcome, ScenarioError> {
+    pub fn run(
+        &self,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<ScenarioOutcome, ScenarioError> {
         let mut sim = Simulator::new(self.config.clone())?;
         let h = self.config.step;
         let mut records = Vec::new();

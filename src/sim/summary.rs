@@ -47,6 +47,8 @@ pub struct ReplanSummary {
     pub margin: f64,
     /// The losses `delta_i` of (47).
     pub loss: [f64; 4],
+    /// Each rotor's thrusts from the replanning instant on.
+    pub rotors_after: [RotorSummary; 4],
 }
 
 /// A run's summary (`quadplan simulate --json`).
@@ -99,30 +101,22 @@ impl Summary {
         let max_tracking_error = run
             .records
             .iter()
-            .map(|r| dist(&r.state.pos, &[r.reference.x[0], r.reference.y[0], r.reference.z[0]]))
+            .map(|r| {
+                dist(
+                    &r.state.pos,
+                    &[r.reference.x[0], r.reference.y[0], r.reference.z[0]],
+                )
+            })
             .fold(0.0, f64::max);
-        let mut rotors = [0u8, 1, 2, 3].map(|i| RotorSummary {
-            rotor: i + 1,
-            min: f64::INFINITY,
-            max: f64::NEG_INFINITY,
-            command_min: f64::INFINITY,
-            command_max: f64::NEG_INFINITY,
-            saturated_steps: 0,
-            final_loss: last.map(|r| r.loss[i as usize]).unwrap_or(0.0),
-        });
         // The final record's control is not applied: leave it out of the ranges.
         let applied = &run.records[..run.records.len().saturating_sub(1)];
-        for r in applied {
-            for (i, s) in rotors.iter_mut().enumerate() {
-                s.min = s.min.min(r.rotors.thrust[i]);
-                s.max = s.max.max(r.rotors.thrust[i]);
-                s.command_min = s.command_min.min(r.rotors.command[i]);
-                s.command_max = s.command_max.max(r.rotors.command[i]);
-                s.saturated_steps += r.rotors.saturated[i] as usize;
-            }
-        }
+        let final_loss = last.map(|r| r.loss).unwrap_or([0.0; 4]);
+        let rotors = rotor_ranges(applied, final_loss);
         let thrust_min = rotors.iter().map(|r| r.min).fold(f64::INFINITY, f64::min);
-        let thrust_max = rotors.iter().map(|r| r.max).fold(f64::NEG_INFINITY, f64::max);
+        let thrust_max = rotors
+            .iter()
+            .map(|r| r.max)
+            .fold(f64::NEG_INFINITY, f64::max);
         let replan = run.replan.as_ref().map(|o| ReplanSummary {
             time: o.time,
             tf: o.result.as_ref().ok().map(|p| p.tf),
@@ -134,6 +128,10 @@ impl Summary {
             start_yaw: o.mission.start.yaw,
             margin: o.mission.limits.margin,
             loss: o.mission.limits.loss,
+            rotors_after: rotor_ranges(
+                &applied[applied.partition_point(|r| r.t < o.time)..],
+                final_loss,
+            ),
         });
         let c = &scenario.config;
         Summary {
@@ -166,7 +164,11 @@ impl Summary {
             self.plant,
             self.integrator,
             self.step,
-            if self.controller == "hover" { "(6)" } else { "(4)" }
+            if self.controller == "hover" {
+                "(6)"
+            } else {
+                "(4)"
+            }
         );
         let tfs: Vec<String> = self.planned_tf.iter().map(|t| format!("{t:.4}")).collect();
         s += &format!("  planned t_f: {} s", tfs.join(" + "));
@@ -188,6 +190,12 @@ impl Summary {
                         "; from x = {:.3} m, x' = {:.3} m/s, y = {:.3} m, y' = {:.3} m/s\n",
                         r.start_x[0], r.start_x[1], r.start_y[0], r.start_y[1]
                     );
+                    for a in &r.rotors_after {
+                        s += &format!(
+                            "    after replanning, rotor {}: thrust in [{:.4}, {:.4}] (bound 1 - delta = {}), saturated {} steps\n",
+                            a.rotor, a.min, a.max, 1.0 - a.final_loss, a.saturated_steps
+                        );
+                    }
                 }
                 (None, Some(e)) => s += &format!("  replanning at {:.2} s failed: {e}\n", r.time),
                 _ => {}
@@ -209,6 +217,28 @@ impl Summary {
         }
         s
     }
+}
+
+fn rotor_ranges(records: &[super::Record], final_loss: [f64; 4]) -> [RotorSummary; 4] {
+    let mut rotors = [0u8, 1, 2, 3].map(|i| RotorSummary {
+        rotor: i + 1,
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
+        command_min: f64::INFINITY,
+        command_max: f64::NEG_INFINITY,
+        saturated_steps: 0,
+        final_loss: final_loss[i as usize],
+    });
+    for r in records {
+        for (i, s) in rotors.iter_mut().enumerate() {
+            s.min = s.min.min(r.rotors.thrust[i]);
+            s.max = s.max.max(r.rotors.thrust[i]);
+            s.command_min = s.command_min.min(r.rotors.command[i]);
+            s.command_max = s.command_max.max(r.rotors.command[i]);
+            s.saturated_steps += r.rotors.saturated[i] as usize;
+        }
+    }
+    rotors
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
