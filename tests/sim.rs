@@ -428,3 +428,18 @@ fn csv_and_figures_are_written() {
     };
     assert_eq!(quadplan::sim::cmd::run(&bad), 1);
 }
+
+#[test]
+fn report_section_gives_the_replanned_tf_beside_the_papers() {
+    let dir = std::env::temp_dir().join(format!("quadplan-sim-report-{}", std::process::id()));
+    let (title, body) = quadplan::sim::cmd::report_section_in(&dir);
+    assert!(title.contains("V-E"));
+    assert!(
+        body.contains("replanned t_f = ") && body.contains("paper: 10.06 s"),
+        "{body}"
+    );
+    assert!(body.contains("goal reached"), "{body}");
+    assert!(body.contains(&dir.display().to_string()));
+    assert!(dir.join("thrusts.svg").exists() && dir.join("flat_outputs.svg").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}

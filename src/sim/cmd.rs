@@ -159,10 +159,15 @@ pub const REPORT_FIGURES: &str = "quadplan-report/sim-v-e";
 /// [`REPORT_FIGURES`], and returns `(title, body)` with the replanned `t_f` beside the
 /// paper's 10.06 s.
 pub fn report_section() -> (String, String) {
+    report_section_in(Path::new(REPORT_FIGURES))
+}
+
+/// [`report_section`] with the figures written into `dir`.
+pub fn report_section_in(dir: &Path) -> (String, String) {
     let title =
         "Fault-tolerant replanning (paper §V-E): delta_4 = 0.25 at 2 s, replanning at 2.5 s"
             .to_string();
-    let body = match report_body(Path::new(REPORT_FIGURES)) {
+    let body = match report_body(dir) {
         Ok(b) => b,
         Err(e) => format!("error: {e}\n"),
     };

@@ -572,9 +572,11 @@ impl Scenario {
                 let design = match c.model.as_deref() {
                     None | Some("small-angle") => DesignModel::SmallAngle,
                     Some("hover") => DesignModel::Hover,
-                    Some(o) => return err(format!(
+                    Some(o) => {
+                        return err(format!(
                         "invalid controller.model = \"{o}\": must be \"small-angle\" or \"hover\""
-                    )),
+                    ))
+                    }
                 };
                 (
                     design,
