@@ -47,12 +47,9 @@ pub enum Command {
     Plan(PlanArgs),
     /// Print the paper report (what `quadplan` without a command does).
     Report,
-    // ---- LEAD: further subcommands go here, e.g. ----
-    // /// Simulate a plan on the nonlinear model (1) (§V-E).
-    // Simulate(crate::sim::cmd::SimulateArgs),
-    // /// Reproduce the paper's Table I computing-time comparison.
-    // Table1(crate::baselines::cmd::Table1Args),
-    // ---- and a matching arm in `run` below. ----
+    /// Fly a scenario in closed loop: nonlinear model (1) or linear model (6), flatness-based
+    /// controller (14)-(15), rotor faults (41), replanning (47); CSV log and SVG figures.
+    Simulate(crate::sim::cmd::SimulateArgs),
 }
 
 /// Entry point of the binary; returns the process exit code.
@@ -77,9 +74,7 @@ where
     match cli.command {
         None | Some(Command::Report) => report(),
         Some(Command::Plan(args)) => plan::run(&args),
-        // ---- LEAD: e.g. ----
-        // Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
-        // Some(Command::Table1(args)) => crate::baselines::cmd::run(&args),
+        Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
     }
 }
 

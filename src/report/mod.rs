@@ -46,7 +46,14 @@ pub type SectionBuilder = fn() -> Section;
 /// LEAD: later sections are appended here, e.g. `crate::baselines::table1_section`
 /// (Table I computing times), the energy section (§V-C), `crate::sim::report_section`
 /// (§V-E simulation, replanning).
-pub const SECTIONS: &[SectionBuilder] = &[planning_section];
+pub const SECTIONS: &[SectionBuilder] = &[planning_section, simulation_section];
+
+/// §V-E: the closed-loop fault scenario with accommodation and replanning (figures written
+/// to a folder the section names).
+fn simulation_section() -> Section {
+    let (title, body) = crate::sim::cmd::report_section();
+    Section::new(title, body)
+}
 
 /// Every section of [`SECTIONS`], computed.
 pub fn sections() -> Vec<Section> {

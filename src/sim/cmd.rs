@@ -196,7 +196,7 @@ fn report_body(dir: &Path) -> Result<String, String> {
         None => b += "the scenario does not replan\n",
     }
     b += &format!(
-        "goal {}reached: final position error {:.4} m; delivered thrusts in [{:.4}, {:.4}], rotor 4 at most {:.4} (bound 1 - delta_4 = {})\n",
+        "goal {}reached: final position error {:.4} m; delivered thrusts in [{:.4}, {:.4}], rotor 4 at most {:.4} over the run (its bound: 1 before the fault, 1 - delta_4 = {} after)\n",
         if s.goal_reached { "" } else { "NOT " },
         s.final_position_error,
         s.thrust_min,
