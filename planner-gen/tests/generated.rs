@@ -2,7 +2,7 @@
 
 use codegen::{q, Poly, Q};
 use num_traits::{One, Zero};
-use planner_gen::hermite::{basis, tau_poly};
+use planner_gen::hermite::basis;
 use planner_gen::kernel::thrust_coefficients;
 use planner_gen::model::{thrusts, Pair, Syms, SIGNS};
 
@@ -35,8 +35,7 @@ fn loop_detection_can_fail() {
 /// d^r/dtau^r of a coefficient vector, evaluated at x.
 fn deriv_at(c: &[Q], r: usize, x: &Q) -> Q {
     let mut acc = Q::zero();
-    for (m, cm) in c.iter().enumerate().rev() {
-        let _ = m;
+    for cm in c.iter().rev() {
         acc = acc * x + cm;
     }
     if r == 0 {
@@ -153,5 +152,4 @@ fn under_5_9_the_endpoint_thrusts_do_not_depend_on_tf() {
             assert!(sum.is_zero(), "s^{p} at tau = 1");
         }
     }
-    let _ = tau_poly(&[Q::one()], sy.tau);
 }

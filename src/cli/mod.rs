@@ -50,6 +50,9 @@ pub enum Command {
     /// Fly a scenario in closed loop: nonlinear model (1) or linear model (6), flatness-based
     /// controller (14)-(15), rotor faults (41), replanning (47); CSV log and SVG figures.
     Simulate(crate::sim::cmd::SimulateArgs),
+    /// Reproduce the paper's Table I: computing time of the planning approaches (§VI), 100 runs
+    /// per cell, medians of repeated batches, beside the paper's.
+    Table1(crate::baselines::cmd::Table1Args),
 }
 
 /// Entry point of the binary; returns the process exit code.
@@ -75,6 +78,7 @@ where
         None | Some(Command::Report) => report(),
         Some(Command::Plan(args)) => plan::run(&args),
         Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
+        Some(Command::Table1(args)) => crate::baselines::cmd::run(&args),
     }
 }
 

@@ -46,7 +46,11 @@ pub type SectionBuilder = fn() -> Section;
 /// LEAD: later sections are appended here, e.g. `crate::baselines::table1_section`
 /// (Table I computing times), the energy section (§V-C), `crate::sim::report_section`
 /// (§V-E simulation, replanning).
-pub const SECTIONS: &[SectionBuilder] = &[planning_section, simulation_section];
+pub const SECTIONS: &[SectionBuilder] = &[
+    planning_section,
+    crate::baselines::table1_section,
+    simulation_section,
+];
 
 /// §V-E: the closed-loop fault scenario with accommodation and replanning (figures written
 /// to a folder the section names).
