@@ -514,5 +514,10 @@ fn report_without_arguments() {
     let l = report_line(r, "Table I, 5/9, model (5)");
     assert!(l.contains("6.8820 s") || l.contains("pending"), "{l}");
     assert!(r.contains("rotor 2 peaks at 0.8414, above 0.8"), "{r}");
-    assert_eq!(quadplan(&["report"], "").stdout, *r);
+    // `quadplan report` is the same report; the Table I section times itself, so only the
+    // sections before it must agree to the letter.
+    let deterministic = |t: &str| t.split("Table I: computing time").next().unwrap().to_string();
+    assert_eq!(deterministic(&quadplan(&["report"], "").stdout), deterministic(r));
+    assert!(r.contains("Table I: computing time"), "{r}");
+    assert!(r.contains("replanned t_f = "), "{r}");
 }
