@@ -516,8 +516,16 @@ fn report_without_arguments() {
     assert!(r.contains("rotor 2 peaks at 0.8414, above 0.8"), "{r}");
     // `quadplan report` is the same report; the Table I section times itself, so only the
     // sections before it must agree to the letter.
-    let deterministic = |t: &str| t.split("Table I: computing time").next().unwrap().to_string();
-    assert_eq!(deterministic(&quadplan(&["report"], "").stdout), deterministic(r));
+    let deterministic = |t: &str| {
+        t.split("Table I: computing time")
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(
+        deterministic(&quadplan(&["report"], "").stdout),
+        deterministic(r)
+    );
     assert!(r.contains("Table I: computing time"), "{r}");
     assert!(r.contains("replanned t_f = "), "{r}");
 }

@@ -33,7 +33,7 @@ pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Pl
     let p = prepare::<K, NT>(m);
     let s_min = 1.0 / m.horizon;
     match sweep::<K, NT>(&p, s_min, MAX_ITER) {
-        Sweep::Feasible(s) => Ok(assemble::<K, NT>(m, &p, s)),
+        Sweep::Feasible(s, ext) => Ok(assemble_with::<K, NT>(m, &p, s, ext)),
         Sweep::NoMotion => Err(PlanError::NoMotion),
         Sweep::Infeasible => {
             let ext = all_extrema::<K, NT>(&p, s_min);
@@ -60,8 +60,17 @@ fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
 }
 
 fn assemble<K: Kernel<NT>, const NT: usize>(m: &Mission, p: &Prepared<NT>, s: f64) -> Plan {
+    assemble_with::<K, NT>(m, p, s, all_extrema::<K, NT>(p, s))
+}
+
+/// [`assemble`] with the extrema at `s` already known.
+fn assemble_with<K: Kernel<NT>, const NT: usize>(
+    m: &Mission,
+    p: &Prepared<NT>,
+    s: f64,
+    ext: [crate::generated::Extremum; 4],
+) -> Plan {
     let tf = 1.0 / s;
-    let ext = all_extrema::<K, NT>(p, s);
     let (constraint, slack_neg, at) = worst(p.lower, &p.upper, &ext);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {

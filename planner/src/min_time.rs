@@ -132,7 +132,9 @@ fn largest_root_below(q: &[f64; NS], scale: f64) -> f64 {
     let tol = 1e-9 * mag;
     let mut best = 0.0;
     for r in unit_roots_quartic(&a) {
-        if r > best && r < 1.0 && horner(&a, r) <= tol {
+        // A root within rounding of the current point (r = 1 after clamping) counts too:
+        // skipping it would step over the whole interval below it.
+        if r > best && r <= 1.0 && horner(&a, r) <= tol {
             best = r;
         }
     }
@@ -147,8 +149,8 @@ fn largest_root_below(q: &[f64; NS], scale: f64) -> f64 {
 
 /// Outcome of the sweep.
 pub(crate) enum Sweep {
-    /// Feasible at this `s`, the largest feasible one.
-    Feasible(f64),
+    /// Feasible at this `s`, the largest feasible one; the extrema there.
+    Feasible(f64, [Extremum; 4]),
     /// Certified infeasible for every `s >= s_min` (within the horizon).
     Infeasible,
     /// The thrusts do not depend on `t_f` at all.
@@ -158,9 +160,16 @@ pub(crate) enum Sweep {
 }
 
 /// Start of the sweep: `(s_0, inf)` certified infeasible. `None`: no thrust depends on `s`.
+///
+/// Every rotor's highest power of `s` has a coefficient polynomial in `tau` that is positive
+/// (negative) somewhere unless it vanishes; at its extremum `tau_a` the upper (lower) bound
+/// fails for all `s` beyond the largest positive root of `q(s) = T_i(tau_a, s) - bound`. Any
+/// one such witness certifies `(root, inf)`; the one taken is the witness whose root, as
+/// estimated from its two extreme terms, is smallest, so that the sweep starts close to the
+/// answer. Only that witness's quartic is solved.
 fn asymptotic_start<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>) -> Option<f64> {
-    let mut s0 = f64::INFINITY;
-    let mut any = false;
+    // (estimate, rotor, tau, bound, sign, top, lead value)
+    let mut best: Option<(f64, usize, f64, f64, f64, usize, f64)> = None;
     for i in 0..4 {
         // Highest power of s with a nonzero coefficient polynomial.
         let mut top = 0;
@@ -172,7 +181,6 @@ fn asymptotic_start<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>) -> Option<
         if top == 0 {
             continue;
         }
-        any = true;
         let mut lead = [0.0; NT];
         for (j, l) in lead.iter_mut().enumerate() {
             *l = p.c[i][j][top];
@@ -193,22 +201,26 @@ fn asymptotic_start<K: Kernel<NT>, const NT: usize>(p: &Prepared<NT>) -> Option<
                 continue;
             }
             let q = witness(&p.c, i, tau, bound, sign);
-            // Cauchy bound on the positive roots of q (leading coefficient q[top] ~ lead_val > 0).
-            let lc = if q[top] > 0.0 { q[top] } else { lead_val };
-            let mut b: f64 = 0.0;
-            for &qp in q.iter().take(top) {
-                b = b.max((qp / lc).abs());
+            // q(s) ~ q[0] + lead s^top: root estimate (-q[0] / lead)^(1/top), 0 if q[0] > 0.
+            let est = if q[0] < 0.0 {
+                libm::pow(-q[0] / lead_val, 1.0 / top as f64)
+            } else {
+                0.0
+            };
+            if best.is_none_or(|b| est < b.0) {
+                best = Some((est, i, tau, bound, sign, top, lead_val));
             }
-            let scale = 1.0 + b;
-            let r = largest_root_below(&q, scale);
-            s0 = s0.min(r);
         }
     }
-    if any {
-        Some(s0)
-    } else {
-        None
+    let (_, i, tau, bound, sign, top, lead_val) = best?;
+    let q = witness(&p.c, i, tau, bound, sign);
+    // Cauchy bound on the positive roots of q (leading coefficient q[top] ~ lead_val > 0).
+    let lc = if q[top] > 0.0 { q[top] } else { lead_val };
+    let mut b: f64 = 0.0;
+    for &qp in q.iter().take(top) {
+        b = b.max((qp / lc).abs());
     }
+    Some(largest_root_below(&q, 1.0 + b))
 }
 
 /// Run the sweep for `s >= s_min`.
@@ -240,7 +252,7 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
             std::eprintln!("s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
         }
         if v <= 0.0 {
-            return Sweep::Feasible(s);
+            return Sweep::Feasible(s, ext);
         }
         let mut next = s;
         for (i, e) in ext.iter().enumerate() {
@@ -276,7 +288,7 @@ mod tests {
         let p = prepare::<D59, 6>(&m);
         assert!(matches!(sweep::<D59, 6>(&p, 1e-3, 1), Sweep::Budget(_)));
         match sweep::<D59, 6>(&p, 1e-3, MAX_ITER) {
-            Sweep::Feasible(s) => assert!((1.0 / s - 6.9622).abs() < 1e-4),
+            Sweep::Feasible(s, _) => assert!((1.0 / s - 6.9622).abs() < 1e-4),
             _ => panic!("the Table I mission is feasible"),
         }
     }

@@ -13,6 +13,17 @@
 /// the closed form is well conditioned enough (monic coefficients below 1e3) for two steps.
 const EPS_LEAD: f64 = 1e-3;
 
+/// `max(m, |x|)` for `m >= 0` (NaN in `x` is ignored).
+#[inline(always)]
+fn max_abs(m: f64, x: f64) -> f64 {
+    let a = libm::fabs(x);
+    if a > m {
+        a
+    } else {
+        m
+    }
+}
+
 /// Clamp to [0, 1]; NaN goes to 0.
 #[inline(always)]
 fn clamp01(v: f64) -> f64 {
@@ -146,10 +157,7 @@ fn polish4(a: &[f64; 5], (x, f): (f64, f64)) -> (f64, f64) {
 /// Degrades to the cubic, quadratic and linear cases when leading coefficients vanish
 /// (relative to the largest); an identically zero polynomial gives all candidates 0.
 pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
-    let m = libm::fmax(
-        libm::fmax(libm::fabs(a[0]), libm::fabs(a[1])),
-        libm::fmax(libm::fmax(libm::fabs(a[2]), libm::fabs(a[3])), libm::fabs(a[4])),
-    );
+    let m = max_abs(max_abs(max_abs(max_abs(libm::fabs(a[0]), a[1]), a[2]), a[3]), a[4]);
     let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
     let n = [a[0] * inv, a[1] * inv, a[2] * inv, a[3] * inv, a[4] * inv];
     let raw = if libm::fabs(n[4]) >= EPS_LEAD {
@@ -212,9 +220,9 @@ fn cubic_real_parts(c3: f64, c2: f64, c1: f64, c0: f64) -> [f64; 3] {
 
 /// Candidates for the real roots in [0, 1] of `a[0] + a[1] x + a[2] x^2`.
 pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
-    let m = libm::fmax(libm::fmax(libm::fabs(a[0]), libm::fabs(a[1])), libm::fabs(a[2]));
+    let m = max_abs(max_abs(libm::fabs(a[0]), a[1]), a[2]);
     let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
-    let n = [a[0] * inv, a[1] * inv, a[2] * inv, 0.0, 0.0];
+    let n = [a[0] * inv, a[1] * inv, a[2] * inv];
     let raw = if libm::fabs(n[2]) >= EPS_LEAD {
         quadratic_real_parts(n[2], n[1], n[0])
     } else if libm::fabs(n[1]) >= EPS_LEAD {
@@ -224,13 +232,29 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
         [0.0; 2]
     };
     let degraded = libm::fabs(n[2]) < EPS_LEAD;
-    let r = [polish_unit(&n, raw[0]), polish_unit(&n, raw[1])];
+    let r = [polish_unit2(&n, raw[0]), polish_unit2(&n, raw[1])];
     if degraded {
         [
-            polish_unit(&n, polish_unit(&n, r[0])),
-            polish_unit(&n, polish_unit(&n, r[1])),
+            polish_unit2(&n, polish_unit2(&n, r[0])),
+            polish_unit2(&n, polish_unit2(&n, r[1])),
         ]
     } else {
         r
     }
+}
+
+/// [`polish_unit`] for a quadratic.
+#[inline(always)]
+fn polish_unit2(n: &[f64; 3], x: f64) -> f64 {
+    let x = clamp01(x);
+    let f = (n[2] * x + n[1]) * x + n[0];
+    let d = 2.0 * n[2] * x + n[1];
+    let y = if d != 0.0 { x - f / d } else { x };
+    let fy = (n[2] * y + n[1]) * y + n[0];
+    let x = if y.is_finite() && libm::fabs(fy) < libm::fabs(f) { y } else { x };
+    let f = (n[2] * x + n[1]) * x + n[0];
+    let d = 2.0 * n[2] * x + n[1];
+    let y = if d != 0.0 { x - f / d } else { x };
+    let fy = (n[2] * y + n[1]) * y + n[0];
+    clamp01(if y.is_finite() && libm::fabs(fy) < libm::fabs(f) { y } else { x })
 }
