@@ -10,19 +10,23 @@ use quote::{format_ident, quote};
 use crate::model::{collect_tau_s, powers_in_range, thrusts, Pair, Syms};
 
 /// Input nodes for every symbol of `sy` (by its Rust expression).
-fn inputs(g: &mut Graph, sy: &Syms, vars: impl IntoIterator<Item = Var>) -> HashMap<Var, NodeId> {
+pub(crate) fn inputs(
+    g: &mut Graph,
+    sy: &Syms,
+    vars: impl IntoIterator<Item = Var>,
+) -> HashMap<Var, NodeId> {
     vars.into_iter()
         .map(|v| (v, g.input(&sy.rust_expr(v))))
         .collect()
 }
 
-fn lower(g: &mut Graph, p: &Poly, map: &HashMap<Var, NodeId>, horner: &[Var]) -> NodeId {
+pub(crate) fn lower(g: &mut Graph, p: &Poly, map: &HashMap<Var, NodeId>, horner: &[Var]) -> NodeId {
     let f = |v: Var| map[&v];
     g.poly(p, &f, horner)
 }
 
 /// Nested array literal of `dims` from a flat list of expressions.
-fn array_literal(exprs: &[TokenStream], dims: &[usize]) -> TokenStream {
+pub(crate) fn array_literal(exprs: &[TokenStream], dims: &[usize]) -> TokenStream {
     if dims.len() == 1 {
         return quote! { [#(#exprs),*] };
     }

@@ -48,18 +48,16 @@ pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Pl
     }
 }
 
-/// The plan at `s = 1/t_f`, bounds not enforced.
-pub(crate) fn at<K: Kernel<NT>, const NT: usize>(m: &Mission, s: f64) -> Plan {
-    let p = prepare::<K, NT>(m);
-    assemble::<K, NT>(m, &p, s)
-}
-
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
     let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
     TauPoly { c: *c, len }
 }
 
-fn assemble<K: Kernel<NT>, const NT: usize>(m: &Mission, p: &Prepared<NT>, s: f64) -> Plan {
+pub(crate) fn assemble<K: Kernel<NT>, const NT: usize>(
+    m: &Mission,
+    p: &Prepared<NT>,
+    s: f64,
+) -> Plan {
     let tf = 1.0 / s;
     let ext = all_extrema::<K, NT>(p, s);
     let (constraint, slack_neg, at) = worst(p.lower, &p.upper, &ext);

@@ -5,7 +5,7 @@ use crate::kernel::{Kernel, ThrustCoeffs};
 use crate::FlatState;
 
 #[allow(missing_docs, clippy::all, clippy::pedantic, unused_parens, dead_code)]
-mod code {
+pub(crate) mod code {
     include!(concat!(env!("OUT_DIR"), "/generated.rs"));
 }
 

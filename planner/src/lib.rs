@@ -25,8 +25,11 @@
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
+mod angles;
 mod build;
+mod energy;
 mod error;
+mod feasible_set;
 mod generated;
 mod kernel;
 mod min_time;
@@ -36,33 +39,51 @@ mod thrust;
 mod validate;
 mod vehicle;
 
+pub use angles::{AngleConstraints, AngleExtrema};
+pub use energy::{unconstrained_energy_optimum, EnergyIndex, EnergyOptimum, Violation};
 pub use error::{Constraint, End, PlanError, Side};
 pub use mission::{Degrees, FlatState, Limits, Mission, Model, Objective, DEFAULT_HORIZON};
 pub use plan::{Binding, FlatSample, Plan, RotorExtrema, TauPoly, MAX_COEFFS};
 pub use thrust::{nominal_inputs, nominal_thrusts, thrusts_from_inputs, SIGNS};
 pub use vehicle::Vehicle;
 
-/// Plan `mission` for its objective.
+/// Plan `mission` for its objective: the global minimum over the feasible `t_f` of the
+/// time (29)/(32), the energy index (39), or `alpha t_f + (1 - alpha) J` (40) (see the
+/// module `energy` for the method). `energy` in the result is the exact `J` at its `t_f`.
 pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
     match mission.objective {
         Objective::Time => plan_min_time(mission),
-        Objective::Energy | Objective::Weighted(_) => Err(PlanError::InvalidInput {
-            field: "objective",
-            index: None,
-            value: f64::NAN,
-            requirement: "\"time\" (the energy objectives (39)-(40) are not implemented yet)",
-        }),
+        Objective::Energy => plan_weighted(mission, 0.0),
+        Objective::Weighted(alpha) => plan_weighted(mission, alpha),
+    }
+}
+
+fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
+    validate::mission(mission)?;
+    hover_model_only(mission)?;
+    match mission.degrees {
+        Degrees::D5_9 => energy::plan::<generated::D59, 6, 8>(mission, alpha),
+        Degrees::D3_7 => energy::plan::<generated::D37, 4, 6>(mission, alpha),
     }
 }
 
 /// The smallest `t_f` in `(0, horizon]` for which every rotor's thrust stays within its
-/// bounds for all `t` in `[0, t_f]` ((29) with the fault bounds of (47)).
+/// bounds for all `t` in `[0, t_f]` ((29) with the fault bounds of (47)), and, when
+/// `limits.pitch_max` / `limits.roll_max` are set, `|theta*| <= pitch_max` and
+/// `|phi*| <= roll_max` (30)-(32) as well (`binding` then may be an angle).
 ///
 /// The minimum is global over `(0, horizon]`: see the module `min_time` for the certified
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
     hover_model_only(mission)?;
+    if mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some() {
+        // Pitch and roll bounds (30)-(32): the general feasible-set search.
+        return match mission.degrees {
+            Degrees::D5_9 => feasible_set::min_time::<generated::D59, 6, 8>(mission),
+            Degrees::D3_7 => feasible_set::min_time::<generated::D37, 4, 6>(mission),
+        };
+    }
     match mission.degrees {
         Degrees::D5_9 => build::min_time::<generated::D59, 6>(mission),
         Degrees::D3_7 => build::min_time::<generated::D37, 4>(mission),
@@ -70,7 +91,7 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
 }
 
 /// The plan for `mission` at the given duration `tf`, without optimising: its thrust
-/// extrema, binding (closest) constraint and energy. Input checks as for [`plan`]; the
+/// extrema, binding (closest) constraint among thrusts and bounded angles, and energy. Input checks as for [`plan`]; the
 /// bounds themselves are not enforced (a plan that violates them is returned as it is).
 pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
@@ -84,8 +105,8 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
         });
     }
     match mission.degrees {
-        Degrees::D5_9 => Ok(build::at::<generated::D59, 6>(mission, 1.0 / tf)),
-        Degrees::D3_7 => Ok(build::at::<generated::D37, 4>(mission, 1.0 / tf)),
+        Degrees::D5_9 => Ok(feasible_set::at::<generated::D59, 6, 8>(mission, 1.0 / tf)),
+        Degrees::D3_7 => Ok(feasible_set::at::<generated::D37, 4, 6>(mission, 1.0 / tf)),
     }
 }
 
