@@ -204,6 +204,18 @@ fn horner(q: &[f64; NS], x: f64) -> f64 {
     (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
 }
 
+/// One Newton step on `a` from `r`, kept only if it stays in `[0, 1]` and lowers `|a|`.
+fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
+    let f = horner(a, r);
+    let d = ((4.0 * a[4] * r + 3.0 * a[3]) * r + 2.0 * a[2]) * r + a[1];
+    let n = r - f / d;
+    if n.is_finite() && (0.0..=1.0).contains(&n) && horner(a, n).abs() < f.abs() {
+        n
+    } else {
+        r
+    }
+}
+
 /// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
 /// `s`), or `None` if `q > 0` all the way to `end`. Candidates that are no roots (complex real
 /// parts) are taken only where `q` is within rounding of 0, which only shortens the step.
@@ -227,13 +239,19 @@ fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     let tol = 1e-9 * mag;
     let mut best = f64::INFINITY;
     for r in unit_roots_quartic(&a) {
-        if r > 0.0 && r < best && horner(&a, r) <= tol {
+        // A root that rounding put at (or clamped to) 0 is the current point: kept, it gives
+        // the minimal step below.
+        if r >= 0.0 && r < best && horner(&a, r) <= tol {
             best = r;
         }
     }
     if best > 1.0 {
         return None;
     }
+    // Two guarded Newton steps on Q itself: a root next to the current point, which the
+    // closed form may round onto 0, is resolved to its own (tiny) distance.
+    let best = newton_toward(&a, best);
+    let best = newton_toward(&a, best);
     // Never stay on the current point.
     let best = if best < 1e-15 { 1e-15 } else { best };
     Some(s + best * h)
@@ -270,36 +288,36 @@ fn witness_step<const NT: usize, const NA: usize>(
             None => false,
         }
     };
+    // Witnesses of the constraints violated against the true bounds, aimed at the tightened
+    // ones: each quartic is then clearly positive at `s`.
     for (i, x) in e.thrust.iter().enumerate() {
-        let up = f.p.upper[i] - TIGHTEN;
-        if x.max > up {
-            let q = thrust_witness(&f.p.c, i, x.at_max, up, 1.0);
+        if x.max > f.p.upper[i] {
+            let q = thrust_witness(&f.p.c, i, x.at_max, f.p.upper[i] - TIGHTEN, 1.0);
             if !take(nearest_root(&q, s, end)) {
                 return None;
             }
         }
-        let lo = f.p.lower + TIGHTEN;
-        if x.min < lo {
-            let q = thrust_witness(&f.p.c, i, x.at_min, lo, -1.0);
+        if x.min < f.p.lower {
+            let q = thrust_witness(&f.p.c, i, x.at_min, f.p.lower + TIGHTEN, -1.0);
             if !take(nearest_root(&q, s, end)) {
                 return None;
             }
         }
     }
     for k in 0..2 {
-        let b = f.amax[k] - TIGHTEN;
+        let b = f.amax[k];
         if !b.is_finite() {
             continue;
         }
         let x = &e.angle[k];
         if x.max > b {
-            let q = angle_witness(&f.a, k, x.at_max, b, 1.0);
+            let q = angle_witness(&f.a, k, x.at_max, b - TIGHTEN, 1.0);
             if !take(nearest_root(&q, s, end)) {
                 return None;
             }
         }
         if x.min < -b {
-            let q = angle_witness(&f.a, k, x.at_min, b, -1.0);
+            let q = angle_witness(&f.a, k, x.at_min, b - TIGHTEN, -1.0);
             if !take(nearest_root(&q, s, end)) {
                 return None;
             }
@@ -329,7 +347,18 @@ fn search<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             return Search::Empty;
         }
         let e = eval::<K, NT, NA>(f, s);
-        if worst(f, &e).violation <= 0.0 {
+        let w = worst(f, &e);
+        #[cfg(feature = "trace")]
+        {
+            extern crate std;
+            std::eprintln!(
+                "search s = {s:.15e} tf = {:.12} v = {:e} {:?}",
+                1.0 / s,
+                w.violation,
+                w.constraint
+            );
+        }
+        if w.violation <= 0.0 {
             return Search::Found(s);
         }
         match witness_step(f, &e, s, end) {
@@ -432,4 +461,22 @@ pub(crate) fn at<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Plan {
     let f = prepare::<K, NT, NA>(m);
     assemble::<K, NT, NA>(m, &f, s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_root_of_a_quartic_in_both_directions() {
+        // q(s) = s^4 - 0.25 s^2 = s^2 (s - 0.5)(s + 0.5): positive above 0.5.
+        let q = [0.0, 0.0, -0.25, 0.0, 1.0];
+        let r = nearest_root(&q, 0.9, 0.01).unwrap();
+        assert!((r - 0.5).abs() < 1e-14, "{r}");
+        // q(s) = (s - 0.1)(s - 0.3) negative between: from 0.05 upwards, root at 0.1.
+        let q = [0.03, -0.4, 1.0, 0.0, 0.0];
+        let r = nearest_root(&q, 0.05, 0.2).unwrap();
+        assert!((r - 0.1).abs() < 1e-14, "{r}");
+        assert!(nearest_root(&q, 0.05, 0.08).is_none());
+    }
 }
