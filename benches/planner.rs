@@ -21,4 +21,26 @@ fn extrema(c: &mut Criterion) {
 }
 
 criterion_group!(benches, min_time, extrema);
-criterion_main!(benches);
+
+/// `min_energy/5-9`: the Table I mission (rho = 0.1) with the energy objective (39);
+/// `min_time_angles/5-9`: the same mission for minimal time with |pitch|, |roll| <= 0.1 rad (32).
+fn energy_and_angles(c: &mut Criterion) {
+    let mut g = c.benchmark_group("min_energy");
+    let mut m = Mission::table_i(Degrees::D5_9);
+    m.objective = planner::Objective::Energy;
+    g.bench_function("5-9", |b| {
+        b.iter(|| planner::plan(black_box(&m)).unwrap().tf)
+    });
+    g.finish();
+    let mut g = c.benchmark_group("min_time_angles");
+    let mut m = Mission::table_i(Degrees::D5_9);
+    m.limits.pitch_max = Some(0.1);
+    m.limits.roll_max = Some(0.1);
+    g.bench_function("5-9", |b| {
+        b.iter(|| plan_min_time(black_box(&m)).unwrap().tf)
+    });
+    g.finish();
+}
+
+criterion_group!(energy_benches, energy_and_angles);
+criterion_main!(benches, energy_benches);
