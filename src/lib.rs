@@ -3,6 +3,7 @@
 
 pub mod baselines;
 pub mod cli;
+pub mod energy_report;
 pub mod mission_file;
 pub mod report;
 pub mod sim;

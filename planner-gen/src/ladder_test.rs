@@ -56,7 +56,7 @@ fn from_roots(scale: f64, rs: &[f64]) -> Vec<f64> {
 }
 
 fn random_poly(r: &mut Lcg, n: usize, case: usize) -> Vec<f64> {
-    if case % 2 == 0 {
+    if case.is_multiple_of(2) {
         let rs: Vec<f64> = (0..n - 1).map(|_| r.next() * 1.4 - 0.2).collect();
         from_roots((r.next() - 0.5) * 1e3, &rs)
     } else {

@@ -168,8 +168,9 @@ fn no_motion() {
 #[test]
 fn objectives_and_models_not_yet_available_are_refused_clearly() {
     let mut m = Mission::table_i(Degrees::D5_9);
-    m.objective = Objective::Energy;
-    assert!(plan(&m).unwrap_err().to_string().contains("objective"));
+    m.objective = Objective::Weighted(1.5);
+    let e = plan(&m).unwrap_err().to_string();
+    assert!(e.contains("objective.weighted") && e.contains("1.5"), "{e}");
     let mut m = Mission::table_i(Degrees::D5_9);
     m.model = Model::SmallAngle;
     assert!(plan(&m).unwrap_err().to_string().contains("model"));

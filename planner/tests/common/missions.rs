@@ -1,13 +1,13 @@
 //! Random missions (both degrees, moving starts and goals with derivatives up to the degree's
 //! limit, random vehicles, margins, losses, yaw), and dense evaluation of a plan's pitch and
 //! roll (30) from the flat outputs, independent of the generated extrema.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::needless_range_loop)]
 
 use super::common::Rng;
 use planner::{Degrees, FlatState, Limits, Mission, Plan, Vehicle};
 
 pub fn random_mission(r: &mut Rng, k: usize) -> Mission {
-    let degrees = if k % 2 == 0 {
+    let degrees = if k.is_multiple_of(2) {
         Degrees::D5_9
     } else {
         Degrees::D3_7
