@@ -1,5 +1,6 @@
 //! The report's §V-C section: minimal-energy planning (39), paper against this planner.
 
+use crate::report::{comparison_table, paragraph, Row, Section};
 use planner::{
     plan, plan_min_time, unconstrained_energy_optimum, Degrees, EnergyIndex, Mission, Objective,
     PlanError,
@@ -17,33 +18,55 @@ pub fn report_section() -> Result<(String, String), PlanError> {
     let t = plan_min_time(&m2)?;
     m2.objective = Objective::Energy;
     let e = plan(&m2)?;
-    let mut body = String::new();
-    body.push_str(
-        "Table I mission (5/9, hover model (6)), energy index J of (34) from the generated \
-         primitive (37)-(38).\n\n",
+    let rows = [
+        Row::new(
+            "unconstrained minimal-energy t_f (34)",
+            Some(5.96),
+            Ok(o.tf),
+            "s",
+        ),
+        Row::new("J there", Some(10.24), Ok(o.energy), ""),
+        Row::new(
+            "J at the paper's t_f = 7.39 s",
+            Some(11.38),
+            Ok(j.at(7.39)),
+            "",
+        ),
+        Row::new(
+            "constrained minimal-energy t_f (39), rho = 0.2",
+            Some(7.39),
+            Ok(e.tf),
+            "s",
+        ),
+        Row::new("J there", Some(11.38), Ok(e.energy), ""),
+        Row::new("minimal time (29), rho = 0.2", Some(7.39), Ok(t.tf), "s"),
+    ];
+    let mut body = String::from(
+        "Table I mission (5/9, hover model (6)); J of (34) from the generated primitive (37)-(38).\n\n",
     );
-    body.push_str("| quantity | paper | ours |\n|---|---|---|\n");
-    body.push_str(&format!(
-        "| unconstrained minimal-energy t_f | 5.96 s | {:.4} s |\n",
-        o.tf
+    body.push_str(&comparison_table(&rows));
+    body.push('\n');
+    body.push_str(&paragraph(
+        &format!(
+            "{o}. The constrained energy optimum equals the minimal time, as in the paper: J \
+             grows with t_f beyond its unconstrained minimum, which lies below the minimal time. \
+             The paper's 7.39 s (and so its J = 11.38) holds only without rotor 2's upper bound \
+             (see the planning section)."
+        ),
+        92,
     ));
-    body.push_str(&format!("| J there | 10.24 | {:.4} |\n", o.energy));
-    body.push_str(&format!("| J(7.39 s) | 11.38 | {:.4} |\n", j.at(7.39)));
-    body.push_str(&format!(
-        "| constrained minimal-energy t_f (39), rho = 0.2 | 7.39 s | {:.4} s (J = {:.4}) |\n",
-        e.tf, e.energy
-    ));
-    body.push_str(&format!(
-        "| minimal time (29), rho = 0.2 | 7.39 s | {:.4} s |\n\n",
-        t.tf
-    ));
-    body.push_str(&format!("{o}.\n\n"));
-    body.push_str(
-        "The constrained energy optimum equals the minimal time, as in the paper: J increases \
-         with t_f beyond its unconstrained minimum, which lies below the minimal time. The \
-         paper's 7.39 s holds only without rotor 2's upper bound (paper-numbers.md).\n",
-    );
-    Ok(("§V-C Minimal-energy trajectory planning".to_string(), body))
+    Ok(("Minimal-energy planning (paper §V-C)".to_string(), body))
+}
+
+/// The section for the report (an error becomes its body).
+pub fn section() -> Section {
+    match report_section() {
+        Ok((title, body)) => Section::new(title, body),
+        Err(e) => Section::new(
+            "Minimal-energy planning (paper §V-C)",
+            format!("error: {e}\n"),
+        ),
+    }
 }
 
 #[cfg(test)]

@@ -390,7 +390,6 @@ fn boundary_violation_exits_1() {
 }
 
 #[test]
-#[ignore = "the angle bounds (32) land with issue 4"]
 fn boundary_angle_violation_exits_1() {
     plan_fails(
         &format!("[start]\nx = [0, 0, 5]\n{GOAL}[limits]\npitch_max = 0.1\n"),

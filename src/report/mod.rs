@@ -48,6 +48,7 @@ pub type SectionBuilder = fn() -> Section;
 /// (§V-E simulation, replanning).
 pub const SECTIONS: &[SectionBuilder] = &[
     planning_section,
+    crate::energy_report::section,
     crate::baselines::table1_section,
     simulation_section,
 ];
