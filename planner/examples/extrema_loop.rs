@@ -1,6 +1,7 @@
 //! Profiling aid: evaluate the Table I mission's thrust extrema many times.
 fn main() {
-    let c = planner::ThrustConstraints::new(&planner::Mission::table_i(planner::Degrees::D5_9)).unwrap();
+    let c = planner::ThrustConstraints::new(&planner::Mission::table_i(planner::Degrees::D5_9))
+        .unwrap();
     let mut acc = 0.0;
     for k in 0..100_000 {
         let e = c.extrema_at(6.9 + 1e-7 * k as f64);

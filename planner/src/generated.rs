@@ -11,6 +11,7 @@ mod code {
 
 pub use code::extrema::Extremum;
 pub use code::roots::unit_roots_quartic;
+pub(crate) use code::{bern8, extrema::extrema_cubic, sa37, sa59, GAUSS_LEGENDRE};
 
 /// Degrees 5/9: thrust quintics in tau.
 pub struct D59;

@@ -32,6 +32,7 @@ mod kernel;
 mod min_time;
 mod mission;
 mod plan;
+mod small_angle;
 mod thrust;
 mod validate;
 mod vehicle;
@@ -62,7 +63,9 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
-    hover_model_only(mission)?;
+    if mission.model == Model::SmallAngle {
+        return small_angle::min_time(mission);
+    }
     match mission.degrees {
         Degrees::D5_9 => build::min_time::<generated::D59, 6>(mission),
         Degrees::D3_7 => build::min_time::<generated::D37, 4>(mission),
@@ -74,7 +77,6 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
 /// bounds themselves are not enforced (a plan that violates them is returned as it is).
 pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
-    hover_model_only(mission)?;
     if !(tf.is_finite() && tf > 0.0) {
         return Err(PlanError::InvalidInput {
             field: "tf",
@@ -83,23 +85,12 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
             requirement: "finite and > 0",
         });
     }
+    if mission.model == Model::SmallAngle {
+        return small_angle::at(mission, 1.0 / tf);
+    }
     match mission.degrees {
         Degrees::D5_9 => Ok(build::at::<generated::D59, 6>(mission, 1.0 / tf)),
         Degrees::D3_7 => Ok(build::at::<generated::D37, 4>(mission, 1.0 / tf)),
-    }
-}
-
-/// Planning under the small-angle model (5) is not implemented yet.
-fn hover_model_only(mission: &Mission) -> Result<(), PlanError> {
-    match mission.model {
-        Model::Hover => Ok(()),
-        Model::SmallAngle => Err(PlanError::InvalidInput {
-            field: "model",
-            index: None,
-            value: f64::NAN,
-            requirement:
-                "\"hover\" (planning under the small-angle model (5) is not implemented yet)",
-        }),
     }
 }
 
@@ -120,13 +111,17 @@ pub struct ThrustConstraints {
 enum Prepared {
     D59(min_time::Prepared<6>),
     D37(min_time::Prepared<4>),
+    SmallAngle(small_angle::Prepared),
 }
 
 impl ThrustConstraints {
     /// Validate `mission` and prepare its constraints.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
-        hover_model_only(mission)?;
+        if mission.model == Model::SmallAngle {
+            let inner = Prepared::SmallAngle(small_angle::prepare(mission)?);
+            return Ok(ThrustConstraints { inner });
+        }
         let inner = match mission.degrees {
             Degrees::D5_9 => Prepared::D59(build::prepare::<generated::D59, 6>(mission)),
             Degrees::D3_7 => Prepared::D37(build::prepare::<generated::D37, 4>(mission)),
@@ -134,12 +129,14 @@ impl ThrustConstraints {
         Ok(ThrustConstraints { inner })
     }
 
-    /// Every rotor's exact thrust extrema over `[0, tf]` (times in s).
+    /// Every rotor's exact thrust extrema over `[0, tf]` (times in s). Under the small-angle
+    /// model (5), all NaN where the collective thrust `F1'' + g` is not positive.
     pub fn extrema_at(&self, tf: f64) -> [RotorExtrema; 4] {
         let s = 1.0 / tf;
         let e = match &self.inner {
             Prepared::D59(p) => min_time::all_extrema::<generated::D59, 6>(p, s),
             Prepared::D37(p) => min_time::all_extrema::<generated::D37, 4>(p, s),
+            Prepared::SmallAngle(p) => small_angle::extrema_at(p, s),
         };
         core::array::from_fn(|i| RotorExtrema {
             min: e[i].min,

@@ -1,0 +1,879 @@
+//! The small-angle model (5) with the inputs (19)-(21): exact thrust extrema.
+//!
+//! Under (5), `u1 = F1'' + g =: D`, `u2 = theta''` with `theta = F2'' / D` (20), and
+//! `u3 = phi''` with `phi = -F3'' / D` (21). With `tau = t / t_f` and `s = 1/t_f`,
+//! `d/dt = s d/dtau`, so
+//!
+//! `theta'' = s^2 (X'' D^2 - 2 X' D' D + 2 X D'^2 - X D'' D) / D^3`
+//!
+//! where `X = F2''(t)`, `D` are seen as polynomials in `tau` at fixed `s` and `'` is
+//! `d/dtau`. The normalised thrust (23) is then `T_i = P_i / D^3` and its derivative
+//! `dT_i/dtau = N_i / D^4` with polynomials `P_i` (degree 12 under 5/9, 5 under 3/7) and
+//! `N_i` (degree 14, resp. 5). Since `D > 0` on any flyable trajectory, the extrema of
+//! `T_i` over `[0, 1]` lie at the ends or at real roots of `N_i`.
+//!
+//! The derivation is symbolic (codegen's [`PowFrac`] with a total derivative over "atoms":
+//! `D, D', D'', D'''`, `X, X', ...`), done once; the atom formula is then instantiated twice:
+//! - over generic `tau`-polynomials (the pieces' coefficients at one `s`): `P_i(tau)` and
+//!   `N_i(tau)`, for the extrema at one `t_f` ([`emit_pair`]: `sa_at`);
+//! - over generic `s`-polynomials (the pieces' values at one `tau`): `P_i(tau*, s)` and
+//!   `D(tau*, s)^3`, for the certified witness steps of the `t_f` sweep (`sa_witness`).
+//!
+//! The real roots of `N_i` on `[0, 1]` are found by straight-line generated code
+//! ([`emit_isolation`]): Bernstein form, Descartes' rule of signs on the Bernstein
+//! coefficients with de Casteljau halving to a fixed depth, and bracketed Newton.
+
+use codegen::{q, Graph, NodeId, Poly, PowFrac, Symbols, Var, Q};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::hermite;
+use crate::model::{Pair, Syms, SIGNS};
+
+/// Depth of the de Casteljau halving: cells of width `2^-DEPTH` at the deepest level.
+pub const DEPTH: usize = 10;
+/// Bracketed Newton steps per isolated root (Newton inside the bracket, else bisection; the remaining steps are skipped once a step moves less than 4 ulp).
+pub const NEWTON_STEPS: usize = 24;
+/// Degree of the witness polynomials in `s` (both degree pairs).
+pub const WITNESS_DEGREE: usize = 8;
+/// Laurent range of the pieces in `s`: powers `-2..=2`, stored at `p + 2`.
+pub const NSP: usize = 5;
+
+/// The atoms of the derivation: `D^(r)`, `X^(r)`, `Y^(r)` (r = 0..=3), `Psi^(r)` (r = 0, 1),
+/// as `tau`-derivatives, and `s`, the weights `w0..w3` = `1/u_kmax`.
+pub struct Atoms {
+    /// Symbol table.
+    pub table: Symbols,
+    /// `D = F1'' + g` and its tau-derivatives.
+    pub d: [Var; 4],
+    /// `X = F2''` and its tau-derivatives.
+    pub x: [Var; 4],
+    /// `Y = F3''` and its tau-derivatives.
+    pub y: [Var; 4],
+    /// `Psi = F4''` and its tau-derivative.
+    pub psi: [Var; 2],
+    /// `s = 1/t_f`.
+    pub s: Var,
+    /// `1/u1max .. 1/u4max`.
+    pub w: [Var; 4],
+}
+
+impl Atoms {
+    /// All atoms.
+    pub fn new() -> Self {
+        let mut table = Symbols::new();
+        let mut four =
+            |n: &str| -> [Var; 4] { core::array::from_fn(|r| table.var(&format!("{n}{r}"))) };
+        let d = four("D");
+        let x = four("X");
+        let y = four("Y");
+        let psi = [table.var("Psi0"), table.var("Psi1")];
+        let s = table.var("s");
+        let w = core::array::from_fn(|i| table.var(&format!("w{i}")));
+        Atoms {
+            table,
+            d,
+            x,
+            y,
+            psi,
+            s,
+            w,
+        }
+    }
+
+    /// `d/dtau` of a polynomial in the atoms (chain rule: `A^(r) -> A^(r+1)`).
+    pub fn total_deriv(&self, p: &Poly) -> Poly {
+        let mut out = Poly::zero();
+        for chain in [&self.d[..], &self.x[..], &self.y[..], &self.psi[..]] {
+            for r in 0..chain.len() - 1 {
+                let part = p.deriv(chain[r]);
+                if !part.is_zero() {
+                    out += &part * &Poly::var(chain[r + 1]);
+                }
+            }
+            assert!(
+                p.deriv(chain[chain.len() - 1]).is_zero(),
+                "the derivation needs a higher atom"
+            );
+        }
+        out
+    }
+
+    /// `d/dtau` of `num / D^k` by the quotient rule with `D' = D1`.
+    pub fn deriv_frac(&self, f: &PowFrac) -> PowFrac {
+        let num = self.total_deriv(&f.num);
+        if f.k == 0 {
+            return PowFrac::new(num, f.base.clone(), 0);
+        }
+        let k = Q::from_integer(f.k.into());
+        let n = &num * &f.base - (&f.num * &Poly::var(self.d[1])).scale(&k);
+        PowFrac::new(n, f.base.clone(), f.k + 1)
+    }
+
+    /// `d^2/dtau^2 (A / D)` for `A = a[0]`, over `D^3`.
+    pub fn second_deriv_over_d(&self, a: &[Var; 4]) -> PowFrac {
+        let f = PowFrac::new(Poly::var(a[0]), Poly::var(self.d[0]), 1);
+        self.deriv_frac(&self.deriv_frac(&f))
+    }
+
+    /// `T_i` of (23) under (5), over `D^3`: `P_i / D^3`.
+    pub fn thrust(&self, rotor: usize) -> PowFrac {
+        let base = Poly::var(self.d[0]);
+        let w = |k: usize| Poly::var(self.w[k]);
+        let sign = |k: usize| Poly::constant(q(SIGNS[rotor][k], 2));
+        let s2 = Poly::monomial(q(1, 1), &[(self.s, 2)]);
+        // u1 / u1max = w0 D; u4 / (2 u4max) = w3 Psi / 2.
+        let poly_part =
+            &(&w(0) * &Poly::var(self.d[0])) + &(&(&sign(2) * &w(3)) * &Poly::var(self.psi[0]));
+        // u2 = theta'' = s^2 (X/D)''; u3 = phi'' = -s^2 (Y/D)''.
+        let th = self
+            .second_deriv_over_d(&self.x)
+            .mul_poly(&(&(&sign(0) * &w(1)) * &s2));
+        let ph = self
+            .second_deriv_over_d(&self.y)
+            .mul_poly(&(&(&sign(1) * &w(2)) * &s2))
+            .neg();
+        PowFrac::from_poly(poly_part, base).add(&th).add(&ph)
+    }
+
+    /// `(P_i, N_i)`: `T_i = P_i / D^3`, `dT_i/dtau = N_i / D^4`, in the atoms.
+    pub fn numerators(&self, rotor: usize) -> (Poly, Poly) {
+        let t = self.thrust(rotor);
+        assert_eq!(t.k, 3);
+        let dt = self.deriv_frac(&t);
+        assert_eq!(dt.k, 4);
+        (t.num, dt.num)
+    }
+}
+
+impl Default for Atoms {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Sizes of one degree pair's small-angle arrays.
+#[derive(Clone, Copy, Debug)]
+pub struct Shape {
+    /// Coefficients in tau of `D` and of `Psi` (degree `2 k_z - 1`).
+    pub nd: usize,
+    /// Coefficients in tau of `X`, `Y` (degree `2 k_xy - 1`).
+    pub nx: usize,
+}
+
+impl Shape {
+    /// The shape of `pair`.
+    pub fn of(pair: Pair) -> Self {
+        Shape {
+            nd: 2 * pair.k_z(),
+            nx: 2 * pair.k_xy(),
+        }
+    }
+}
+
+/// `sum_j c_j tau^j` with symbols `c_j` named `{prefix}[j]`, and its tau-derivatives.
+fn generic_tau(table: &mut Symbols, tau: Var, prefix: &str, n: usize) -> (Vec<Var>, [Poly; 4]) {
+    let ident = prefix.replace('.', "_");
+    let vars: Vec<Var> = (0..n).map(|j| table.var(&format!("{ident}_{j}"))).collect();
+    let mut p = Poly::zero();
+    for (j, v) in vars.iter().enumerate() {
+        p += Poly::monomial(q(1, 1), &[(*v, 1), (tau, j as i32)]);
+    }
+    let d1 = p.deriv(tau);
+    let d2 = d1.deriv(tau);
+    let d3 = d2.deriv(tau);
+    (vars, [p, d1, d2, d3])
+}
+
+fn subst_all(p: &Poly, subs: &[(Var, Poly)]) -> Poly {
+    let mut out = p.clone();
+    for (v, by) in subs {
+        out = out
+            .subst(*v, by)
+            .expect("atoms appear with nonnegative powers");
+    }
+    out
+}
+
+/// Collect `p` by powers `0..n` of `v` (panics on other powers: a derivation bug).
+fn collect(p: &Poly, v: Var, n: usize) -> Vec<Poly> {
+    let by = p.coeffs_in(v);
+    assert!(
+        by.keys().all(|&e| e >= 0 && (e as usize) < n),
+        "powers out of range: {:?}",
+        by.keys().collect::<Vec<_>>()
+    );
+    (0..n)
+        .map(|e| by.get(&(e as i32)).cloned().unwrap_or_else(Poly::zero))
+        .collect()
+}
+
+fn lit(n: usize) -> Literal {
+    Literal::usize_unsuffixed(n)
+}
+
+fn array_2d(exprs: &[TokenStream], inner: usize) -> TokenStream {
+    let rows: Vec<TokenStream> = exprs.chunks(inner).map(|c| quote! { [#(#c),*] }).collect();
+    quote! { [#(#rows),*] }
+}
+
+/// Degrees of `P_i` and `N_i` in tau for `shape` (number of coefficients).
+pub fn tau_sizes(shape: Shape) -> (usize, usize) {
+    // deg P = max(deg D^4, deg X D'^2) = max(4 (nd - 1), nx + 2 nd - 5);
+    // deg N = deg P + deg D - 1 (the degree of P when D is linear).
+    let np = (4 * (shape.nd - 1)).max(shape.nx + 2 * shape.nd - 5) + 1;
+    let nn = np + shape.nd.max(2) - 2;
+    (np, nn)
+}
+
+/// `sa_at`: `P_i` and `N_i` as polynomials in tau at one `s`, from the pieces at that `s`.
+fn emit_sa_at(at: &Atoms, shape: Shape) -> TokenStream {
+    let (np, nn) = tau_sizes(shape);
+    let mut t2 = Atoms::new();
+    let tau = t2.table.var("tau");
+    let (dv, dp) = generic_tau(&mut t2.table, tau, "pc.d", shape.nd);
+    let (xv, xp) = generic_tau(&mut t2.table, tau, "pc.x", shape.nx);
+    let (yv, yp) = generic_tau(&mut t2.table, tau, "pc.y", shape.nx);
+    let (pv, pp) = generic_tau(&mut t2.table, tau, "pc.psi", shape.nd);
+    let _ = at;
+    let mut subs: Vec<(Var, Poly)> = Vec::new();
+    for r in 0..4 {
+        subs.push((t2.d[r], dp[r].clone()));
+        subs.push((t2.x[r], xp[r].clone()));
+        subs.push((t2.y[r], yp[r].clone()));
+    }
+    subs.push((t2.psi[0], pp[0].clone()));
+    subs.push((t2.psi[1], pp[1].clone()));
+    let mut g = Graph::new();
+    let mut map = std::collections::HashMap::new();
+    for (name, vs) in [("d", &dv), ("x", &xv), ("y", &yv), ("psi", &pv)] {
+        for (j, v) in vs.iter().enumerate() {
+            map.insert(*v, g.input(&format!("pc.{name}[{j}]")));
+        }
+    }
+    map.insert(t2.s, g.input("s"));
+    for k in 0..4 {
+        map.insert(t2.w[k], g.input(&format!("w[{k}]")));
+    }
+    let horner: Vec<Var> = t2.w.iter().copied().chain([t2.s]).collect();
+    let mut p_out = Vec::new();
+    let mut n_out = Vec::new();
+    for i in 0..4 {
+        let (p, n) = t2.numerators(i);
+        let p = subst_all(&p, &subs);
+        let n = subst_all(&n, &subs);
+        for c in collect(&p, tau, np) {
+            p_out.push(g.poly(&c, &|v| map[&v], &horner));
+        }
+        for c in collect(&n, tau, nn) {
+            n_out.push(g.poly(&c, &|v| map[&v], &horner));
+        }
+    }
+    let all: Vec<NodeId> = p_out.iter().chain(&n_out).copied().collect();
+    let (stmts, exprs) = g.emit(&all);
+    let pe = array_2d(&exprs[..4 * np], np);
+    let ne = array_2d(&exprs[4 * np..], nn);
+    let (npl, nnl) = (lit(np), lit(nn));
+    quote! {
+        /// `P_i` and `N_i` in tau (lowest power first) at one `s`: `T_i = P_i / D^3` and
+        /// `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived symbolically by
+        /// planner-gen (`small_angle::Atoms`). `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
+        pub fn sa_at(pc: &SaPieces, s: f64, w: &[f64; 6]) -> ([[f64; #npl]; 4], [[f64; #nnl]; 4]) {
+            #(#stmts)*
+            (#pe, #ne)
+        }
+    }
+}
+
+/// `sa_witness`: `P_i(tau, s)` and `D(tau, s)^3` as polynomials in `s` at one `tau`.
+fn emit_sa_witness(shape: Shape) -> TokenStream {
+    let mut t2 = Atoms::new();
+    let s = t2.s;
+    // Atom A^(r) at tau*: sum over Laurent slots p of a_{r,p} s^(p-2).
+    let mut subs: Vec<(Var, Poly)> = Vec::new();
+    let mut inputs: Vec<(Var, String)> = Vec::new();
+    // D and Psi carry s^0..s^2 only (z and yaw have k_z <= 2); X, Y s^-2..s^2.
+    let mut laurent = |table: &mut Symbols, name: &str, r: usize| -> Poly {
+        let mut p = Poly::zero();
+        let first = if name == "x" || name == "y" { 0 } else { 2 };
+        for slot in first..NSP {
+            let v = table.var(&format!("a_{name}_{r}_{slot}"));
+            inputs.push((v, format!("a.{name}[{r}][{slot}]")));
+            p += Poly::monomial(q(1, 1), &[(v, 1), (s, slot as i32 - 2)]);
+        }
+        p
+    };
+    for r in 0..4 {
+        let dd = laurent(&mut t2.table, "d", r);
+        let xx = laurent(&mut t2.table, "x", r);
+        let yy = laurent(&mut t2.table, "y", r);
+        subs.push((t2.d[r], dd));
+        subs.push((t2.x[r], xx));
+        subs.push((t2.y[r], yy));
+    }
+    for r in 0..2 {
+        let pp = laurent(&mut t2.table, "psi", r);
+        subs.push((t2.psi[r], pp));
+    }
+    let mut g = Graph::new();
+    let mut map = std::collections::HashMap::new();
+    for (v, e) in &inputs {
+        map.insert(*v, g.input(e));
+    }
+    for k in 0..4 {
+        map.insert(t2.w[k], g.input(&format!("w[{k}]")));
+    }
+    let horner: Vec<Var> = t2.w.to_vec();
+    let nw = WITNESS_DEGREE + 1;
+    let mut outs = Vec::new();
+    for i in 0..4 {
+        let (p, _) = t2.numerators(i);
+        // Only D^(0..=2), X^(0..=2) enter P.
+        let p = subst_all(&p, &subs);
+        for c in collect(&p, s, nw) {
+            outs.push(g.poly(&c, &|v| map[&v], &horner));
+        }
+    }
+    let d3 = subst_all(&Poly::var(t2.d[0]).pow(3), &subs);
+    for c in collect(&d3, s, 7) {
+        outs.push(g.poly(&c, &|v| map[&v], &horner));
+    }
+    let d1 = subst_all(&Poly::var(t2.d[0]), &subs);
+    for c in collect(&d1, s, 3) {
+        outs.push(g.poly(&c, &|v| map[&v], &horner));
+    }
+    let (stmts, exprs) = g.emit(&outs);
+    let pe = array_2d(&exprs[..4 * nw], nw);
+    let d3e = &exprs[4 * nw..4 * nw + 7];
+    let d1e = &exprs[4 * nw + 7..];
+    let nwl = lit(nw);
+    let _ = shape;
+    quote! {
+        /// At one `tau`: `P_i(tau, s)` (9 coefficients in `s`, lowest first), `D(tau, s)^3`
+        /// (7) and `D(tau, s)` (3), from the pieces' tau-derivatives there (`sa_atoms`).
+        pub fn sa_witness(a: &SaAtoms, w: &[f64; 6]) -> ([[f64; #nwl]; 4], [f64; 7], [f64; 3]) {
+            #(#stmts)*
+            (#pe, [#(#d3e),*], [#(#d1e),*])
+        }
+    }
+}
+
+/// The symbolic pieces `D = F1''(t) + g`, `X = F2''(t)`, `Y = F3''(t)`, `Psi = F4''(t)` of
+/// `pair` as polynomials in (tau, s) (Laurent in s).
+pub fn pieces(sy: &Syms, pair: Pair) -> [Poly; 4] {
+    let d = |a: usize| hermite::time_derivative(&sy.reference(pair, a), 2, sy.tau, sy.s);
+    [&d(0) + &Poly::var(sy.w[4]), d(1), d(2), d(3)]
+}
+
+/// `sa_coeffs`, `sa_pieces`, `sa_atoms`: the prepared pieces and their evaluation.
+fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
+    let pcs = pieces(sy, pair);
+    let sizes = [shape.nd, shape.nx, shape.nx, shape.nd];
+    let names = ["d", "x", "y", "psi"];
+    // sa_coeffs: c.<piece>[j][p + 2] = coefficient of tau^j s^p.
+    let mut g = Graph::new();
+    let mut vars: Vec<Var> = sy.w.to_vec();
+    for a in 0..4 {
+        vars.extend(sy.start[a].iter().copied());
+        vars.extend(sy.goal[a].iter().copied());
+    }
+    let map: std::collections::HashMap<Var, NodeId> = vars
+        .iter()
+        .map(|&v| (v, g.input(&sy.rust_expr(v))))
+        .collect();
+    let mut fields = Vec::new();
+    for (k, pc) in pcs.iter().enumerate() {
+        let by_tau = pc.coeffs_in(sy.tau);
+        assert!(by_tau.keys().all(|&e| e >= 0 && (e as usize) < sizes[k]));
+        let mut exprs_nodes = Vec::new();
+        for j in 0..sizes[k] {
+            let cj = by_tau.get(&(j as i32)).cloned().unwrap_or_else(Poly::zero);
+            let by_s = cj.coeffs_in(sy.s);
+            assert!(by_s.keys().all(|&e| (-2..=2).contains(&e)));
+            for slot in 0..NSP {
+                let c = by_s
+                    .get(&(slot as i32 - 2))
+                    .cloned()
+                    .unwrap_or_else(Poly::zero);
+                exprs_nodes.push(g.poly(&c, &|v| map[&v], &[]));
+            }
+        }
+        fields.push(exprs_nodes);
+    }
+    let all: Vec<NodeId> = fields.iter().flatten().copied().collect();
+    let (stmts, exprs) = g.emit(&all);
+    let mut off = 0;
+    let mut inits = Vec::new();
+    for (k, f) in fields.iter().enumerate() {
+        let arr = array_2d(&exprs[off..off + f.len()], NSP);
+        off += f.len();
+        let name = format_ident!("{}", names[k]);
+        inits.push(quote! { #name: #arr });
+    }
+    let (ndl, nxl) = (lit(shape.nd), lit(shape.nx));
+    // sa_pieces: Horner in s, times tf^2 for the Laurent offset.
+    let mut piece_vals = Vec::new();
+    for (k, name) in names.iter().enumerate() {
+        let field = format_ident!("{}", name);
+        let vals: Vec<TokenStream> = (0..sizes[k])
+            .map(|j| {
+                let j = lit(j);
+                quote! { ((((c.#field[#j][4] * s + c.#field[#j][3]) * s + c.#field[#j][2]) * s + c.#field[#j][1]) * s + c.#field[#j][0]) * tf2 }
+            })
+            .collect();
+        piece_vals.push(quote! { #field: [#(#vals),*] });
+    }
+    // sa_atoms: at one tau, the r-th tau-derivative of every Laurent slot.
+    let mut atom_vals = Vec::new();
+    for (k, name) in names.iter().enumerate() {
+        let field = format_ident!("{}", name);
+        let rmax = if k == 3 { 2 } else { 4 };
+        let mut rs = Vec::new();
+        for r in 0..rmax {
+            let mut slots = Vec::new();
+            for slot in 0..NSP {
+                let sl = lit(slot);
+                // sum_j j!/(j-r)! c[j][slot] tau^(j-r), Horner.
+                let mut acc: Option<TokenStream> = None;
+                for j in (r..sizes[k]).rev() {
+                    let f: u64 = (j - r + 1..=j).map(|v| v as u64).product();
+                    let jl = lit(j);
+                    let coef = if f == 1 {
+                        quote! { c.#field[#jl][#sl] }
+                    } else {
+                        let fl = codegen::float_literal(f as f64);
+                        quote! { #fl * c.#field[#jl][#sl] }
+                    };
+                    acc = Some(match acc {
+                        None => coef,
+                        Some(a) => quote! { (#a) * tau + #coef },
+                    });
+                }
+                slots.push(acc.unwrap_or_else(|| quote! { 0.0 }));
+            }
+            rs.push(quote! { [#(#slots),*] });
+        }
+        let rml = lit(rmax);
+        let _ = rml;
+        atom_vals.push(quote! { #field: [#(#rs),*] });
+    }
+    quote! {
+        /// The prepared pieces of (5): `c.<piece>[j][p + 2]` multiplies `tau^j s^p` in
+        /// `D = F1''(t) + g`, `X = F2''(t)`, `Y = F3''(t)`, `Psi = F4''(t)`.
+        #[derive(Clone, Copy, Debug)]
+        pub struct SaCoeffs {
+            /// `D = F1'' + g`.
+            pub d: [[f64; 5]; #ndl],
+            /// `X = F2''`.
+            pub x: [[f64; 5]; #nxl],
+            /// `Y = F3''`.
+            pub y: [[f64; 5]; #nxl],
+            /// `Psi = F4''`.
+            pub psi: [[f64; 5]; #ndl],
+        }
+        /// The pieces' coefficients in tau at one `s`.
+        #[derive(Clone, Copy, Debug)]
+        pub struct SaPieces {
+            /// `D`.
+            pub d: [f64; #ndl],
+            /// `X`.
+            pub x: [f64; #nxl],
+            /// `Y`.
+            pub y: [f64; #nxl],
+            /// `Psi`.
+            pub psi: [f64; #ndl],
+        }
+        /// The pieces' tau-derivatives `r` at one tau, per Laurent slot of `s`:
+        /// `a.<piece>[r][p + 2]`.
+        #[derive(Clone, Copy, Debug)]
+        pub struct SaAtoms {
+            /// `D^(r)`, r = 0..=3.
+            pub d: [[f64; 5]; 4],
+            /// `X^(r)`.
+            pub x: [[f64; 5]; 4],
+            /// `Y^(r)`.
+            pub y: [[f64; 5]; 4],
+            /// `Psi^(r)`, r = 0, 1.
+            pub psi: [[f64; 5]; 2],
+        }
+        /// The prepared pieces from the boundary values and `w = [.., g, 1/g]`.
+        pub fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> SaCoeffs {
+            #(#stmts)*
+            SaCoeffs { #(#inits),* }
+        }
+        /// The pieces in tau at `s = 1/t_f` (Horner in `s`, Laurent offset `t_f^2`).
+        pub fn sa_pieces(c: &SaCoeffs, s: f64) -> SaPieces {
+            let tf2 = 1.0 / (s * s);
+            SaPieces { #(#piece_vals),* }
+        }
+        /// The pieces' tau-derivatives at one `tau`, per power of `s`.
+        pub fn sa_atoms(c: &SaCoeffs, tau: f64) -> SaAtoms {
+            SaAtoms { #(#atom_vals),* }
+        }
+    }
+}
+
+/// Binomial coefficient as f64 (exact for the small arguments used).
+fn binom(n: usize, k: usize) -> f64 {
+    let mut r = 1.0f64;
+    for i in 0..k {
+        r = r * (n - i) as f64 / (i + 1) as f64;
+    }
+    r.round()
+}
+
+/// A module `pub mod bern{n}` with `pub fn unit_roots(a: &[f64; n+1]) -> Roots`: every real
+/// root of the polynomial `a` (lowest power first) in `[0, 1]`, straight-line.
+///
+/// Method: Bernstein coefficients on `[0, 1]`; a cell whose Bernstein coefficients have no
+/// sign variation holds no root; exactly one variation, exactly one root (Descartes' rule in
+/// the Bernstein basis), found by [`NEWTON_STEPS`] bracketed Newton steps on the power form;
+/// two or more, the cell is halved by de Casteljau, down to [`DEPTH`] levels. A zero at a
+/// halving point is recorded. A cell still holding two or more variations at depth
+/// [`DEPTH`] (roots closer than `2^-DEPTH`, or a multiple root) gives one Newton candidate
+/// and is reported in `Roots::unresolved_hi`, so that callers can stay conservative.
+///
+/// Worst case: since the variations of the two halves never exceed the parent's, at most
+/// `n / 2` cells per level are halved and at most `n` cells are solved.
+pub fn emit_isolation(n: usize) -> TokenStream {
+    let m = format_ident!("bern{}", n);
+    let n1 = lit(n + 1);
+    let nl = lit(n);
+    let cap = lit(2 * n);
+    // to_bernstein
+    let mut bern = Vec::new();
+    for j in 0..=n {
+        let terms: Vec<TokenStream> = (0..=j)
+            .map(|k| {
+                let c = binom(j, k) / binom(n, k);
+                let kl = lit(k);
+                if c == 1.0 {
+                    quote! { a[#kl] }
+                } else {
+                    let cl = codegen::float_literal(c);
+                    quote! { #cl * a[#kl] }
+                }
+            })
+            .collect();
+        bern.push(quote! { #(#terms)+* });
+    }
+    // split at 1/2
+    let mut split = Vec::new();
+    let name = |r: usize, i: usize| format_ident!("l{}_{}", r, i);
+    for i in 0..=n {
+        let nm = name(0, i);
+        let il = lit(i);
+        split.push(quote! { let #nm = b[#il]; });
+    }
+    for r in 1..=n {
+        for i in 0..=n - r {
+            let (nm, a, b) = (name(r, i), name(r - 1, i), name(r - 1, i + 1));
+            split.push(quote! { let #nm = 0.5 * (#a + #b); });
+        }
+    }
+    let left: Vec<_> = (0..=n).map(|r| name(r, 0)).collect();
+    let right: Vec<_> = (0..=n).map(|r| name(n - r, r)).collect();
+    // variations
+    let var_steps: Vec<TokenStream> = (0..=n)
+        .map(|k| {
+            let kl = lit(k);
+            let keep = if k < n {
+                quote! { last = b[#kl]; }
+            } else {
+                quote! {}
+            };
+            quote! {
+                if b[#kl] != 0.0 {
+                    if last != 0.0 && ((b[#kl] > 0.0) != (last > 0.0)) { v += 1; }
+                    if last == 0.0 { first_pos = b[#kl] > 0.0; }
+                    #keep
+                }
+            }
+        })
+        .collect();
+    // f, f' by Horner
+    let mut fd = vec![quote! { let mut f = a[#nl]; let mut d = 0.0f64; }];
+    for k in (0..n).rev() {
+        let kl = lit(k);
+        fd.push(quote! { d = d * x + f; f = f * x + a[#kl]; });
+    }
+    let newton_step = quote! {
+        if !done {
+            let (f, d) = fd(a, x);
+            if f == 0.0 {
+                done = true;
+            } else {
+                if (f > 0.0) == pos_at_lo { lo = x; } else { hi = x; }
+                let xn = x - f / d;
+                // Newton inside the bracket, else bisection of the bracket.
+                let xn = if xn > lo && xn < hi { xn } else { 0.5 * (lo + hi) };
+                if libm::fabs(xn - x) <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON { done = true; }
+                x = xn;
+            }
+        }
+    };
+    let steps: Vec<TokenStream> = (0..NEWTON_STEPS).map(|_| newton_step.clone()).collect();
+    // cells
+    let mut cells = Vec::new();
+    for k in 0..=DEPTH {
+        let nm = format_ident!("cell{}", k);
+        let body = if k < DEPTH {
+            let next = format_ident!("cell{}", k + 1);
+            quote! {
+                let _ = pos;
+                let (l, r) = split(b);
+                let mid = 0.5 * (lo + hi);
+                if l[#nl] == 0.0 { out.push(mid); }
+                #next(a, &l, lo, mid, out);
+                #next(a, &r, mid, hi, out);
+            }
+        } else {
+            quote! {
+                out.push(solve(a, lo, hi, pos));
+                if hi > out.unresolved_hi { out.unresolved_hi = hi; }
+            }
+        };
+        cells.push(quote! {
+            fn #nm(a: &[f64; #n1], b: &[f64; #n1], lo: f64, hi: f64, out: &mut Roots) {
+                let (v, pos) = variations(b);
+                if v == 0 { return; }
+                if v == 1 { out.push(solve(a, lo, hi, pos)); return; }
+                #body
+            }
+        });
+    }
+    let doc = format!(
+        " Real roots in [0, 1] of polynomials of degree {n}: Bernstein subdivision (Descartes' rule) to depth {DEPTH}, then {NEWTON_STEPS} bracketed Newton steps per root."
+    );
+    quote! {
+        #[doc = #doc]
+        pub mod #m {
+            /// Roots found, in no particular order.
+            #[derive(Clone, Copy, Debug)]
+            pub struct Roots {
+                /// `r[..len]` are the roots (and candidates of unresolved cells).
+                pub r: [f64; #cap],
+                /// Number of entries in use.
+                pub len: usize,
+                /// Right end of the rightmost cell left with two or more sign variations at
+                /// the deepest level (`-1` if none): roots may hide anywhere in such a cell.
+                pub unresolved_hi: f64,
+            }
+            impl Roots {
+                #[inline(always)]
+                fn push(&mut self, x: f64) {
+                    if let Some(slot) = self.r.get_mut(self.len) {
+                        *slot = x;
+                        self.len += 1;
+                    }
+                }
+            }
+            /// Bernstein coefficients on [0, 1] of the power-form polynomial `a`.
+            #[inline(always)]
+            pub fn to_bernstein(a: &[f64; #n1]) -> [f64; #n1] {
+                [#(#bern),*]
+            }
+            /// de Casteljau halving at 1/2: the Bernstein coefficients on both halves.
+            #[inline(always)]
+            fn split(b: &[f64; #n1]) -> ([f64; #n1], [f64; #n1]) {
+                #(#split)*
+                ([#(#left),*], [#(#right),*])
+            }
+            /// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
+            #[inline(always)]
+            fn variations(b: &[f64; #n1]) -> (u32, bool) {
+                let mut v = 0u32;
+                let mut last = 0.0f64;
+                let mut first_pos = false;
+                #(#var_steps)*
+                (v, first_pos)
+            }
+            #[inline(always)]
+            fn fd(a: &[f64; #n1], x: f64) -> (f64, f64) {
+                #(#fd)*
+                (f, d)
+            }
+            /// Bracketed Newton in `[lo, hi]`, where the polynomial has the sign `pos_at_lo`
+            /// just right of `lo`.
+            #[inline(always)]
+            fn solve(a: &[f64; #n1], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+                let (mut lo, mut hi) = (lo, hi);
+                let mut x = 0.5 * (lo + hi);
+                let mut done = false;
+                #(#steps)*
+                x
+            }
+            #(#cells)*
+            /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1] (see the module).
+            pub fn unit_roots(a: &[f64; #n1]) -> Roots {
+                let mut out = Roots { r: [0.0; #cap], len: 0, unresolved_hi: -1.0 };
+                let b = to_bernstein(a);
+                cell0(a, &b, 0.0, 1.0, &mut out);
+                out
+            }
+        }
+    }
+}
+
+/// The extrema over tau in [0, 1] of `T_i = P_i / D^3`, straight-line: the ends and every
+/// root of `N_i`.
+fn emit_sa_extrema(shape: Shape) -> TokenStream {
+    let (np, nn) = tau_sizes(shape);
+    let m = format_ident!("bern{}", nn - 1);
+    let (npl, nnl, ndl) = (lit(np), lit(nn), lit(shape.nd));
+    let hp: Vec<TokenStream> = (0..np - 1)
+        .rev()
+        .map(|k| {
+            let kl = lit(k);
+            quote! { v = v * x + p[#kl]; }
+        })
+        .collect();
+    let hd: Vec<TokenStream> = (0..shape.nd - 1)
+        .rev()
+        .map(|k| {
+            let kl = lit(k);
+            quote! { e = e * x + d[#kl]; }
+        })
+        .collect();
+    let (top_p, top_d) = (lit(np - 1), lit(shape.nd - 1));
+    let cands: Vec<TokenStream> = (0..2 * (nn - 1))
+        .map(|k| {
+            let kl = lit(k);
+            quote! {
+                if #kl < r.len {
+                    let x = r.r[#kl];
+                    let v = t_at(p, d, x);
+                    if v > hi.0 { hi = (v, x); }
+                    if v < lo.0 { lo = (v, x); }
+                }
+            }
+        })
+        .collect();
+    quote! {
+        /// `P(x) / D(x)^3`.
+        #[inline(always)]
+        pub fn t_at(p: &[f64; #npl], d: &[f64; #ndl], x: f64) -> f64 {
+            let mut v = p[#top_p];
+            #(#hp)*
+            let mut e = d[#top_d];
+            #(#hd)*
+            v / (e * e * e)
+        }
+        /// Extrema over tau in [0, 1] of `T = P / D^3` (requires `D > 0` there): the ends and
+        /// every real root of `N` (`dT/dtau = N / D^4`).
+        pub fn sa_extrema(p: &[f64; #npl], d: &[f64; #ndl], n: &[f64; #nnl]) -> super::extrema::Extremum {
+            let r = super::#m::unit_roots(n);
+            let v0 = t_at(p, d, 0.0);
+            let v1 = t_at(p, d, 1.0);
+            let mut hi = (v0, 0.0);
+            let mut lo = (v0, 0.0);
+            if v1 > hi.0 { hi = (v1, 1.0); }
+            if v1 < lo.0 { lo = (v1, 1.0); }
+            #(#cands)*
+            super::extrema::Extremum { min: lo.0, at_min: lo.1, max: hi.0, at_max: hi.1 }
+        }
+    }
+}
+
+/// The small-angle module of one degree pair (`sa59`, `sa37`).
+pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
+    let shape = Shape::of(pair);
+    let (np, nn) = tau_sizes(shape);
+    let at = Atoms::new();
+    let pcs = emit_pieces(sy, pair, shape);
+    let sa_at = emit_sa_at(&at, shape);
+    let wit = emit_sa_witness(shape);
+    let ext = emit_sa_extrema(shape);
+    let m = format_ident!("sa{}", &pair.module()[1..]);
+    let (npl, nnl, ndl, nxl) = (lit(np), lit(nn), lit(shape.nd), lit(shape.nx));
+    let doc = format!(
+        " Small-angle model (5) kernel of degrees {}: T_i = P_i / D^3 with P_i of degree {}, dT_i/dtau = N_i / D^4 with N_i of degree {}.",
+        pair.name(),
+        np - 1,
+        nn - 1
+    );
+    quote! {
+        #[doc = #doc]
+        pub mod #m {
+            use crate::FlatState;
+            /// Coefficients in tau of `P_i`.
+            pub const NP: usize = #npl;
+            /// Coefficients in tau of `N_i`.
+            pub const NN: usize = #nnl;
+            /// Coefficients in tau of `D` and `Psi`.
+            pub const ND: usize = #ndl;
+            /// Coefficients in tau of `X`, `Y`.
+            pub const NX: usize = #nxl;
+            #pcs
+            #sa_at
+            #wit
+            #ext
+        }
+    }
+}
+
+/// Every small-angle item of the generated file: the root isolation modules and both pairs.
+pub fn emit_all(sy: &Syms) -> TokenStream {
+    let mut degs: Vec<usize> = Pair::ALL
+        .iter()
+        .map(|&p| tau_sizes(Shape::of(p)).1 - 1)
+        .collect();
+    degs.push(WITNESS_DEGREE);
+    degs.sort_unstable();
+    degs.dedup();
+    let isol: Vec<TokenStream> = degs.iter().map(|&n| emit_isolation(n)).collect();
+    let pairs: Vec<TokenStream> = Pair::ALL.iter().map(|&p| emit_pair(sy, p)).collect();
+    let quad = emit_quadrature();
+    quote! {
+        #quad
+        #(#isol)*
+        #(#pairs)*
+    }
+}
+
+/// Nodes and weights of the `n`-point Gauss-Legendre rule on [0, 1] (Newton on the
+/// Legendre polynomial from the Chebyshev guesses, in f64).
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0f64, x);
+            for k in 2..=n {
+                let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        let w = 2.0 / ((1.0 - x * x) * dp * dp);
+        out.push((0.5 * (1.0 - x), 0.5 * w));
+    }
+    out
+}
+
+/// Points of the quadrature of the energy (34) under (5).
+pub const QUADRATURE_POINTS: usize = 24;
+
+/// `pub const GAUSS_LEGENDRE: [(f64, f64); QUADRATURE_POINTS]` on [0, 1].
+pub fn emit_quadrature() -> TokenStream {
+    let pts: Vec<TokenStream> = gauss_legendre(QUADRATURE_POINTS)
+        .into_iter()
+        .map(|(x, w)| {
+            let (x, w) = (codegen::float_literal(x), codegen::float_literal(w));
+            quote! { (#x, #w) }
+        })
+        .collect();
+    let n = lit(QUADRATURE_POINTS);
+    quote! {
+        /// Gauss-Legendre nodes and weights on [0, 1] (node, weight), for the energy (34)
+        /// under the small-angle model (5), whose thrusts are rational in tau.
+        pub const GAUSS_LEGENDRE: [(f64, f64); #n] = [#(#pts),*];
+    }
+}

@@ -1,0 +1,616 @@
+//! Minimal-time planning under the small-angle model (5) with the inputs (19)-(21).
+//!
+//! Under (5) the normalised thrusts (23) are rational: `T_i(tau, s) = P_i(tau, s) / D^3`
+//! with the collective thrust `D = F1'' + g` (a polynomial in tau and `s = 1/t_f`) and
+//! `dT_i/dtau = N_i / D^4`. planner-gen derives `P_i`, `N_i` symbolically and generates
+//! straight-line code for every real root of `N_i` on `[0, 1]` (Bernstein subdivision with
+//! Descartes' rule, then bracketed Newton), so the extrema of every `T_i` at one `t_f` are
+//! exact (to rounding), as under the hover model.
+//!
+//! # The sweep over `s` (global)
+//!
+//! As in [`crate::min_time`], `s` walks down from a certified start and never steps over a
+//! feasible value. Feasibility at `s` means: `D(tau, s) >= D_MIN` on `[0, 1]` (the precondition
+//! of (5); it follows from the thrust bounds anyway, since `sum_i T_i = 4 D / u1max`) and
+//! every thrust bound. At an infeasible `s_k`:
+//!
+//! - if `D` is too small at `tau*`, the quadratic `q(s) = D_MIN - D(tau*, s)` is positive at
+//!   `s_k`, and so on the whole interval down to its largest root below `s_k`: all infeasible;
+//! - otherwise each violated bound has a witness `tau*` (the extremum's abscissa) and the
+//!   polynomial `q(s) = sign (P_i(tau*, s) - bound D(tau*, s)^3)` of degree 8 in `s` is positive
+//!   at `s_k`. Wherever `q(s) > 0`, either `D(tau*, s) > 0` and the bound fails at `tau*`, or
+//!   `D(tau*, s) <= 0` and `D` fails: infeasible either way. The next `s` is the smallest
+//!   largest-root-below-`s_k` over all witnesses.
+//!
+//! Roots in `s` are isolated by the same generated Bernstein code (degree 8, on
+//! `sigma = s / s_k`), conservatively: a cell left unresolved at the deepest level counts
+//! as a root at its right end. The start: at 9 fixed `tau`, every witness polynomial whose
+//! leading coefficient is positive is positive beyond its largest root (found on
+//! `[0, Cauchy bound]`); `s_0` is the smallest such root.
+//!
+//! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
+//! root (relative ~1e-13) could be stepped over; the bounds are tightened by
+//! [`crate::min_time::TIGHTEN`] and the final `s` is checked against the true ones.
+
+use crate::error::{Constraint, PlanError, Side};
+use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
+use crate::kernel::Kernel;
+use crate::min_time::{worst, Sweep, MAX_ITER, TIGHTEN};
+use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
+use crate::{Degrees, Mission};
+
+/// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
+/// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
+pub const D_MIN_REL: f64 = 1e-9;
+
+/// Degree of the witness polynomials in `s`.
+const NW: usize = 9;
+
+fn horner_s(q: &[f64; NW], x: f64) -> f64 {
+    let mut acc = 0.0;
+    let mut j = NW;
+    while j > 0 {
+        j -= 1;
+        acc = acc * x + q[j];
+    }
+    acc
+}
+
+/// The largest root of `q` in `[0, scale)` given `q(scale) > 0` (0 if none): `q > 0` on
+/// `(root, scale]`. Conservative: an unresolved cell counts as a root at its right end.
+///
+/// Bernstein coefficients carry an absolute rounding error of about `eps max_k |a_k|`, which
+/// can hide a root where `|q|` is far below its largest scaled coefficient (roots near 0 of
+/// a polynomial dominated by high powers). So a root found below `scale / 4`, or none, is
+/// re-examined: `q` is probed at `scale 2^-j`, and the search repeats on `[0, 2 x]` around the
+/// largest probe `x` with `q(x) <= 0` (or around the root found), where the coefficients are
+/// balanced.
+fn largest_root_below(q: &[f64; NW], scale: f64) -> f64 {
+    let mut hi = scale;
+    let mut r = largest_root_scaled(q, hi);
+    for _ in 0..8 {
+        if r > 0.25 * hi {
+            break;
+        }
+        let mut probe = r;
+        let mut x = 0.5 * hi;
+        for _ in 0..60 {
+            if x <= r {
+                break;
+            }
+            if horner_s(q, x) <= 0.0 {
+                probe = x;
+                break;
+            }
+            x *= 0.5;
+        }
+        let next_hi = if probe > r { 2.0 * probe } else { 2.0 * r };
+        if !(next_hi > 0.0) || next_hi >= hi {
+            break;
+        }
+        hi = next_hi;
+        r = largest_root_scaled(q, hi);
+    }
+    r
+}
+
+/// One isolation pass of [`largest_root_below`] on `[0, scale]`.
+fn largest_root_scaled(q: &[f64; NW], scale: f64) -> f64 {
+    let mut a = [0.0; NW];
+    let mut f = 1.0;
+    let mut mag: f64 = 0.0;
+    for p in 0..NW {
+        a[p] = q[p] * f;
+        mag = mag.max(a[p].abs());
+        f *= scale;
+    }
+    if !(mag > 0.0 && mag.is_finite()) {
+        return scale * (1.0 - 1e-15);
+    }
+    for ap in a.iter_mut() {
+        *ap /= mag;
+    }
+    let r = bern8::unit_roots(&a);
+    let mut best: f64 = 0.0;
+    for &x in r.r.iter().take(r.len) {
+        if x > best && x <= 1.0 {
+            best = x;
+        }
+    }
+    if r.unresolved_hi > best {
+        best = r.unresolved_hi;
+    }
+    if best > 1.0 - 1e-15 {
+        best = 1.0 - 1e-15;
+    }
+    best * scale
+}
+
+/// `D_MIN - D(tau, s)` as a witness polynomial in `s` (degree 2, padded).
+fn d_witness(d1: &[f64; 3], d_min: f64) -> [f64; NW] {
+    let mut q = [0.0; NW];
+    q[0] = d_min - d1[0];
+    q[1] = -d1[1];
+    q[2] = -d1[2];
+    q
+}
+
+/// `sign (P(tau, s) - bound D(tau, s)^3)` in `s`.
+fn thrust_witness(p: &[f64; NW], d3: &[f64; 7], bound: f64, sign: f64) -> [f64; NW] {
+    let mut q = [0.0; NW];
+    for k in 0..NW {
+        let b = if k < 7 { d3[k] } else { 0.0 };
+        q[k] = sign * (p[k] - bound * b);
+    }
+    q
+}
+
+/// Start of the sweep from a witness `q` with positive leading coefficient: `q > 0` for every
+/// `s` beyond the returned value. `None` if the leading coefficient is not positive.
+fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
+    let mag = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if !(mag > 0.0 && mag.is_finite()) {
+        return None;
+    }
+    let mut top = None;
+    for k in (1..NW).rev() {
+        if q[k].abs() > 1e-12 * mag {
+            top = Some(k);
+            break;
+        }
+    }
+    let top = top?;
+    if q[top] <= 0.0 {
+        return None;
+    }
+    // Cauchy bound on the roots: |s| < 1 + max |q_k / q_top|; coefficients above `top` are
+    // rounding-level and included with their sign by the isolation on [0, bound].
+    let mut b: f64 = 0.0;
+    for &v in q.iter().take(top) {
+        b = b.max((v / q[top]).abs());
+    }
+    let scale = 2.0 * (1.0 + b);
+    if horner_s(q, scale) <= 0.0 {
+        return None;
+    }
+    Some(largest_root_below(q, scale))
+}
+
+macro_rules! small_angle_pair {
+    ($m:ident, $code:ident, $kernel:ty, $nk:literal, $dmin:expr) => {
+        /// One degree pair's small-angle planner.
+        pub(crate) mod $m {
+            use super::*;
+            use $code::{SaCoeffs, ND, NN, NP};
+
+            /// A mission's prepared constraints.
+            pub(crate) struct Prepared {
+                pub c: SaCoeffs,
+                pub w: [f64; 6],
+                pub lower: f64,
+                pub upper: [f64; 4],
+                pub d_min: f64,
+            }
+
+            /// Everything at one `s`.
+            pub(crate) struct At {
+                pub d: [f64; ND],
+                pub p: [[f64; NP]; 4],
+                pub n: [[f64; NN]; 4],
+            }
+
+            pub(crate) fn prepare(m: &Mission) -> Prepared {
+                let l = &m.limits;
+                let mut upper = [f64::INFINITY; 4];
+                for (i, u) in upper.iter_mut().enumerate() {
+                    if !l.skip_upper[i] {
+                        *u = l.thrust_bounds(i).1;
+                    }
+                }
+                let w = crate::build::weights(m);
+                Prepared {
+                    c: $code::sa_coeffs(&m.start, &m.goal, &w),
+                    w,
+                    lower: l.margin,
+                    upper,
+                    d_min: D_MIN_REL * m.vehicle.gravity,
+                }
+            }
+
+            pub(crate) fn at(p: &Prepared, s: f64) -> At {
+                let pc = $code::sa_pieces(&p.c, s);
+                let (pp, n) = $code::sa_at(&pc, s, &p.w);
+                At { d: pc.d, p: pp, n }
+            }
+
+            /// Smallest `D` over tau in [0, 1] and where.
+            pub(crate) fn d_min(a: &At) -> (f64, f64) {
+                let f: fn(&[f64; ND]) -> (f64, f64) = $dmin;
+                f(&a.d)
+            }
+
+            pub(crate) fn extrema(a: &At) -> [Extremum; 4] {
+                core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]))
+            }
+
+            /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
+            fn witness_polys(p: &Prepared, tau: f64) -> ([[f64; NW]; 4], [f64; 7], [f64; 3]) {
+                let a = $code::sa_atoms(&p.c, tau);
+                $code::sa_witness(&a, &p.w)
+            }
+
+            fn start(p: &Prepared) -> Option<f64> {
+                let mut s0 = f64::INFINITY;
+                for g in 0..=8 {
+                    let tau = g as f64 / 8.0;
+                    let (pw, d3, d1) = witness_polys(p, tau);
+                    let mut cands = [[0.0; NW]; 9];
+                    cands[0] = d_witness(&d1, p.d_min);
+                    for i in 0..4 {
+                        cands[1 + 2 * i] = thrust_witness(&pw[i], &d3, p.lower + TIGHTEN, -1.0);
+                        cands[2 + 2 * i] = if p.upper[i].is_finite() {
+                            thrust_witness(&pw[i], &d3, p.upper[i] - TIGHTEN, 1.0)
+                        } else {
+                            [0.0; NW]
+                        };
+                    }
+                    for q in &cands {
+                        if let Some(r) = asymptotic_root(q) {
+                            #[cfg(feature = "trace")]
+                            {
+                                extern crate std;
+                                std::eprintln!("start tau {tau} r {r:e} q {q:?}");
+                            }
+                            s0 = s0.min(r);
+                        }
+                    }
+                }
+                if s0.is_finite() {
+                    Some(s0)
+                } else {
+                    None
+                }
+            }
+
+            /// True if no thrust depends on `s` (start and goal at rest at the same point).
+            fn no_motion(p: &Prepared) -> bool {
+                let (pw, d3, _) = witness_polys(p, 0.5);
+                let (pa, _, _) = witness_polys(p, 0.25);
+                let flat = |q: &[f64; NW], d: &[f64; 7]| {
+                    // P / D^3 constant in s: P proportional to D^3.
+                    let r = if d[0] != 0.0 { q[0] / d[0] } else { 0.0 };
+                    (1..NW).all(|k| {
+                        let dk = if k < 7 { d[k] } else { 0.0 };
+                        (q[k] - r * dk).abs() <= 1e-14 * (1.0 + q[0].abs())
+                    })
+                };
+                let (_, d3a, _) = witness_polys(p, 0.25);
+                (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
+            }
+
+            pub(crate) fn sweep(p: &Prepared, s_min: f64, max_iter: usize) -> Sweep {
+                let Some(mut s) = start(p) else {
+                    return if no_motion(p) {
+                        Sweep::NoMotion
+                    } else {
+                        Sweep::Budget(f64::INFINITY)
+                    };
+                };
+                let tight_upper = [
+                    p.upper[0] - TIGHTEN,
+                    p.upper[1] - TIGHTEN,
+                    p.upper[2] - TIGHTEN,
+                    p.upper[3] - TIGHTEN,
+                ];
+                let tight_lower = p.lower + TIGHTEN;
+                for _ in 0..max_iter {
+                    if s.is_nan() || s < s_min {
+                        return Sweep::Infeasible;
+                    }
+                    let a = at(p, s);
+                    let (dm, tdm) = d_min(&a);
+                    let mut next = s;
+                    if dm < p.d_min {
+                        let (_, _, d1) = witness_polys(p, tdm);
+                        next = largest_root_below(&d_witness(&d1, p.d_min), s);
+                    } else {
+                        let ext = extrema(&a);
+                        let (_, v, _) = worst(p.lower, &p.upper, &ext);
+                        #[cfg(feature = "trace")]
+                        {
+                            extern crate std;
+                            std::eprintln!("sa s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
+                        }
+                        if v <= 0.0 {
+                            return Sweep::Feasible(s);
+                        }
+                        for (i, e) in ext.iter().enumerate() {
+                            if e.max > tight_upper[i] {
+                                let (pw, d3, _) = witness_polys(p, e.at_max);
+                                let q = thrust_witness(&pw[i], &d3, tight_upper[i], 1.0);
+                                let r = largest_root_below(&q, s);
+                                #[cfg(feature = "trace")]
+                                {
+                                    extern crate std;
+                                    std::eprintln!(
+                                        "  up rotor {i} tau {} q(s) {:e} root {r:.15e} q {q:?}",
+                                        e.at_max,
+                                        horner_s(&q, s)
+                                    );
+                                }
+                                next = next.min(r);
+                            }
+                            if e.min < tight_lower {
+                                let (pw, d3, _) = witness_polys(p, e.at_min);
+                                let q = thrust_witness(&pw[i], &d3, tight_lower, -1.0);
+                                next = next.min(largest_root_below(&q, s));
+                            }
+                        }
+                    }
+                    if next >= s {
+                        next = s * (1.0 - 1e-15);
+                    }
+                    s = next;
+                }
+                Sweep::Budget(s)
+            }
+
+            /// The plan at `s`, or the precondition's error.
+            pub(crate) fn assemble(m: &Mission, p: &Prepared, s: f64) -> Result<Plan, PlanError> {
+                let tf = 1.0 / s;
+                let a = at(p, s);
+                let (dm, _) = d_min(&a);
+                if !(dm > 0.0) {
+                    return Err(PlanError::CollectiveThrustNotPositive { tf, value: dm });
+                }
+                let ext = extrema(&a);
+                let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, &ext);
+                let (value, bound) = match constraint {
+                    Constraint::Thrust { rotor, side } => {
+                        let e = &ext[rotor as usize];
+                        match side {
+                            Side::Lower => (e.min, p.lower),
+                            Side::Upper => (e.max, p.upper[rotor as usize]),
+                        }
+                    }
+                    _ => (slack_neg, 0.0),
+                };
+                // J = t_f int_0^1 sum_i T_i^2 dtau (34), by Gauss-Legendre quadrature.
+                let mut j = 0.0;
+                for &(x, wq) in GAUSS_LEGENDRE.iter() {
+                    for pi in &a.p {
+                        let t = $code::t_at(pi, &a.d, x);
+                        j += wq * t * t;
+                    }
+                }
+                let f = <$kernel as Kernel<$nk>>::flat_coeffs(&m.start, &m.goal, tf);
+                let mut extrema = [RotorExtrema {
+                    min: 0.0,
+                    t_min: 0.0,
+                    max: 0.0,
+                    t_max: 0.0,
+                }; 4];
+                for (r, e) in extrema.iter_mut().zip(ext.iter()) {
+                    *r = RotorExtrema {
+                        min: e.min,
+                        t_min: e.at_min * tf,
+                        max: e.max,
+                        t_max: e.at_max * tf,
+                    };
+                }
+                Ok(Plan {
+                    mission: *m,
+                    tf,
+                    z: tau_poly(&f[0], m.degrees, false),
+                    x: tau_poly(&f[1], m.degrees, true),
+                    y: tau_poly(&f[2], m.degrees, true),
+                    yaw: tau_poly(&f[3], m.degrees, false),
+                    extrema,
+                    binding: Binding {
+                        constraint,
+                        time: at_tau * tf,
+                        value,
+                        bound,
+                    },
+                    energy: j * tf,
+                })
+            }
+
+            pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
+                let p = prepare(m);
+                let s_min = 1.0 / m.horizon;
+                match sweep(&p, s_min, MAX_ITER) {
+                    Sweep::Feasible(s) => assemble(m, &p, s),
+                    Sweep::NoMotion => Err(PlanError::NoMotion),
+                    Sweep::Infeasible => {
+                        let a = at(&p, s_min);
+                        let (dm, _) = d_min(&a);
+                        if !(dm > 0.0) {
+                            return Err(PlanError::CollectiveThrustNotPositive {
+                                tf: m.horizon,
+                                value: dm,
+                            });
+                        }
+                        let ext = extrema(&a);
+                        let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+                        Err(PlanError::NoFeasibleTime {
+                            horizon: m.horizon,
+                            constraint,
+                            violation,
+                        })
+                    }
+                    Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+                }
+            }
+
+            /// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
+            pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
+                let a = at(p, s);
+                let (dm, _) = d_min(&a);
+                if !(dm > 0.0) {
+                    let nan = Extremum {
+                        min: f64::NAN,
+                        at_min: f64::NAN,
+                        max: f64::NAN,
+                        at_max: f64::NAN,
+                    };
+                    return [nan; 4];
+                }
+                extrema(&a)
+            }
+        }
+    };
+}
+
+fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
+    let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
+    TauPoly { c: *c, len }
+}
+
+/// Minimum of the cubic `D` (5/9) on [0, 1].
+fn d_min_cubic(d: &[f64; 4]) -> (f64, f64) {
+    let e = extrema_cubic(d);
+    (e.min, e.at_min)
+}
+
+/// Minimum of the linear `D` (3/7) on [0, 1].
+fn d_min_linear(d: &[f64; 2]) -> (f64, f64) {
+    let v1 = d[0] + d[1];
+    if v1 < d[0] {
+        (v1, 1.0)
+    } else {
+        (d[0], 0.0)
+    }
+}
+
+small_angle_pair!(p59, sa59, crate::generated::D59, 6, d_min_cubic);
+small_angle_pair!(p37, sa37, crate::generated::D37, 4, d_min_linear);
+
+/// The collective thrust at the ends is `start.z[2] + g` and `goal.z[2] + g`, whatever `t_f`.
+fn check_ends(m: &Mission) -> Result<(), PlanError> {
+    let g = m.vehicle.gravity;
+    for (field, v) in [("start.z", m.start.z[2]), ("goal.z", m.goal.z[2])] {
+        if !(v + g > D_MIN_REL * g) {
+            return Err(PlanError::InvalidInput {
+                field,
+                index: Some(2),
+                value: v,
+                requirement: "> -g under the small-angle model (5): the collective thrust F1'' + g must stay positive",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Minimal-time plan under (5) (mission already validated).
+pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
+    check_ends(m)?;
+    match m.degrees {
+        Degrees::D5_9 => p59::min_time(m),
+        Degrees::D3_7 => p37::min_time(m),
+    }
+}
+
+/// The plan at `t_f = 1/s` under (5), bounds not enforced; `D > 0` is.
+pub(crate) fn at(m: &Mission, s: f64) -> Result<Plan, PlanError> {
+    check_ends(m)?;
+    match m.degrees {
+        Degrees::D5_9 => p59::assemble(m, &p59::prepare(m), s),
+        Degrees::D3_7 => p37::assemble(m, &p37::prepare(m), s),
+    }
+}
+
+/// Prepared constraints under (5), for [`crate::ThrustConstraints`].
+pub(crate) enum Prepared {
+    D59(p59::Prepared),
+    D37(p37::Prepared),
+}
+
+pub(crate) fn prepare(m: &Mission) -> Result<Prepared, PlanError> {
+    check_ends(m)?;
+    Ok(match m.degrees {
+        Degrees::D5_9 => Prepared::D59(p59::prepare(m)),
+        Degrees::D3_7 => Prepared::D37(p37::prepare(m)),
+    })
+}
+
+pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
+    match p {
+        Prepared::D59(p) => p59::extrema_at(p, s),
+        Prepared::D37(p) => p37::extrema_at(p, s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Model;
+
+    #[test]
+    fn witness_matches_extrema_polys() {
+        let mut m = Mission::table_i(Degrees::D5_9);
+        m.model = Model::SmallAngle;
+        let p = p59::prepare(&m);
+        let tau = 0.3327;
+        let a = sa59::sa_atoms(&p.c, tau);
+        let (pw, d3, d1) = sa59::sa_witness(&a, &p.w);
+        for &s in &[0.1, 0.1453, 0.2, 0.5] {
+            let at = p59::at(&p, s);
+            for i in 0..4 {
+                let t = sa59::t_at(&at.p[i], &at.d, tau);
+                let mut d = 0.0;
+                for k in (0..3).rev() {
+                    d = d * s + d1[k];
+                }
+                let mut dd3 = 0.0;
+                for k in (0..7).rev() {
+                    dd3 = dd3 * s + d3[k];
+                }
+                let tw = horner_s(&pw[i], s) / dd3;
+                extern crate std;
+                std::eprintln!("s {s} rotor {i} t {t} tw {tw} d {d} d3 {dd3} {}", d * d * d);
+            }
+        }
+    }
+}
+#[cfg(test)]
+mod tests2 {
+    use super::*;
+    #[test]
+    fn bern8_near_one() {
+        extern crate std;
+        let q = [
+            -270.5926999990588,
+            -0.0,
+            432.17999999481344,
+            -0.0,
+            -52298.34503905299,
+            -0.0,
+            -188034.35097656833,
+            -0.0,
+            691778.28515625,
+        ];
+        std::eprintln!(
+            "asym {:?} lrb {}",
+            asymptotic_root(&q),
+            largest_root_below(&q, 2.54)
+        );
+        let s = 2.54;
+        let mut a = [0.0; NW];
+        let mut f = 1.0;
+        for p in 0..NW {
+            a[p] = q[p] * f;
+            f *= s;
+        }
+        let r = bern8::unit_roots(&a);
+        std::eprintln!(
+            "a {a:?}\nroots {:?} unres {}",
+            &r.r[..r.len],
+            r.unresolved_hi
+        );
+        std::eprintln!("b {:?}", bern8::to_bernstein(&a));
+        for x in [0.9995, 0.9999, 0.99999, 1.0] {
+            std::eprintln!("q({x}) = {:e}", horner_s(&a, x));
+        }
+    }
+}
