@@ -604,10 +604,13 @@ pub fn emit_isolation(n: usize) -> TokenStream {
                 done = true;
             } else {
                 if (f > 0.0) == pos_at_lo { lo = x; } else { hi = x; }
-                let xn = x - f / d;
+                let step = f / d;
+                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON {
+                    done = true;
+                }
+                let xn = x - step;
                 // Newton inside the bracket, else bisection of the bracket.
-                let xn = if xn > lo && xn < hi { xn } else { 0.5 * (lo + hi) };
-                if libm::fabs(xn - x) <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON { done = true; }
+                let xn = if done { x } else if xn > lo && xn < hi { xn } else { 0.5 * (lo + hi) };
                 x = xn;
             }
         }

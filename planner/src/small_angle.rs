@@ -343,7 +343,13 @@ macro_rules! small_angle_pair {
                             if e.min < tight_lower {
                                 let (pw, d3, _) = witness_polys(p, e.at_min);
                                 let q = thrust_witness(&pw[i], &d3, tight_lower, -1.0);
-                                next = next.min(largest_root_below(&q, s));
+                                let r = largest_root_below(&q, s);
+                                #[cfg(feature = "trace")]
+                                {
+                                    extern crate std;
+                                    std::eprintln!("  lo rotor {i} tau {} q(s) {:e} root {r:.15e} s {s:?} q {q:?}", e.at_min, horner_s(&q, s));
+                                }
+                                next = next.min(r);
                             }
                         }
                     }
@@ -546,39 +552,50 @@ mod tests {
     use super::*;
     use crate::Model;
 
+    /// The witness polynomials in `s` (at one tau) agree with the tau-polynomials at one `s`.
     #[test]
     fn witness_matches_extrema_polys() {
         let mut m = Mission::table_i(Degrees::D5_9);
         m.model = Model::SmallAngle;
+        m.start.z[1] = 0.7;
+        m.start.x[3] = -0.4;
         let p = p59::prepare(&m);
-        let tau = 0.3327;
-        let a = sa59::sa_atoms(&p.c, tau);
-        let (pw, d3, d1) = sa59::sa_witness(&a, &p.w);
-        for &s in &[0.1, 0.1453, 0.2, 0.5] {
-            let at = p59::at(&p, s);
-            for i in 0..4 {
-                let t = sa59::t_at(&at.p[i], &at.d, tau);
-                let mut d = 0.0;
-                for k in (0..3).rev() {
-                    d = d * s + d1[k];
-                }
+        for &tau in &[0.0, 0.3327, 0.81, 1.0] {
+            let a = sa59::sa_atoms(&p.c, tau);
+            let (pw, d3, _) = sa59::sa_witness(&a, &p.w);
+            for &s in &[0.1, 0.1453, 0.2, 0.5] {
+                let at = p59::at(&p, s);
                 let mut dd3 = 0.0;
                 for k in (0..7).rev() {
                     dd3 = dd3 * s + d3[k];
                 }
-                let tw = horner_s(&pw[i], s) / dd3;
-                extern crate std;
-                std::eprintln!("s {s} rotor {i} t {t} tw {tw} d {d} d3 {dd3} {}", d * d * d);
+                for i in 0..4 {
+                    let t = sa59::t_at(&at.p[i], &at.d, tau);
+                    let tw = horner_s(&pw[i], s) / dd3;
+                    assert!((t - tw).abs() < 1e-9 * (1.0 + t.abs()), "{t} {tw}");
+                }
             }
         }
     }
-}
-#[cfg(test)]
-mod tests2 {
-    use super::*;
+
+    /// A root at the current point's scale, found to full precision (Newton must not be
+    /// thrown off once converged).
     #[test]
-    fn bern8_near_one() {
-        extern crate std;
+    fn witness_root_to_full_precision() {
+        let q = [
+            -187.08141776195228,
+            -53.18377301769715,
+            8977.755334782723,
+            6754.195013969237,
+            466977.75521890016,
+            124943.90392197846,
+            -6748475.860820329,
+            -1037926.9904873751,
+            22087524.784223933,
+        ];
+        let r = largest_root_below(&q, 0.14510873702003188);
+        assert!(horner_s(&q, r).abs() < 1e-10, "{r} {}", horner_s(&q, r));
+        // Badly scaled: the root far below the scale.
         let q = [
             -270.5926999990588,
             -0.0,
@@ -590,27 +607,8 @@ mod tests2 {
             -0.0,
             691778.28515625,
         ];
-        std::eprintln!(
-            "asym {:?} lrb {}",
-            asymptotic_root(&q),
-            largest_root_below(&q, 2.54)
-        );
-        let s = 2.54;
-        let mut a = [0.0; NW];
-        let mut f = 1.0;
-        for p in 0..NW {
-            a[p] = q[p] * f;
-            f *= s;
-        }
-        let r = bern8::unit_roots(&a);
-        std::eprintln!(
-            "a {a:?}\nroots {:?} unres {}",
-            &r.r[..r.len],
-            r.unresolved_hi
-        );
-        std::eprintln!("b {:?}", bern8::to_bernstein(&a));
-        for x in [0.9995, 0.9999, 0.99999, 1.0] {
-            std::eprintln!("q({x}) = {:e}", horner_s(&a, x));
-        }
+        let r = asymptotic_root(&q).unwrap();
+        assert!(horner_s(&q, r).abs() < 1e-8, "{r}");
+        assert!(horner_s(&q, 1.000001 * r) > 0.0);
     }
 }

@@ -19,3 +19,179 @@ fn table_i_model_5() {
     assert!((p37.tf - 7.4484).abs() < 1e-4, "{}", p37.tf);
     assert!((p59.tf - 6.8820).abs() < 1e-4, "{}", p59.tf);
 }
+
+use common::{dense_extrema, dense_violation, is_expected_refusal, Rng};
+use planner::{evaluate_at, FlatState, Limits, PlanError, ThrustConstraints, Vehicle};
+
+fn random_mission(r: &mut Rng, k: usize) -> Mission {
+    let degrees = if k % 2 == 0 {
+        Degrees::D5_9
+    } else {
+        Degrees::D3_7
+    };
+    let mass = r.range(1.0, 3.0);
+    let gravity = if r.next() < 0.5 { 9.8 } else { 9.81 };
+    let hover = r.range(0.3, 0.6);
+    let vehicle = Vehicle {
+        mass,
+        arm: r.range(0.15, 0.35),
+        inertia: [r.range(0.5, 3.0), r.range(0.5, 3.0), r.range(0.8, 4.0)],
+        yaw_moment: r.range(0.5, 1.5),
+        thrust_max: mass * gravity / (4.0 * hover),
+        gravity,
+    };
+    let (kz, kxy) = (degrees.k_z(), degrees.k_xy());
+    let state = |r: &mut Rng, pos: f64, moving: bool| {
+        let mut s = FlatState::default();
+        let scales_xy = [pos, 2.0, 1.0, 0.8, 0.6];
+        let scales_z = [pos * 0.3, 0.8, 0.8];
+        let scales_yaw = [1.5, 0.4, 0.2];
+        for j in 0..=kxy {
+            let on = j == 0 || moving;
+            s.x[j] = if on { r.sym(scales_xy[j]) } else { 0.0 };
+            s.y[j] = if on { r.sym(scales_xy[j]) } else { 0.0 };
+        }
+        for j in 0..=kz {
+            let on = j == 0 || moving;
+            s.z[j] = if on { r.sym(scales_z[j]) } else { 0.0 };
+            s.yaw[j] = if on { r.sym(scales_yaw[j]) } else { 0.0 };
+        }
+        s
+    };
+    let moving_start = r.next() < 0.7;
+    let start = state(r, 10.0, moving_start);
+    let moving_goal = r.next() < 0.3;
+    let goal = state(r, 30.0, moving_goal);
+    let mut loss = [0.0; 4];
+    for l in loss.iter_mut() {
+        if r.next() < 0.4 {
+            *l = r.range(0.0, 0.2);
+        }
+    }
+    Mission {
+        degrees,
+        model: Model::SmallAngle,
+        vehicle,
+        start,
+        goal,
+        limits: Limits {
+            margin: r.range(0.0, 0.15),
+            loss,
+            ..Limits::default()
+        },
+        ..Mission::default()
+    }
+}
+
+/// 1200 random missions: the generated extrema equal dense evaluation of (19)-(21), (23)
+/// (10^5 points, golden-section refinement at every grid peak) to 1e-8; the plan holds its
+/// bounds and fails them at t_f (1 - 1e-6); no t_f on a coarse grid below it is feasible.
+#[test]
+fn random_missions_against_dense_evaluation() {
+    let mut r = Rng(0x5a5a_1234_dead_beef);
+    let (mut planned, mut refused, mut moving) = (0, 0, 0);
+    let mut worst_ext: f64 = 0.0;
+    for k in 0..1200 {
+        let m = random_mission(&mut r, k);
+        let p = match plan_min_time(&m) {
+            Ok(p) => p,
+            Err(e) => {
+                assert!(is_expected_refusal(&e), "mission {k}: unexpected {e}");
+                refused += 1;
+                continue;
+            }
+        };
+        planned += 1;
+        if m.start.x[1] != 0.0 {
+            moving += 1;
+        }
+        assert!(p.tf > 0.0 && p.tf.is_finite());
+        let d = dense_extrema(&p, 100_000);
+        let mut v = f64::NEG_INFINITY;
+        for i in 0..4 {
+            let (e, de) = (&p.extrema[i], &d[i]);
+            let err = (e.max - de.2).abs().max((e.min - de.0).abs());
+            worst_ext = worst_ext.max(err);
+            assert!(
+                err < 1e-8,
+                "mission {k} rotor {i}: generated {e:?} dense {de:?}"
+            );
+            let (lo, hi) = m.limits.thrust_bounds(i);
+            v = v.max(lo - de.0).max(de.2 - hi);
+        }
+        assert!(
+            v <= 1e-10,
+            "mission {k}: violated by {v:e} at t_f = {}",
+            p.tf
+        );
+        let below = evaluate_at(&m, p.tf * (1.0 - 1e-6));
+        let infeasible = match below {
+            Ok(b) => dense_violation(&b, 20_000) > 0.0,
+            Err(PlanError::CollectiveThrustNotPositive { .. }) => true,
+            Err(e) => panic!("mission {k}: {e}"),
+        };
+        assert!(
+            infeasible,
+            "mission {k}: still feasible at t_f (1 - 1e-6), t_f = {}",
+            p.tf
+        );
+        for g in 1..10 {
+            let t = p.tf * g as f64 / 10.0;
+            let ok = match evaluate_at(&m, t) {
+                Ok(q) => dense_violation(&q, 1000) <= 0.0,
+                Err(_) => false,
+            };
+            assert!(!ok, "mission {k}: t_f = {t} < {} is feasible", p.tf);
+        }
+    }
+    eprintln!("planned {planned} (moving starts {moving}), refused {refused}, worst extrema error {worst_ext:e}");
+    assert!(
+        planned >= 1000,
+        "only {planned} of 1200 random missions planned"
+    );
+}
+
+#[test]
+fn collective_thrust_precondition() {
+    let mut m = table_i_sa(Degrees::D5_9);
+    m.start.z[2] = -10.0;
+    match plan_min_time(&m) {
+        Err(PlanError::InvalidInput { field, index, .. }) => {
+            assert_eq!((field, index), ("start.z", Some(2)))
+        }
+        other => panic!("{other:?}"),
+    }
+    // A fast descent: F1'' + g < 0 in mid-flight at a short t_f.
+    let mut m = table_i_sa(Degrees::D5_9);
+    m.goal.z[0] = -40.0;
+    match evaluate_at(&m, 1.0) {
+        Err(PlanError::CollectiveThrustNotPositive { tf, value }) => {
+            assert_eq!(tf, 1.0);
+            assert!(value <= 0.0);
+        }
+        other => panic!("{other:?}"),
+    }
+    let p = plan_min_time(&m).unwrap();
+    assert!(p.tf > 1.0);
+    let c = ThrustConstraints::new(&m).unwrap();
+    assert!(c.extrema_at(1.0)[0].max.is_nan());
+    let e = c.extrema_at(p.tf);
+    for i in 0..4 {
+        assert!((e[i].max - p.extrema[i].max).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn energy_by_quadrature_matches_dense_trapezoid() {
+    let p = plan_min_time(&table_i_sa(Degrees::D5_9)).unwrap();
+    let n = 200_000;
+    let h = p.tf / n as f64;
+    let mut j = 0.0;
+    for k in 0..=n {
+        let t = p.thrust(k as f64 * h);
+        let w = if k == 0 || k == n { 0.5 } else { 1.0 };
+        j += w * t.iter().map(|x| x * x).sum::<f64>();
+    }
+    j *= h;
+    assert!((p.energy - j).abs() < 1e-8 * j, "{} vs {j}", p.energy);
+}
