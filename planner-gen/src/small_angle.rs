@@ -704,6 +704,7 @@ pub fn emit_isolation(n: usize) -> TokenStream {
                 let mut x = 0.5 * (lo + hi);
                 let mut done = false;
                 #(#steps)*
+                let _ = done;
                 x
             }
             #(#cells)*

@@ -32,6 +32,9 @@
 //! root (relative ~1e-13) could be stepped over; the bounds are tightened by
 //! [`crate::min_time::TIGHTEN`] and the final `s` is checked against the true ones.
 
+// `!(x > 0.0)` is meant: NaN fails the test.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
 use crate::kernel::Kernel;
@@ -145,9 +148,9 @@ fn thrust_witness(p: &[f64; NW], d3: &[f64; 7], bound: f64, sign: f64) -> [f64; 
     q
 }
 
-/// Start of the sweep from a witness `q` with positive leading coefficient: `q > 0` for every
-/// `s` beyond the returned value. `None` if the leading coefficient is not positive.
-fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
+/// Fujiwara's bound for a witness `q` with positive leading coefficient: `q > 0` for every
+/// `s` beyond it. `None` if the leading coefficient is not positive.
+fn asymptotic_bound(q: &[f64; NW]) -> Option<f64> {
     let mag = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if !(mag > 0.0 && mag.is_finite()) {
         return None;
@@ -163,18 +166,31 @@ fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
     if q[top] <= 0.0 {
         return None;
     }
-    // Cauchy bound on the roots: |s| < 1 + max |q_k / q_top|; coefficients above `top` are
-    // rounding-level and included with their sign by the isolation on [0, bound].
+    // Every root z has |z| <= 2 max_k |q_k / q_top|^(1 / (top - k)) (Fujiwara); the
+    // rounding-level coefficients above `top` are covered by the check below.
     let mut b: f64 = 0.0;
-    for &v in q.iter().take(top) {
-        b = b.max((v / q[top]).abs());
+    for (k, &v) in q.iter().enumerate().take(top) {
+        if v != 0.0 {
+            b = b.max(libm::pow((v / q[top]).abs(), 1.0 / (top - k) as f64));
+        }
     }
-    let scale = 2.0 * (1.0 + b);
+    let scale = 2.0 * b * (1.0 + 1e-9) + f64::MIN_POSITIVE;
     if horner_s(q, scale) <= 0.0 {
         return None;
     }
+    Some(scale)
+}
+
+/// The largest root of a witness beyond which it stays positive (see [`asymptotic_bound`]).
+#[cfg(test)]
+fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
+    let scale = asymptotic_bound(q)?;
     Some(largest_root_below(q, scale))
 }
+
+/// How many of the start candidates (smallest Fujiwara bounds first) get their largest root
+/// isolated; any candidate's root is a certified start, the smallest is the best.
+const START_REFINED: usize = 3;
 
 macro_rules! small_angle_pair {
     ($m:ident, $code:ident, $kernel:ty, $nk:literal, $dmin:expr) => {
@@ -240,29 +256,26 @@ macro_rules! small_angle_pair {
             }
 
             fn start(p: &Prepared) -> Option<f64> {
-                let mut s0 = f64::INFINITY;
+                // (bound, tau, candidate index) of the START_REFINED smallest bounds.
+                let mut best = [(f64::INFINITY, 0.0, 0usize); START_REFINED];
                 for g in 0..=8 {
                     let tau = g as f64 / 8.0;
                     let (pw, d3, d1) = witness_polys(p, tau);
-                    let mut cands = [[0.0; NW]; 9];
-                    cands[0] = d_witness(&d1, p.d_min);
-                    for i in 0..4 {
-                        cands[1 + 2 * i] = thrust_witness(&pw[i], &d3, p.lower + TIGHTEN, -1.0);
-                        cands[2 + 2 * i] = if p.upper[i].is_finite() {
-                            thrust_witness(&pw[i], &d3, p.upper[i] - TIGHTEN, 1.0)
-                        } else {
-                            [0.0; NW]
-                        };
-                    }
-                    for q in &cands {
-                        if let Some(r) = asymptotic_root(q) {
-                            #[cfg(feature = "trace")]
-                            {
-                                extern crate std;
-                                std::eprintln!("start tau {tau} r {r:e} q {q:?}");
+                    for (k, q) in start_candidates(p, &pw, &d3, &d1).iter().enumerate() {
+                        if let Some(b) = asymptotic_bound(q) {
+                            if b < best[START_REFINED - 1].0 {
+                                best[START_REFINED - 1] = (b, tau, k);
+                                best.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
                             }
-                            s0 = s0.min(r);
                         }
+                    }
+                }
+                let mut s0 = f64::INFINITY;
+                for &(b, tau, k) in &best {
+                    if b.is_finite() {
+                        let (pw, d3, d1) = witness_polys(p, tau);
+                        let q = start_candidates(p, &pw, &d3, &d1)[k];
+                        s0 = s0.min(largest_root_below(&q, b));
                     }
                 }
                 if s0.is_finite() {
@@ -270,6 +283,26 @@ macro_rules! small_angle_pair {
                 } else {
                     None
                 }
+            }
+
+            /// The witnesses of the D bound and of every thrust bound at one tau.
+            fn start_candidates(
+                p: &Prepared,
+                pw: &[[f64; NW]; 4],
+                d3: &[f64; 7],
+                d1: &[f64; 3],
+            ) -> [[f64; NW]; 9] {
+                let mut cands = [[0.0; NW]; 9];
+                cands[0] = d_witness(d1, p.d_min);
+                for i in 0..4 {
+                    cands[1 + 2 * i] = thrust_witness(&pw[i], d3, p.lower + TIGHTEN, -1.0);
+                    cands[2 + 2 * i] = if p.upper[i].is_finite() {
+                        thrust_witness(&pw[i], d3, p.upper[i] - TIGHTEN, 1.0)
+                    } else {
+                        [0.0; NW]
+                    };
+                }
+                cands
             }
 
             /// True if no thrust depends on `s` (start and goal at rest at the same point).
@@ -527,6 +560,7 @@ pub(crate) fn at(m: &Mission, s: f64) -> Result<Plan, PlanError> {
 }
 
 /// Prepared constraints under (5), for [`crate::ThrustConstraints`].
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum Prepared {
     D59(p59::Prepared),
     D37(p37::Prepared),
@@ -554,6 +588,7 @@ mod tests {
 
     /// The witness polynomials in `s` (at one tau) agree with the tau-polynomials at one `s`.
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn witness_matches_extrema_polys() {
         let mut m = Mission::table_i(Degrees::D5_9);
         m.model = Model::SmallAngle;

@@ -170,7 +170,10 @@ fn objectives_and_models_not_yet_available_are_refused_clearly() {
     let mut m = Mission::table_i(Degrees::D5_9);
     m.objective = Objective::Energy;
     assert!(plan(&m).unwrap_err().to_string().contains("objective"));
+    // The small-angle model (5) plans; with nothing to do it says so.
     let mut m = Mission::table_i(Degrees::D5_9);
     m.model = Model::SmallAngle;
-    assert!(plan(&m).unwrap_err().to_string().contains("model"));
+    assert!(plan(&m).is_ok());
+    m.goal = FlatState::default();
+    assert_eq!(err(&m), PlanError::NoMotion);
 }

@@ -1,5 +1,6 @@
 //! Planning under the small-angle model (5): the paper's Table I figures, and random
 //! missions (moving starts included) checked against dense evaluation of (19)-(21), (23).
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 use planner::{plan_min_time, Degrees, Mission, Model};
@@ -24,7 +25,7 @@ use common::{dense_extrema, dense_violation, is_expected_refusal, Rng};
 use planner::{evaluate_at, FlatState, Limits, PlanError, ThrustConstraints, Vehicle};
 
 fn random_mission(r: &mut Rng, k: usize) -> Mission {
-    let degrees = if k % 2 == 0 {
+    let degrees = if k.is_multiple_of(2) {
         Degrees::D5_9
     } else {
         Degrees::D3_7
