@@ -142,7 +142,10 @@ impl AngleConstraints {
     /// Validate `mission` (as [`crate::evaluate_at`]) and prepare its angles.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
-        crate::hover_model_only(mission)?;
+        crate::hover_model_only(
+            mission,
+            "the pitch and roll bounds (32) under the small-angle model (5)",
+        )?;
         let w = weights(mission);
         let inner = match mission.degrees {
             Degrees::D5_9 => Prepared::D59(D59::angle_coeffs(&mission.start, &mission.goal, &w)),

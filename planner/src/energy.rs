@@ -116,7 +116,9 @@ fn input_checks(m: &Mission) -> Result<(), PlanError> {
     match validate::mission(m) {
         Ok(())
         | Err(PlanError::HoverImpossible { .. })
-        | Err(PlanError::BoundaryViolation { .. }) => crate::hover_model_only(m),
+        | Err(PlanError::BoundaryViolation { .. }) => {
+            crate::hover_model_only(m, "the energy optimum under the small-angle model (5)")
+        }
         Err(e) => Err(e),
     }
 }

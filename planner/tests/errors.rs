@@ -171,7 +171,26 @@ fn objectives_and_models_not_yet_available_are_refused_clearly() {
     m.objective = Objective::Weighted(1.5);
     let e = plan(&m).unwrap_err().to_string();
     assert!(e.contains("objective.weighted") && e.contains("1.5"), "{e}");
+    // The small-angle model (5) plans minimal time; with nothing to do it says so.
     let mut m = Mission::table_i(Degrees::D5_9);
     m.model = Model::SmallAngle;
-    assert!(plan(&m).unwrap_err().to_string().contains("model"));
+    assert!(plan(&m).is_ok());
+    m.goal = FlatState::default();
+    assert_eq!(err(&m), PlanError::NoMotion);
+}
+
+#[test]
+fn what_the_small_angle_model_does_not_plan_is_refused_clearly() {
+    let mut m = Mission::table_i(Degrees::D5_9);
+    m.model = Model::SmallAngle;
+    m.objective = Objective::Energy;
+    let e = plan(&m).unwrap_err();
+    assert!(matches!(e, PlanError::Unsupported { .. }), "{e}");
+    let mut m = Mission::table_i(Degrees::D5_9);
+    m.model = Model::SmallAngle;
+    m.limits.pitch_max = Some(0.2);
+    assert!(matches!(
+        plan(&m).unwrap_err(),
+        PlanError::Unsupported { .. }
+    ));
 }
