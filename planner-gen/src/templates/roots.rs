@@ -194,13 +194,12 @@ pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
     }
 }
 
-/// Clamp into [0, 1], then two guarded Newton steps (the closed form is accurate enough that
-/// one step is quadratic convergence already), then clamp again.
+/// Clamp into [0, 1], then one guarded Newton step (the closed form is accurate enough that
+/// one step reaches rounding for a simple root), then clamp again.
 #[inline(always)]
 fn polish_unit(n: &[f64; 5], x: f64) -> f64 {
     let x = clamp01(x);
-    let xf = polish4(n, (x, eval4(n, x)));
-    let (x, _) = polish4(n, xf);
+    let (x, _) = polish4(n, (x, eval4(n, x)));
     clamp01(x)
 }
 
@@ -231,15 +230,15 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
     } else {
         [0.0; 2]
     };
-    let degraded = libm::fabs(n[2]) < EPS_LEAD;
-    let r = [polish_unit2(&n, raw[0]), polish_unit2(&n, raw[1])];
-    if degraded {
+    // The cancellation-free formula is accurate to rounding: only the degraded (linear)
+    // case needs Newton steps on the full quadratic.
+    if libm::fabs(n[2]) < EPS_LEAD {
         [
-            polish_unit2(&n, polish_unit2(&n, r[0])),
-            polish_unit2(&n, polish_unit2(&n, r[1])),
+            polish_unit2(&n, polish_unit2(&n, raw[0])),
+            polish_unit2(&n, polish_unit2(&n, raw[1])),
         ]
     } else {
-        r
+        [clamp01(raw[0]), clamp01(raw[1])]
     }
 }
 
