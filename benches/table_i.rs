@@ -1,6 +1,6 @@
 //! Table I of the paper (§VI): the computing time of 100 runs of each planning approach on
 //! the same minimal-time problem, one criterion id per cell,
-//! `table_i/{model5-sampled,model6-sampled,model6-algebraic,model6-numeric-roots}/{3-7,5-9}`.
+//! `table_i/{model5-sampled,model6-sampled,model6-algebraic,model6-numeric-roots,model5-algebraic}/{3-7,5-9}`.
 //! Each iteration is one batch of 100 runs ([`Batch::run`], as `quadplan table1` times it).
 //!
 //! `cargo bench --bench table_i` (briefly: `-- --warm-up-time 1 --measurement-time 3`).

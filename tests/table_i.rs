@@ -283,6 +283,7 @@ fn json_has_every_cell_keyed_as_the_bench() {
         "model6-sampled",
         "model6-algebraic",
         "model6-numeric-roots",
+        "model5-algebraic",
     ] {
         for d in ["3-7", "5-9"] {
             let c = &j["cells"][format!("table_i/{a}/{d}")];
@@ -365,4 +366,16 @@ fn command_arguments() {
         ..Table1Args::default()
     };
     assert_eq!(quadplan::baselines::cmd::run(&bad), 2);
+}
+
+#[test]
+fn model5_algebraic_row_plans_the_papers_model_5_figures() {
+    let config = Config::default();
+    for (d, want) in [(Degrees::D3_7, 7.4484), (Degrees::D5_9, 6.8820)] {
+        let b = Batch::new(Approach::Model5Algebraic, d, &config).unwrap();
+        assert!((b.optimum - want).abs() < 1e-4, "{d:?}: {}", b.optimum);
+        // The exact row agrees with the sampled model (5) row to the grid's resolution.
+        let sampled = Batch::new(Approach::Model5Sampled, d, &config).unwrap();
+        assert!((sampled.optimum - b.optimum).abs() < 1e-3);
+    }
 }

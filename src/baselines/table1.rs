@@ -45,6 +45,9 @@ pub enum Approach {
     Model6Algebraic,
     /// Model (6), extrema from companion-matrix eigenvalues (not in the paper).
     Model6NumericRoots,
+    /// Model (5) with exact extrema: the generated planner under the small-angle model (the
+    /// row the paper could not have).
+    Model5Algebraic,
 }
 
 /// One cell of the paper's Table I.
@@ -58,11 +61,12 @@ pub struct PaperCell {
 
 impl Approach {
     /// The rows in table order.
-    pub const ALL: [Approach; 4] = [
+    pub const ALL: [Approach; 5] = [
         Approach::Model5Sampled,
         Approach::Model6Sampled,
         Approach::Model6Algebraic,
         Approach::Model6NumericRoots,
+        Approach::Model5Algebraic,
     ];
 
     /// The id used by the bench and the JSON output.
@@ -72,6 +76,7 @@ impl Approach {
             Approach::Model6Sampled => "model6-sampled",
             Approach::Model6Algebraic => "model6-algebraic",
             Approach::Model6NumericRoots => "model6-numeric-roots",
+            Approach::Model5Algebraic => "model5-algebraic",
         }
     }
 
@@ -82,6 +87,7 @@ impl Approach {
             Approach::Model6Sampled => "Model (6) (no algebraic constraints)",
             Approach::Model6Algebraic => "Model (6) (with algebraic constraints)",
             Approach::Model6NumericRoots => "Model (6) (numeric roots; not in paper)",
+            Approach::Model5Algebraic => "Model (5) (exact extrema; not in paper)",
         }
     }
 
@@ -94,7 +100,7 @@ impl Approach {
             (Approach::Model6Sampled, Degrees::D5_9) => (5.71, 6.67),
             (Approach::Model6Algebraic, Degrees::D3_7) => (0.0372, 7.52),
             (Approach::Model6Algebraic, Degrees::D5_9) => (0.244, 6.67),
-            (Approach::Model6NumericRoots, _) => return None,
+            (Approach::Model6NumericRoots, _) | (Approach::Model5Algebraic, _) => return None,
         };
         Some(PaperCell { time_s, tf_s })
     }
@@ -196,6 +202,14 @@ impl Batch {
                 .map(from),
             Approach::Model6NumericRoots => Model6NumericRoots::new(m)?.solve(guess).map(from),
             Approach::Model6Algebraic => planner::plan_min_time(m).map(|p| Run {
+                tf: p.tf,
+                evaluations: 0,
+            }),
+            Approach::Model5Algebraic => planner::plan_min_time(&planner::Mission {
+                model: planner::Model::SmallAngle,
+                ..*m
+            })
+            .map(|p| Run {
                 tf: p.tf,
                 evaluations: 0,
             }),

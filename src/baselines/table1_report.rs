@@ -15,12 +15,13 @@ use super::table1::{
 };
 
 /// The ratios reported: `(numerator, denominator)`, time over time.
-pub const RATIOS: [(Approach, Approach); 5] = [
+pub const RATIOS: [(Approach, Approach); 6] = [
     (Approach::Model6Sampled, Approach::Model6Algebraic),
     (Approach::Model5Sampled, Approach::Model6Algebraic),
     (Approach::Model5Sampled, Approach::Model6Sampled),
     (Approach::Model6NumericRoots, Approach::Model6Algebraic),
     (Approach::Model6Sampled, Approach::Model6NumericRoots),
+    (Approach::Model5Sampled, Approach::Model5Algebraic),
 ];
 
 /// Least batches timed per cell.
