@@ -528,3 +528,42 @@ fn report_without_arguments() {
     assert!(r.contains("Table I: computing time"), "{r}");
     assert!(r.contains("replanned t_f = "), "{r}");
 }
+
+#[test]
+fn unconstrained_energy_query_names_the_violated_bound() {
+    let out = quadplan(&["plan", "-", "--unconstrained-energy"], GOAL);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.contains("t_f = 5.9637 s, J = 10.2393"),
+        "{}",
+        out.stdout
+    );
+    assert!(
+        out.stdout
+            .contains("rotor 2 upper thrust bound is exceeded by 0.2348"),
+        "{}",
+        out.stdout
+    );
+    let out = quadplan(&["plan", "-", "--unconstrained-energy", "--json"], GOAL);
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert!((v["tf"].as_f64().unwrap() - 5.9637).abs() < 1e-4);
+    assert_eq!(v["feasible"], false);
+    assert_eq!(v["violation"]["constraint"]["rotor"], 2);
+}
+
+#[test]
+fn energy_and_small_angle_missions_through_the_cli() {
+    let out = quadplan(
+        &["plan", "-", "--json"],
+        &format!("objective = \"energy\"\n{GOAL}[limits]\nmargin = 0.2\n"),
+    );
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert!((v["tf"].as_f64().unwrap() - 7.7872).abs() < 1e-4, "{v}");
+    assert_eq!(v["objective"], "energy");
+    let out = quadplan(
+        &["plan", "-", "--json"],
+        &format!("model = \"small-angle\"\n{GOAL}"),
+    );
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert!((v["tf"].as_f64().unwrap() - 6.8820).abs() < 1e-4, "{v}");
+}

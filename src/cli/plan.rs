@@ -24,6 +24,10 @@ pub struct PlanArgs {
     /// (`{"error": ...}` for a line that fails); empty lines are skipped.
     #[arg(long, conflicts_with = "json")]
     pub jsonl: bool,
+    /// Instead of planning, report the unconstrained minimal-energy t_f of (39) (paper
+    /// §V-C) and the bound it violates, if any.
+    #[arg(long, conflicts_with = "jsonl")]
+    pub unconstrained_energy: bool,
 }
 
 /// Run `quadplan plan`; returns the exit code.
@@ -55,6 +59,9 @@ pub fn run(args: &PlanArgs) -> i32 {
             return EXIT_BAD_INPUT;
         }
     };
+    if args.unconstrained_energy {
+        return unconstrained_energy(&mission, args.json);
+    }
     let plan = match planner::plan(&mission) {
         Ok(p) => p,
         Err(e) => {
@@ -169,4 +176,36 @@ fn write_error<W: Write>(
 ) -> io::Result<()> {
     serde_json::to_writer(&mut *out, &LineError { error, kind, line })?;
     out.write_all(b"\n")
+}
+
+/// `quadplan plan MISSION --unconstrained-energy [--json]`: the unconstrained minimal-energy
+/// `t_f` (paper §V-C) and, when it is infeasible, which bound it violates and by how much.
+fn unconstrained_energy(mission: &planner::Mission, json: bool) -> i32 {
+    let o = match planner::unconstrained_energy_optimum(mission) {
+        Ok(o) => o,
+        Err(e) => {
+            print_error(&e);
+            return plan_error_exit_code(&e);
+        }
+    };
+    let text = if json {
+        let v = o.violation.map(|v| {
+            let b = super::summary::BindingSummary::from_constraint(
+                v.constraint,
+                v.time,
+                v.value,
+                v.bound,
+            );
+            serde_json::json!({ "constraint": b, "excess": v.excess })
+        });
+        let j = serde_json::json!({ "tf": o.tf, "energy": o.energy, "feasible": v.is_none(), "violation": v });
+        format!("{j}\n")
+    } else {
+        format!("{o}\n")
+    };
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => 0,
+        Err(e) => io_failure(&e),
+    }
 }

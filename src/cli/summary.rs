@@ -57,16 +57,30 @@ pub struct PlanSummary {
     pub model: ModelName,
 }
 
+impl BindingSummary {
+    /// A constraint tight (or violated) at `time` with `value` against `bound`.
+    pub fn from_constraint(c: Constraint, time: f64, value: f64, bound: f64) -> Self {
+        let (constraint, rotor, side) = match c {
+            Constraint::Thrust { rotor, side } => ("thrust", Some(rotor + 1), side),
+            Constraint::Pitch { side } => ("pitch", None, side),
+            Constraint::Roll { side } => ("roll", None, side),
+        };
+        BindingSummary {
+            constraint,
+            rotor,
+            side: side_name(side),
+            time,
+            value,
+            bound,
+        }
+    }
+}
+
 impl PlanSummary {
     /// The summary of `plan`.
     pub fn new(plan: &Plan) -> Self {
         let m = &plan.mission;
         let b = &plan.binding;
-        let (constraint, rotor, side) = match b.constraint {
-            Constraint::Thrust { rotor, side } => ("thrust", Some(rotor + 1), side),
-            Constraint::Pitch { side } => ("pitch", None, side),
-            Constraint::Roll { side } => ("roll", None, side),
-        };
         let e = &plan.extrema;
         let bounds = |i: usize| m.limits.thrust_bounds(i);
         PlanSummary {
@@ -80,14 +94,7 @@ impl PlanSummary {
             thrust_upper: core::array::from_fn(|i| {
                 (!m.limits.skip_upper[i]).then_some(bounds(i).1)
             }),
-            binding: BindingSummary {
-                constraint,
-                rotor,
-                side: side_name(side),
-                time: b.time,
-                value: b.value,
-                bound: b.bound,
-            },
+            binding: BindingSummary::from_constraint(b.constraint, b.time, b.value, b.bound),
             objective: m.objective.into(),
             degrees: m.degrees.into(),
             model: m.model.into(),
