@@ -67,8 +67,10 @@ pub(crate) fn worst(p_lower: f64, upper: &[f64; 4], ext: &[Extremum; 4]) -> (Con
         f64::NEG_INFINITY,
         0.0,
     );
+    // A NaN (an overflow on absurd inputs) counts as an infinite violation: never feasible.
+    let nan_is_inf = |v: f64| if v.is_nan() { f64::INFINITY } else { v };
     for (i, e) in ext.iter().enumerate() {
-        let lo = p_lower - e.min;
+        let lo = nan_is_inf(p_lower - e.min);
         if lo > best.1 {
             best = (
                 Constraint::Thrust {
@@ -79,7 +81,11 @@ pub(crate) fn worst(p_lower: f64, upper: &[f64; 4], ext: &[Extremum; 4]) -> (Con
                 e.at_min,
             );
         }
-        let hi = e.max - upper[i];
+        let hi = if upper[i].is_finite() {
+            nan_is_inf(e.max - upper[i])
+        } else {
+            f64::NEG_INFINITY
+        };
         if hi > best.1 {
             best = (
                 Constraint::Thrust {

@@ -194,3 +194,72 @@ fn what_the_small_angle_model_does_not_plan_is_refused_clearly() {
         PlanError::Unsupported { .. }
     ));
 }
+
+/// Extreme but finite inputs: every answer is a plan with finite numbers or an error;
+/// never a panic, never a NaN.
+#[test]
+fn extreme_inputs_give_finite_plans_or_errors() {
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let mut value = |next: &mut dyn FnMut() -> u64| -> f64 {
+        let r = next();
+        let mag = [0.0, 1e-300, 1e-12, 1e-3, 1.0, 1e3, 1e12, 1e300][(r % 8) as usize];
+        if r & 8 == 0 {
+            mag
+        } else {
+            -mag
+        }
+    };
+    for k in 0..3000 {
+        let mut m = Mission::table_i(if k % 2 == 0 {
+            Degrees::D5_9
+        } else {
+            Degrees::D3_7
+        });
+        if k % 3 == 0 {
+            m.model = Model::SmallAngle;
+        }
+        let kxy = m.degrees.k_xy();
+        let kz = m.degrees.k_z();
+        for j in 0..=kxy {
+            m.start.x[j] = value(&mut next);
+            m.goal.y[j] = value(&mut next);
+        }
+        for j in 0..=kz {
+            m.goal.z[j] = value(&mut next);
+            m.start.yaw[j] = value(&mut next);
+        }
+        if k % 7 == 1 {
+            m.objective = Objective::Energy;
+        }
+        if k % 11 == 2 {
+            m.limits.pitch_max = Some(0.2);
+        }
+        if k % 5 == 0 {
+            m.vehicle.mass = value(&mut next).abs().max(1e-300);
+            m.vehicle.inertia[0] = value(&mut next).abs().max(1e-300);
+        }
+        match plan(&m) {
+            Ok(p) => {
+                assert!(p.tf.is_finite() && p.tf > 0.0, "mission {k}: t_f {}", p.tf);
+                assert!(
+                    p.energy.is_finite(),
+                    "mission {k}: J {} t_f {} {m:?}",
+                    p.energy,
+                    p.tf
+                );
+                for e in &p.extrema {
+                    assert!(e.min.is_finite() && e.max.is_finite(), "mission {k}: {e:?}");
+                }
+            }
+            Err(e) => {
+                let _ = e.to_string();
+            }
+        }
+    }
+}
