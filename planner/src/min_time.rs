@@ -173,13 +173,15 @@ pub(crate) enum Sweep {
 /// at `s_0`. `None`: no thrust depends on `s`.
 ///
 /// Every rotor's highest power of `s` has a coefficient polynomial in `tau` that is positive
-/// (negative) somewhere unless it vanishes; at such a `tau_a` (its largest (smallest) value
-/// on a 9-point grid, refined by Newton) the upper (lower) bound fails for all `s` beyond the
+/// (negative) somewhere unless it vanishes; at such a `tau_a` (its largest (smallest) value:
+/// closed form for a cubic, else on a 9-point grid refined by Newton) the upper (lower) bound fails for all `s` beyond the
 /// largest positive root of `q(s) = T_i(tau_a, s) - bound`. Any one such witness certifies
 /// `(root, inf)`; the one taken is the witness whose root, as estimated from its two extreme
 /// terms, is smallest, and only its quartic is solved. The other witnesses that still fail at
 /// `s_0` are handed to the sweep's first step.
-fn asymptotic_start<const NT: usize>(p: &Prepared<NT>) -> Option<(f64, [Witness; 8], usize)> {
+fn asymptotic_start<K: Kernel<NT>, const NT: usize>(
+    p: &Prepared<NT>,
+) -> Option<(f64, [Witness; 8], usize)> {
     let none = Witness {
         rotor: 0,
         upper: true,
@@ -203,19 +205,24 @@ fn asymptotic_start<const NT: usize>(p: &Prepared<NT>) -> Option<(f64, [Witness;
         for (j, l) in lead.iter_mut().enumerate() {
             *l = p.c[i][j][top];
         }
-        let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
-        for k in 0..=8 {
-            let x = k as f64 / 8.0;
-            let v = eval2(&lead, x).0;
-            if v > hi.1 {
-                hi = (x, v);
+        let (hi, lo) = if NT <= 4 {
+            // A cubic: its closed-form extrema are cheaper than a grid.
+            let e = K::extrema(&lead);
+            ((e.at_max, e.max), (e.at_min, e.min))
+        } else {
+            let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
+            for k in 0..=8 {
+                let x = k as f64 / 8.0;
+                let v = eval2(&lead, x).0;
+                if v > hi.1 {
+                    hi = (x, v);
+                }
+                if v < lo.1 {
+                    lo = (x, v);
+                }
             }
-            if v < lo.1 {
-                lo = (x, v);
-            }
-        }
-        let hi = refine(&lead, hi.0, true);
-        let lo = refine(&lead, lo.0, false);
+            (refine(&lead, hi.0, true), refine(&lead, lo.0, false))
+        };
         let sides = [
             (
                 hi.1 > 0.0 && p.upper[i].is_finite(),
@@ -341,7 +348,7 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
     s_min: f64,
     max_iter: usize,
 ) -> Sweep {
-    let Some((mut s, mut carry, mut n_carry)) = asymptotic_start(p) else {
+    let Some((mut s, mut carry, mut n_carry)) = asymptotic_start::<K, NT>(p) else {
         return Sweep::NoMotion;
     };
     let tight_upper = [
