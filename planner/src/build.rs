@@ -62,7 +62,7 @@ pub(crate) fn assemble<K: Kernel<NT>, const NT: usize>(
 }
 
 /// [`assemble`] with the extrema at `s` already known.
-fn assemble_with<K: Kernel<NT>, const NT: usize>(
+pub(crate) fn assemble_with<K: Kernel<NT>, const NT: usize>(
     m: &Mission,
     p: &Prepared<NT>,
     s: f64,

@@ -135,6 +135,41 @@ fn objective<K: EnergyKernel>(e: &[f64; NE], alpha: f64, s: f64) -> f64 {
     }
 }
 
+/// Whether `D` (degree 8, coefficients of magnitude at most 1) certainly has no root on
+/// `[0, 1]`: its Bernstein coefficients `b_i = sum_{j <= i} C(i, j) / C(8, j) d_j` bound it
+/// from both sides there (`min b_i <= D <= max b_i`), so if all of them are clearly of one
+/// sign (beyond 1e-12, far above the rounding of the conversion) `D` is too. Most missions'
+/// objectives are monotone over the feasible stretch, and this skips the derivative ladder.
+fn no_root_on_unit(d: &[f64; NE]) -> bool {
+    // C(8, j).
+    const C8: [f64; NE] = [1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0];
+    let mut a = [0.0; NE];
+    for j in 0..NE {
+        a[j] = d[j] / C8[j];
+    }
+    // b_i = sum_j C(i, j) a_j: the rows of Pascal's triangle, built in place.
+    let (mut pos, mut neg) = (true, true);
+    let mut row = [0.0; NE];
+    row[0] = 1.0;
+    for i in 0..NE {
+        if i > 0 {
+            for j in (1..=i).rev() {
+                row[j] += row[j - 1];
+            }
+        }
+        let mut b = 0.0;
+        for j in 0..=i {
+            b += row[j] * a[j];
+        }
+        pos &= b > 1e-12;
+        neg &= b < -1e-12;
+        if !pos && !neg {
+            return false;
+        }
+    }
+    true
+}
+
 /// The roots of `s^2 f'(s)` in `(lo, hi)`, ascending, with their count (candidates of the
 /// ladder: every real root is among them; extra points only split a monotone piece).
 fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], usize) {
@@ -166,6 +201,9 @@ fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], 
     for dp in d.iter_mut() {
         *dp /= mag;
     }
+    if no_root_on_unit(&d) {
+        return (out, 0);
+    }
     for r in code::ladder::unit_roots_octic(&d) {
         if r > 0.0 && r < 1.0 && (n == 0 || lo + r * h > out[n - 1]) {
             out[n] = lo + r * h;
@@ -183,10 +221,10 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Result<Plan, PlanError> {
     crate::angles::check_boundary(m)?;
     let f = feasible_set::prepare::<K, NT, NA>(m);
-    let top = feasible_set::largest_feasible::<K, NT, NA>(m, &f)?;
+    let (top, top_eval) = feasible_set::largest_feasible::<K, NT, NA>(m, &f)?;
     let lo = 1.0 / m.horizon;
     let e = K::energy_coeffs(&m.start, &m.goal, &weights(m));
-    let mut best = (objective::<K>(&e, alpha, top), top);
+    let mut best = (objective::<K>(&e, alpha, top), top, top_eval);
     if top > lo {
         let (c, n) = stationary_points(&e, alpha, lo, top);
         // Pieces [pts[k], pts[k+1]] with their lower bound and search direction.
@@ -223,10 +261,10 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
                 feasible_set::search_down::<K, NT, NA>(&f, pts[k + 1], pts[k])
             };
             match found {
-                Search::Found(s) => {
+                Search::Found(s, ev) => {
                     let v = objective::<K>(&e, alpha, s);
                     if v < best.0 {
-                        best = (v, s);
+                        best = (v, s, ev);
                     }
                 }
                 Search::Empty => {}
@@ -234,7 +272,13 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             }
         }
     }
-    Ok(feasible_set::assemble::<K, NT, NA>(m, &f, best.1))
+    Ok(feasible_set::assemble_with::<K, NT, NA>(
+        m,
+        &f,
+        best.1,
+        &best.2,
+        Some(&e),
+    ))
 }
 
 /// A constraint that a plan violates, and by how much.
@@ -328,10 +372,10 @@ fn unconstrained<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
         }
     }
     let f = feasible_set::prepare::<K, NT, NA>(m);
-    let plan = feasible_set::assemble::<K, NT, NA>(m, &f, best.1);
+    let ev = feasible_set::eval::<K, NT, NA>(&f, best.1);
+    let plan = feasible_set::assemble_with::<K, NT, NA>(m, &f, best.1, &ev, Some(&e));
     let b = &plan.binding;
     let violation = {
-        let ev = feasible_set::eval::<K, NT, NA>(&f, best.1);
         let w = feasible_set::worst(&f, &ev);
         (w.violation > 0.0).then_some(Violation {
             constraint: b.constraint,

@@ -55,10 +55,17 @@ impl<K: Kernel<NT> + AngleKernel<NA> + EnergyKernel, const NT: usize, const NA: 
 pub(crate) fn prepare<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
 ) -> Feasible<NT, NA> {
+    let amax = angles::bounds(m);
+    // The angle coefficients only when an angle is bounded (they are not used otherwise).
+    let a = if amax[0].is_finite() || amax[1].is_finite() {
+        K::angle_coeffs(&m.start, &m.goal, &build::weights(m))
+    } else {
+        [[[0.0; NS]; NA]; 2]
+    };
     Feasible {
         p: build::prepare::<K, NT>(m),
-        a: K::angle_coeffs(&m.start, &m.goal, &build::weights(m)),
-        amax: angles::bounds(m),
+        a,
+        amax,
     }
 }
 
@@ -79,7 +86,15 @@ pub(crate) fn eval<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Eval {
-    let thrust = min_time::all_extrema::<K, NT>(&f.p, s);
+    eval_with::<K, NT, NA>(f, s, min_time::all_extrema::<K, NT>(&f.p, s))
+}
+
+/// [`eval`] with the thrust extrema at `s` known.
+fn eval_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
+    f: &Feasible<NT, NA>,
+    s: f64,
+    thrust: [Extremum; 4],
+) -> Eval {
     let angle = if f.angles_bounded() {
         let t = K::angle_at(&f.a, s);
         let e = |k: usize| {
@@ -259,112 +274,215 @@ fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
 
 /// Outcome of a search.
 pub(crate) enum Search {
-    /// The feasible `s` found.
-    Found(f64),
+    /// The feasible `s` found, and the exact extrema there.
+    Found(f64, Eval),
     /// Certified: no feasible `s` in the interval.
     Empty,
     /// Budget exhausted at this `s`.
     Budget(f64),
 }
 
-/// Step from `s` towards `end` past every violated constraint's certified-infeasible stretch:
-/// the farthest of the nearest witness roots, or `None` when one of them reaches `end`.
-fn witness_step<const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    e: &Eval,
-    s: f64,
-    end: f64,
-) -> Option<f64> {
-    let down = end < s;
-    let mut next = s;
-    let mut take = |r: Option<f64>| -> bool {
-        match r {
-            Some(r) => {
-                if (down && r < next) || (!down && r > next) {
-                    next = r;
-                }
-                true
-            }
-            None => false,
-        }
-    };
-    // Witnesses of the constraints violated against the true bounds, aimed at the tightened
-    // ones: each quartic is then clearly positive at `s`.
-    for (i, x) in e.thrust.iter().enumerate() {
-        if x.max > f.p.upper[i] {
-            let q = thrust_witness(&f.p.c, i, x.at_max, f.p.upper[i] - TIGHTEN, 1.0);
-            if !take(nearest_root(&q, s, end)) {
-                return None;
-            }
-        }
-        if x.min < f.p.lower {
-            let q = thrust_witness(&f.p.c, i, x.at_min, f.p.lower + TIGHTEN, -1.0);
-            if !take(nearest_root(&q, s, end)) {
-                return None;
-            }
-        }
-    }
-    for k in 0..2 {
-        let b = f.amax[k];
-        if !b.is_finite() {
-            continue;
-        }
-        let x = &e.angle[k];
-        if x.max > b {
-            let q = angle_witness(&f.a, k, x.at_max, b - TIGHTEN, 1.0);
-            if !take(nearest_root(&q, s, end)) {
-                return None;
-            }
-        }
-        if x.min < -b {
-            let q = angle_witness(&f.a, k, x.at_min, b - TIGHTEN, -1.0);
-            if !take(nearest_root(&q, s, end)) {
-                return None;
-            }
-        }
-    }
-    if next == s {
-        // Violated against the true bounds but not the tightened ones: rounding only.
-        next = if down {
-            s * (1.0 - 1e-15)
-        } else {
-            s * (1.0 + 1e-15)
-        };
-    }
-    Some(next)
+/// A constraint found violated at a known `tau`, carried to the next step of a search:
+/// `idx` 0..4 is a rotor's thrust, 4 and 5 are pitch and roll; `upper` the side.
+#[derive(Clone, Copy)]
+struct Witness {
+    idx: usize,
+    upper: bool,
+    tau: f64,
 }
 
-fn search<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
+/// At most every side of every constraint.
+const MAX_W: usize = 12;
+
+const NO_WITNESS: Witness = Witness {
+    idx: 0,
+    upper: true,
+    tau: 0.0,
+};
+
+impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
+    /// `(sign, B)`: the witness fails against the tightened bound where `sign * v > B`.
+    fn tight(&self, w: &Witness) -> (f64, f64) {
+        match (w.idx, w.upper) {
+            (i @ 0..=3, true) => (1.0, self.p.upper[i] - TIGHTEN),
+            (0..=3, false) => (-1.0, -(self.p.lower + TIGHTEN)),
+            (k, true) => (1.0, self.amax[k - 4] - TIGHTEN),
+            (k, false) => (-1.0, self.amax[k - 4] - TIGHTEN),
+        }
+    }
+
+    /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`.
+    fn quartic(&self, w: &Witness) -> [f64; NS] {
+        let (sign, b) = self.tight(w);
+        if w.idx < 4 {
+            thrust_witness(&self.p.c, w.idx, w.tau, sign * b, sign)
+        } else {
+            angle_witness(&self.a, w.idx - 4, w.tau, b, sign)
+        }
+    }
+}
+
+/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
+fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
+    let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
+    let mut j = N;
+    while j > 0 {
+        j -= 1;
+        dd = dd * x + 2.0 * d;
+        d = d * x + p;
+        p = p * x + c[j];
+    }
+    (p, d, dd)
+}
+
+/// Move `tau` towards a local maximum (`upper`) or minimum of `c` on [0, 1] by two guarded
+/// Newton steps on the derivative; returns the point and the value there.
+fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
+    let sign = if upper { 1.0 } else { -1.0 };
+    let (mut x, (mut v, mut d, mut dd)) = (tau, eval2(c, tau));
+    for _ in 0..2 {
+        if sign * dd < 0.0 {
+            let y = (x - d / dd).clamp(0.0, 1.0);
+            let e = eval2(c, y);
+            if sign * e.0 > sign * v {
+                x = y;
+                (v, d, dd) = e;
+            }
+        }
+    }
+    (x, v)
+}
+
+/// The certified walk from `from` towards `end` (either direction) under every constraint.
+///
+/// The witnesses at hand (`carry`) are refined at the current `s` by Newton on `d/dtau` and,
+/// while one still fails (by more than 1e-13 against the tightened bound), their quartics
+/// step the walk past their certified-infeasible stretches (the farthest of their nearest
+/// roots; `Empty` when one fails all the way to `end`). Only when none fails are the exact
+/// extrema of every constraint computed: no violation is the only way to `Found`; otherwise
+/// the violated extrema are the next witnesses. `known`: the thrust extrema at `from`, if
+/// already computed.
+fn walk<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     from: f64,
     end: f64,
-    budget: usize,
+    mut carry: [Witness; MAX_W],
+    mut n_carry: usize,
+    mut known: Option<[Extremum; 4]>,
 ) -> Search {
     let down = end < from;
     let mut s = from;
-    for _ in 0..budget {
+    for _ in 0..MAX_ITER {
         if s.is_nan() || (down && s < end) || (!down && s > end) {
             return Search::Empty;
         }
-        let e = eval::<K, NT, NA>(f, s);
-        let w = worst(f, &e);
+        let mut next = s;
+        let mut take = |r: f64| {
+            if (down && r < next) || (!down && r > next) {
+                next = r;
+            }
+        };
+        let mut refuted = 0;
+        if n_carry > 0 {
+            let need_t = carry[..n_carry].iter().any(|w| w.idx < 4);
+            let need_a = carry[..n_carry].iter().any(|w| w.idx >= 4);
+            let t = if need_t {
+                K::thrust_at(&f.p.c, s)
+            } else {
+                [[0.0; NT]; 4]
+            };
+            let a = if need_a {
+                K::angle_at(&f.a, s)
+            } else {
+                [[0.0; NA]; 2]
+            };
+            for k in 0..n_carry {
+                let w = carry[k];
+                let (tau, v) = if w.idx < 4 {
+                    refine(&t[w.idx], w.tau, w.upper)
+                } else {
+                    refine(&a[w.idx - 4], w.tau, w.upper)
+                };
+                let w = Witness { tau, ..w };
+                let (sign, b) = f.tight(&w);
+                if sign * v - b > 1e-13 {
+                    match nearest_root(&f.quartic(&w), s, end) {
+                        Some(r) => take(r),
+                        None => return Search::Empty,
+                    }
+                    carry[refuted] = w;
+                    refuted += 1;
+                }
+            }
+        }
+        n_carry = refuted;
+        if refuted == 0 {
+            let e = match known.take() {
+                Some(thrust) if s == from => eval_with::<K, NT, NA>(f, s, thrust),
+                _ => eval::<K, NT, NA>(f, s),
+            };
+            let w = worst(f, &e);
+            #[cfg(feature = "trace")]
+            {
+                extern crate std;
+                std::eprintln!(
+                    "walk s = {s:.15e} tf = {:.12} v = {:e} {:?}",
+                    1.0 / s,
+                    w.violation,
+                    w.constraint
+                );
+            }
+            if w.violation <= 0.0 {
+                return Search::Found(s, e);
+            }
+            // Witnesses of the constraints violated against the true bounds, aimed at the
+            // tightened ones: each quartic is then clearly positive at `s`.
+            let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| -> bool {
+                if !violated {
+                    return true;
+                }
+                let w = Witness { idx, upper, tau };
+                match nearest_root(&f.quartic(&w), s, end) {
+                    Some(r) => take(r),
+                    None => return false,
+                }
+                carry[n_carry] = w;
+                n_carry += 1;
+                true
+            };
+            let mut open = true;
+            for (i, x) in e.thrust.iter().enumerate() {
+                open &= add(i, true, x.at_max, x.max > f.p.upper[i]);
+                open &= add(i, false, x.at_min, x.min < f.p.lower);
+            }
+            for k in 0..2 {
+                let (b, x) = (f.amax[k], &e.angle[k]);
+                if b.is_finite() {
+                    open &= add(4 + k, true, x.at_max, x.max > b);
+                    open &= add(4 + k, false, x.at_min, x.min < -b);
+                }
+            }
+            if !open {
+                return Search::Empty;
+            }
+        }
         #[cfg(feature = "trace")]
-        {
+        if refuted > 0 {
             extern crate std;
             std::eprintln!(
-                "search s = {s:.15e} tf = {:.12} v = {:e} {:?}",
-                1.0 / s,
-                w.violation,
-                w.constraint
+                "walk s = {s:.15e} tf = {:.12} refuted by {refuted} carried witness(es)",
+                1.0 / s
             );
         }
-        if w.violation <= 0.0 {
-            return Search::Found(s);
+        if next == s {
+            // Violated against the true bounds but not the tightened ones: rounding only.
+            next = if down {
+                s * (1.0 - 1e-15)
+            } else {
+                s * (1.0 + 1e-15)
+            };
         }
-        match witness_step(f, &e, s, end) {
-            Some(n) => s = n,
-            None => return Search::Empty,
-        }
+        s = next;
     }
     Search::Budget(s)
 }
@@ -375,7 +493,7 @@ pub(crate) fn search_down<K: FullKernel<NT, NA>, const NT: usize, const NA: usiz
     hi: f64,
     lo: f64,
 ) -> Search {
-    search::<K, NT, NA>(f, hi, lo, MAX_ITER)
+    walk::<K, NT, NA>(f, hi, lo, [NO_WITNESS; MAX_W], 0, None)
 }
 
 /// The smallest feasible `s` in `[lo, hi]`.
@@ -384,7 +502,7 @@ pub(crate) fn search_up<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>
     lo: f64,
     hi: f64,
 ) -> Search {
-    search::<K, NT, NA>(f, lo, hi, MAX_ITER)
+    walk::<K, NT, NA>(f, lo, hi, [NO_WITNESS; MAX_W], 0, None)
 }
 
 fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
@@ -400,25 +518,160 @@ fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     }
 }
 
-/// The largest feasible `s` (the minimal time): the thrust-only sweep of `min_time` certifies
-/// everything above its answer infeasible; from there the search walks down under every
-/// constraint.
+/// The start of the walk from `s = infinity` under every constraint (as `min_time`'s sweep
+/// does for the thrusts alone): for each constraint, the coefficient polynomial of its highest
+/// power of `s` (above the bound's own power: 0 for a thrust, 2 for an angle, see `angles`)
+/// is positive (negative) somewhere unless it vanishes; at such a `tau_a` (its extreme value
+/// on a 9-point grid, refined by Newton) the upper (lower) bound fails for every `s` beyond
+/// the largest root of the witness quartic. Any one witness certifies `(root, inf)`; the one
+/// taken has the smallest root as estimated from its two dominant terms, and only its quartic
+/// is solved. The others that still fail at the start are carried into the walk.
+///
+/// `Err(true)`: no thrust depends on `s`; `Err(false)`: certified infeasible for all `s > 0`.
+fn asymptotic_start<const NT: usize, const NA: usize>(
+    f: &Feasible<NT, NA>,
+) -> Result<(f64, [Witness; MAX_W], usize), bool> {
+    // (witness, quartic, estimate, top)
+    let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
+    let mut n = 0;
+    let mut moving = false;
+    for idx in 0..6 {
+        let angle = idx >= 4;
+        if angle && !f.amax[idx - 4].is_finite() {
+            continue;
+        }
+        let coef = |j: usize, p: usize| {
+            if angle {
+                f.a[idx - 4][j][p]
+            } else {
+                f.p.c[idx][j][p]
+            }
+        };
+        let nj = if angle { NA } else { NT };
+        let base = if angle { 2 } else { 0 };
+        let mut top = 0;
+        for pw in 1..NS {
+            if (0..nj).any(|j| coef(j, pw) != 0.0) {
+                top = pw;
+            }
+        }
+        if !angle && top > 0 {
+            moving = true;
+        }
+        if top <= base {
+            continue;
+        }
+        // At most 8 coefficients in tau (the 5/9 angles); the rest stay 0.
+        let mut lead = [0.0; 8];
+        for (j, l) in lead.iter_mut().enumerate().take(nj) {
+            *l = coef(j, top);
+        }
+        let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
+        for k in 0..=8 {
+            let x = k as f64 / 8.0;
+            let v = eval2(&lead, x).0;
+            if v > hi.1 {
+                hi = (x, v);
+            }
+            if v < lo.1 {
+                lo = (x, v);
+            }
+        }
+        let hi = refine(&lead, hi.0, true);
+        let lo = refine(&lead, lo.0, false);
+        let upper_finite = angle || f.p.upper[idx].is_finite();
+        for (ok, upper, (tau, val)) in [
+            (hi.1 > 0.0 && upper_finite, true, hi),
+            (lo.1 < 0.0, false, lo),
+        ] {
+            if !ok {
+                continue;
+            }
+            let w = Witness { idx, upper, tau };
+            let q = f.quartic(&w);
+            // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
+            let est = if q[base] < 0.0 {
+                let r = -q[base] / libm::fabs(val);
+                match top - base {
+                    1 => r,
+                    2 => libm::sqrt(r),
+                    3 => libm::cbrt(r),
+                    _ => libm::sqrt(libm::sqrt(r)),
+                }
+            } else {
+                0.0
+            };
+            cands[n] = (w, q, est, top);
+            n += 1;
+        }
+    }
+    if !moving {
+        return Err(true);
+    }
+    if n == 0 {
+        // Every highest-power polynomial vanished on the grid: start from the horizon's
+        // other end is impossible; treat as no motion (as `min_time` does).
+        return Err(true);
+    }
+    let mut best = 0;
+    for k in 1..n {
+        if cands[k].2 < cands[best].2 {
+            best = k;
+        }
+    }
+    let (_, q, _, top) = cands[best];
+    // Cauchy bound on the positive roots (leading coefficient q[top] > 0 at tau_a).
+    let lc = q[top];
+    let mut b: f64 = 0.0;
+    for &qp in q.iter().take(top) {
+        b = b.max(libm::fabs(qp / lc));
+    }
+    let Some(s0) = nearest_root(&q, 1.0 + b, 0.0) else {
+        return Err(false);
+    };
+    let mut carry = [NO_WITNESS; MAX_W];
+    let mut m = 0;
+    for (k, c) in cands.iter().enumerate().take(n) {
+        if k == best || horner(&c.1, s0) > 0.0 {
+            carry[m] = c.0;
+            m += 1;
+        }
+    }
+    Ok((s0, carry, m))
+}
+
+/// The largest feasible `s` (the minimal time) and the exact extrema there. Thrusts only:
+/// the sweep of `min_time`. With pitch or roll bounded: the walk under every constraint from
+/// the joint asymptotic start, which certifies everything above its answer infeasible.
 pub(crate) fn largest_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
-) -> Result<f64, PlanError> {
+) -> Result<(f64, Eval), PlanError> {
     let s_min = 1.0 / m.horizon;
-    let top = match min_time::sweep::<K, NT>(&f.p, s_min, MAX_ITER) {
-        Sweep::Feasible(s, _) => s,
-        Sweep::NoMotion => return Err(PlanError::NoMotion),
-        Sweep::Infeasible => return Err(no_feasible::<K, NT, NA>(m, f)),
-        Sweep::Budget(s) => return Err(PlanError::NotConverged { tf: 1.0 / s }),
-    };
     if !f.angles_bounded() {
-        return Ok(top);
+        return match min_time::sweep::<K, NT>(&f.p, s_min, MAX_ITER) {
+            Sweep::Feasible(s, thrust) => Ok((
+                s,
+                Eval {
+                    thrust,
+                    angle: [NONE; 2],
+                },
+            )),
+            Sweep::NoMotion => Err(PlanError::NoMotion),
+            Sweep::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
+            Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+        };
     }
-    match search_down::<K, NT, NA>(f, top, s_min) {
-        Search::Found(s) => Ok(s),
+    let (s0, carry, n) = match asymptotic_start(f) {
+        Ok(x) => x,
+        Err(true) => return Err(PlanError::NoMotion),
+        Err(false) => return Err(no_feasible::<K, NT, NA>(m, f)),
+    };
+    if s0 < s_min {
+        return Err(no_feasible::<K, NT, NA>(m, f));
+    }
+    match walk::<K, NT, NA>(f, s0, s_min, carry, n, None) {
+        Search::Found(s, e) => Ok((s, e)),
         Search::Empty => Err(no_feasible::<K, NT, NA>(m, f)),
         Search::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
     }
@@ -430,8 +683,8 @@ pub(crate) fn min_time<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Result<Plan, PlanError> {
     angles::check_boundary(m)?;
     let f = prepare::<K, NT, NA>(m);
-    let s = largest_feasible::<K, NT, NA>(m, &f)?;
-    Ok(assemble::<K, NT, NA>(m, &f, s))
+    let (s, e) = largest_feasible::<K, NT, NA>(m, &f)?;
+    Ok(assemble_with::<K, NT, NA>(m, &f, s, &e, None))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
@@ -441,16 +694,35 @@ pub(crate) fn assemble<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Plan {
-    let mut plan = build::assemble::<K, NT>(m, &f.p, s);
-    let e = eval::<K, NT, NA>(f, s);
-    let w = worst(f, &e);
+    if !f.angles_bounded() {
+        // The thrusts decide the binding constraint alone.
+        let mut plan = build::assemble::<K, NT>(m, &f.p, s);
+        plan.energy = crate::energy::energy_of::<K>(m, plan.tf);
+        return plan;
+    }
+    assemble_with::<K, NT, NA>(m, f, s, &eval::<K, NT, NA>(f, s), None)
+}
+
+/// [`assemble`] with the extrema at `s` (and the energy coefficients, if at hand) known.
+pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
+    m: &Mission,
+    f: &Feasible<NT, NA>,
+    s: f64,
+    e: &Eval,
+    energy: Option<&[f64; crate::energy::NE]>,
+) -> Plan {
+    let mut plan = build::assemble_with::<K, NT>(m, &f.p, s, e.thrust);
+    let w = worst(f, e);
     plan.binding = Binding {
         constraint: w.constraint,
         time: w.tau * plan.tf,
         value: w.value,
         bound: w.bound,
     };
-    plan.energy = crate::energy::energy_of::<K>(m, plan.tf);
+    plan.energy = match energy {
+        Some(c) => K::energy_at(c, plan.tf),
+        None => crate::energy::energy_of::<K>(m, plan.tf),
+    };
     plan
 }
 
