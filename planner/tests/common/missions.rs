@@ -6,7 +6,20 @@
 use super::common::Rng;
 use planner::{Degrees, FlatState, Limits, Mission, Plan, Vehicle};
 
+/// A random mission with the x, y derivative scales `[pos, 2.0, 0.5, 0.4, 0.3]` and a random
+/// horizon in [30, 200] s.
 pub fn random_mission(r: &mut Rng, k: usize) -> Mission {
+    random_mission_with(r, k, [2.0, 0.5, 0.4, 0.3], Some((30.0, 200.0)))
+}
+
+/// A random mission: degrees alternate with `k`; `xy_scales` bound the start's and goal's x, y
+/// derivatives 1..=4; the horizon is drawn from `horizon` (or left at its default).
+pub fn random_mission_with(
+    r: &mut Rng,
+    k: usize,
+    xy_scales: [f64; 4],
+    horizon: Option<(f64, f64)>,
+) -> Mission {
     let degrees = if k.is_multiple_of(2) {
         Degrees::D5_9
     } else {
@@ -27,7 +40,7 @@ pub fn random_mission(r: &mut Rng, k: usize) -> Mission {
     let kxy = degrees.k_xy();
     let state = |r: &mut Rng, pos: f64, moving: bool| {
         let mut s = FlatState::default();
-        let scales_xy = [pos, 2.0, 0.5, 0.4, 0.3];
+        let scales_xy = [pos, xy_scales[0], xy_scales[1], xy_scales[2], xy_scales[3]];
         let scales_z = [pos * 0.3, 0.8, 0.8];
         let scales_yaw = [1.5, 0.4, 0.2];
         for j in 0..=kxy {
@@ -52,17 +65,22 @@ pub fn random_mission(r: &mut Rng, k: usize) -> Mission {
             *l = r.range(0.0, 0.2);
         }
     }
+    let limits = Limits {
+        margin: r.range(0.0, 0.15),
+        loss,
+        ..Limits::default()
+    };
+    let horizon = match horizon {
+        Some((a, b)) => r.range(a, b),
+        None => planner::DEFAULT_HORIZON,
+    };
     Mission {
         degrees,
         vehicle,
         start,
         goal,
-        limits: Limits {
-            margin: r.range(0.0, 0.15),
-            loss,
-            ..Limits::default()
-        },
-        horizon: r.range(30.0, 200.0),
+        limits,
+        horizon,
         ..Mission::default()
     }
 }
