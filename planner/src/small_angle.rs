@@ -97,6 +97,16 @@ fn largest_root_below(q: &[f64; NW], scale: f64) -> f64 {
     r
 }
 
+fn horner_s7(q: &[f64; 7], x: f64) -> f64 {
+    let mut acc = 0.0;
+    let mut j = 7;
+    while j > 0 {
+        j -= 1;
+        acc = acc * x + q[j];
+    }
+    acc
+}
+
 /// One isolation pass of [`largest_root_below`] on `[0, scale]`.
 fn largest_root_scaled(q: &[f64; NW], scale: f64) -> f64 {
     let mut a = [0.0; NW];
@@ -167,18 +177,46 @@ fn asymptotic_bound(q: &[f64; NW]) -> Option<f64> {
         return None;
     }
     // Every root z has |z| <= 2 max_k |q_k / q_top|^(1 / (top - k)) (Fujiwara); the
-    // rounding-level coefficients above `top` are covered by the check below.
-    let mut b: f64 = 0.0;
+    // rounding-level coefficients above `top` are covered by the check below. Evaluated in
+    // log2 with upper bounds (within a factor 1.1), no `pow`.
+    let mut l = f64::NEG_INFINITY;
     for (k, &v) in q.iter().enumerate().take(top) {
         if v != 0.0 {
-            b = b.max(libm::pow((v / q[top]).abs(), 1.0 / (top - k) as f64));
+            l = l.max(log2_upper((v / q[top]).abs()) / (top - k) as f64);
         }
     }
-    let scale = 2.0 * b * (1.0 + 1e-9) + f64::MIN_POSITIVE;
-    if horner_s(q, scale) <= 0.0 {
+    let scale = 2.0 * exp2_upper(l) * (1.0 + 1e-9) + f64::MIN_POSITIVE;
+    if !(horner_s(q, scale) > 0.0) {
         return None;
     }
     Some(scale)
+}
+
+/// An upper bound on `log2 x` (x > 0 finite) within 0.09: `x = m 2^e`, `m` in `[1, 2)`,
+/// and `log2 m <= (m - 1) + 0.0861` (the largest gap of the concave `log2` over its chord).
+fn log2_upper(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i64;
+    if e == 0 {
+        // Zero or subnormal: below 2^-1022.
+        return -1022.0;
+    }
+    let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
+    (e - 1023) as f64 + (m - 1.0) + 0.0862
+}
+
+/// An upper bound on `2^y` within a factor 1.07: `2^floor(y) (1 + frac(y))` (`2^f <= 1 + f`
+/// on `[0, 1]` by convexity).
+fn exp2_upper(y: f64) -> f64 {
+    if !(y < 1023.0) {
+        return f64::INFINITY;
+    }
+    if y < -1022.0 {
+        return f64::MIN_POSITIVE;
+    }
+    let i = libm::floor(y);
+    let p = f64::from_bits(((i as i64 + 1023) as u64) << 52);
+    p * (1.0 + (y - i))
 }
 
 /// The largest root of a witness beyond which it stays positive (see [`asymptotic_bound`]).
@@ -188,9 +226,13 @@ fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
     Some(largest_root_below(q, scale))
 }
 
-/// How many of the start candidates (smallest Fujiwara bounds first) get their largest root
-/// isolated; any candidate's root is a certified start, the smallest is the best.
-const START_REFINED: usize = 3;
+/// A bound found violated at a known `tau`, carried to the next step of the sweep.
+#[derive(Clone, Copy)]
+struct Witness {
+    rotor: usize,
+    upper: bool,
+    tau: f64,
+}
 
 macro_rules! small_angle_pair {
     ($m:ident, $code:ident, $kernel:ty, $nk:literal, $dmin:expr) => {
@@ -255,34 +297,114 @@ macro_rules! small_angle_pair {
                 $code::sa_witness(&a, &p.w)
             }
 
-            fn start(p: &Prepared) -> Option<f64> {
-                // (bound, tau, candidate index) of the START_REFINED smallest bounds.
-                let mut best = [(f64::INFINITY, 0.0, 0usize); START_REFINED];
+            /// Start of the sweep: `(s_0, inf)` certified infeasible, and the thrust witnesses
+            /// that still fail at `s_0`.
+            ///
+            /// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
+            /// positive is positive beyond its largest root. Per candidate (the `D` bound,
+            /// each rotor and side), the grid point with the smallest root bound is kept; only
+            /// the candidate with the smallest bound overall gets its largest root isolated
+            /// (any one certifies `(root, inf)`). Every other thrust candidate that still
+            /// fails at `s_0` is handed to the sweep's first step.
+            fn start(p: &Prepared) -> Option<(f64, [Witness; 8], usize)> {
+                // Every grid point's candidates and `D^3`; per candidate the grid point with
+                // the smallest root bound.
+                let mut grid = [[[0.0; NW]; 9]; 9];
+                let mut d3s = [[0.0; 7]; 9];
+                let mut best = [(f64::INFINITY, 0usize); 9];
                 for g in 0..=8 {
                     let tau = g as f64 / 8.0;
                     let (pw, d3, d1) = witness_polys(p, tau);
-                    for (k, q) in start_candidates(p, &pw, &d3, &d1).iter().enumerate() {
+                    grid[g] = start_candidates(p, &pw, &d3, &d1);
+                    d3s[g] = d3;
+                    for (k, q) in grid[g].iter().enumerate() {
                         if let Some(b) = asymptotic_bound(q) {
-                            if b < best[START_REFINED - 1].0 {
-                                best[START_REFINED - 1] = (b, tau, k);
-                                best.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+                            if b < best[k].0 {
+                                best[k] = (b, g);
                             }
                         }
                     }
                 }
-                let mut s0 = f64::INFINITY;
-                for &(b, tau, k) in &best {
-                    if b.is_finite() {
-                        let (pw, d3, d1) = witness_polys(p, tau);
-                        let q = start_candidates(p, &pw, &d3, &d1)[k];
-                        s0 = s0.min(largest_root_below(&q, b));
+                let mut first = 0;
+                for k in 1..9 {
+                    if best[k].0 < best[first].0 {
+                        first = k;
                     }
                 }
-                if s0.is_finite() {
-                    Some(s0)
-                } else {
-                    None
+                let (b, g0) = best[first];
+                if !b.is_finite() {
+                    return None;
                 }
+                let s0 = largest_root_below(&grid[g0][first], b);
+                // Carry, per rotor and side, the grid point violating the bound most at s0.
+                let none = Witness {
+                    rotor: 0,
+                    upper: true,
+                    tau: 0.0,
+                };
+                let mut carry = [none; 8];
+                let mut n = 0;
+                for k in 1..9 {
+                    let mut top = (0.0, 0usize);
+                    for g in 0..=8 {
+                        let d3 = horner_s7(&d3s[g], s0);
+                        let q = horner_s(&grid[g][k], s0);
+                        if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
+                            top = (q / d3, g);
+                        }
+                    }
+                    if top.0 > 0.0 {
+                        carry[n] = Witness {
+                            rotor: (k - 1) / 2,
+                            upper: k % 2 == 0,
+                            tau: top.1 as f64 / 8.0,
+                        };
+                        n += 1;
+                    }
+                }
+                Some((s0, carry, n))
+            }
+
+            /// `(N, N')` of `n` at `x`.
+            fn eval_n(n: &[f64; NN], x: f64) -> (f64, f64) {
+                let (mut v, mut d) = (0.0, 0.0);
+                let mut j = NN;
+                while j > 0 {
+                    j -= 1;
+                    d = d * x + v;
+                    v = v * x + n[j];
+                }
+                (v, d)
+            }
+
+            /// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
+            /// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
+            /// `D > 0`); returns the point and `T_i` there.
+            fn refine(a: &At, w: &Witness) -> (f64, f64) {
+                let (pi, ni) = (&a.p[w.rotor], &a.n[w.rotor]);
+                let sign = if w.upper { 1.0 } else { -1.0 };
+                let mut x = w.tau;
+                let mut v = $code::t_at(pi, &a.d, x);
+                for _ in 0..2 {
+                    let (f, df) = eval_n(ni, x);
+                    // Towards the extremum where the curvature has the right sign.
+                    if sign * df < 0.0 {
+                        let y = x - f / df;
+                        let y = if y > 1.0 {
+                            1.0
+                        } else if y > 0.0 {
+                            y
+                        } else {
+                            0.0
+                        };
+                        let vy = $code::t_at(pi, &a.d, y);
+                        if sign * vy > sign * v {
+                            x = y;
+                            v = vy;
+                        }
+                    }
+                }
+                (x, v)
             }
 
             /// The witnesses of the D bound and of every thrust bound at one tau.
@@ -321,13 +443,25 @@ macro_rules! small_angle_pair {
                 (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
             }
 
-            pub(crate) fn sweep(p: &Prepared, s_min: f64, max_iter: usize) -> Sweep {
-                let Some(mut s) = start(p) else {
-                    return if no_motion(p) {
+            /// Outcome of the sweep; a feasible end keeps what was computed there.
+            pub(crate) enum Outcome {
+                /// The largest feasible `s`, everything at it, and the extrema there.
+                Feasible(f64, At, [Extremum; 4]),
+                /// Anything else.
+                Other(Sweep),
+            }
+
+            /// The sweep over `s` (see the module doc). The witnesses of one step are refined
+            /// at the next `s` and, while they still fail, certify that step by themselves;
+            /// only a step they cannot refute pays for the exact extrema of every rotor, and
+            /// only that can declare feasibility.
+            pub(crate) fn sweep(p: &Prepared, s_min: f64, max_iter: usize) -> Outcome {
+                let Some((mut s, mut carry, mut n_carry)) = start(p) else {
+                    return Outcome::Other(if no_motion(p) {
                         Sweep::NoMotion
                     } else {
                         Sweep::Budget(f64::INFINITY)
-                    };
+                    });
                 };
                 let tight_upper = [
                     p.upper[0] - TIGHTEN,
@@ -336,53 +470,91 @@ macro_rules! small_angle_pair {
                     p.upper[3] - TIGHTEN,
                 ];
                 let tight_lower = p.lower + TIGHTEN;
+                let bound = |w: &Witness| {
+                    if w.upper {
+                        (tight_upper[w.rotor], 1.0)
+                    } else {
+                        (tight_lower, -1.0)
+                    }
+                };
                 for _ in 0..max_iter {
                     if s.is_nan() || s < s_min {
-                        return Sweep::Infeasible;
+                        return Outcome::Other(Sweep::Infeasible);
                     }
                     let a = at(p, s);
                     let (dm, tdm) = d_min(&a);
                     let mut next = s;
                     if dm < p.d_min {
+                        // The thrusts are singular here; the carried witnesses wait.
                         let (_, _, d1) = witness_polys(p, tdm);
                         next = largest_root_below(&d_witness(&d1, p.d_min), s);
                     } else {
-                        let ext = extrema(&a);
-                        let (_, v, _) = worst(p.lower, &p.upper, &ext);
-                        #[cfg(feature = "trace")]
-                        {
-                            extern crate std;
-                            std::eprintln!("sa s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
-                        }
-                        if v <= 0.0 {
-                            return Sweep::Feasible(s, ext);
-                        }
-                        for (i, e) in ext.iter().enumerate() {
-                            if e.max > tight_upper[i] {
-                                let (pw, d3, _) = witness_polys(p, e.at_max);
-                                let q = thrust_witness(&pw[i], &d3, tight_upper[i], 1.0);
-                                let r = largest_root_below(&q, s);
-                                #[cfg(feature = "trace")]
-                                {
-                                    extern crate std;
-                                    std::eprintln!(
-                                        "  up rotor {i} tau {} q(s) {:e} root {r:.15e} q {q:?}",
-                                        e.at_max,
-                                        horner_s(&q, s)
-                                    );
-                                }
-                                next = next.min(r);
+                        let mut refuted = 0;
+                        // Witness polynomials of the last tau used (witnesses often share it).
+                        let mut cached: Option<(f64, [[f64; NW]; 4], [f64; 7])> = None;
+                        for k in 0..n_carry {
+                            let w = carry[k];
+                            let (tau, v) = refine(&a, &w);
+                            let (b, sign) = bound(&w);
+                            // Well above rounding, or the step would be negligible.
+                            if sign * (v - b) > 1e-13 {
+                                let (pw, d3) = match cached {
+                                    Some((t, pw, d3)) if t == tau => (pw, d3),
+                                    _ => {
+                                        let (pw, d3, _) = witness_polys(p, tau);
+                                        cached = Some((tau, pw, d3));
+                                        (pw, d3)
+                                    }
+                                };
+                                let q = thrust_witness(&pw[w.rotor], &d3, b, sign);
+                                next = next.min(largest_root_below(&q, s));
+                                carry[refuted] = Witness { tau, ..w };
+                                refuted += 1;
                             }
-                            if e.min < tight_lower {
-                                let (pw, d3, _) = witness_polys(p, e.at_min);
-                                let q = thrust_witness(&pw[i], &d3, tight_lower, -1.0);
-                                let r = largest_root_below(&q, s);
-                                #[cfg(feature = "trace")]
-                                {
-                                    extern crate std;
-                                    std::eprintln!("  lo rotor {i} tau {} q(s) {:e} root {r:.15e} s {s:?} q {q:?}", e.at_min, horner_s(&q, s));
+                        }
+                        n_carry = refuted;
+                        #[cfg(feature = "trace")]
+                        if refuted > 0 {
+                            extern crate std;
+                            std::eprintln!(
+                                "sa s = {s:.15e} tf = {:.12} refuted by {refuted} carried witness(es)",
+                                1.0 / s
+                            );
+                        }
+                        if refuted == 0 {
+                            let ext = extrema(&a);
+                            let (_, v, _) = worst(p.lower, &p.upper, &ext);
+                            #[cfg(feature = "trace")]
+                            {
+                                extern crate std;
+                                std::eprintln!("sa s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
+                            }
+                            if v <= 0.0 {
+                                return Outcome::Feasible(s, a, ext);
+                            }
+                            for (i, e) in ext.iter().enumerate() {
+                                for w in [
+                                    Witness {
+                                        rotor: i,
+                                        upper: true,
+                                        tau: e.at_max,
+                                    },
+                                    Witness {
+                                        rotor: i,
+                                        upper: false,
+                                        tau: e.at_min,
+                                    },
+                                ] {
+                                    let (b, sign) = bound(&w);
+                                    let val = if w.upper { e.max } else { e.min };
+                                    if sign * (val - b) > 0.0 {
+                                        let (pw, d3, _) = witness_polys(p, w.tau);
+                                        let q = thrust_witness(&pw[i], &d3, b, sign);
+                                        next = next.min(largest_root_below(&q, s));
+                                        carry[n_carry] = w;
+                                        n_carry += 1;
+                                    }
                                 }
-                                next = next.min(r);
                             }
                         }
                     }
@@ -391,18 +563,23 @@ macro_rules! small_angle_pair {
                     }
                     s = next;
                 }
-                Sweep::Budget(s)
+                Outcome::Other(Sweep::Budget(s))
             }
 
             /// The plan at `s`, or the precondition's error.
             pub(crate) fn assemble(m: &Mission, p: &Prepared, s: f64) -> Result<Plan, PlanError> {
-                let tf = 1.0 / s;
                 let a = at(p, s);
                 let (dm, _) = d_min(&a);
                 if !(dm > 0.0) {
-                    return Err(PlanError::CollectiveThrustNotPositive { tf, value: dm });
+                    return Err(PlanError::CollectiveThrustNotPositive { tf: 1.0 / s, value: dm });
                 }
                 let ext = extrema(&a);
+                Ok(assemble_at(m, p, s, &a, &ext))
+            }
+
+            /// The plan at `s` from everything computed there (`D > 0` checked).
+            fn assemble_at(m: &Mission, p: &Prepared, s: f64, a: &At, ext: &[Extremum; 4]) -> Plan {
+                let tf = 1.0 / s;
                 let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, &ext);
                 let (value, bound) = match constraint {
                     Constraint::Thrust { rotor, side } => {
@@ -437,7 +614,7 @@ macro_rules! small_angle_pair {
                         t_max: e.at_max * tf,
                     };
                 }
-                Ok(Plan {
+                Plan {
                     mission: *m,
                     tf,
                     z: tau_poly(&f[0], m.degrees, false),
@@ -452,13 +629,17 @@ macro_rules! small_angle_pair {
                         bound,
                     },
                     energy: j * tf,
-                })
+                }
             }
 
             pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
                 let p = prepare(m);
                 let s_min = 1.0 / m.horizon;
-                match sweep(&p, s_min, MAX_ITER) {
+                let outcome = match sweep(&p, s_min, MAX_ITER) {
+                    Outcome::Feasible(s, a, ext) => return Ok(assemble_at(m, &p, s, &a, &ext)),
+                    Outcome::Other(o) => o,
+                };
+                match outcome {
                     Sweep::Feasible(s, _) => assemble(m, &p, s),
                     Sweep::NoMotion => Err(PlanError::NoMotion),
                     Sweep::Infeasible => {
