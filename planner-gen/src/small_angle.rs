@@ -171,43 +171,6 @@ impl Shape {
     }
 }
 
-/// `sum_j c_j tau^j` with symbols `c_j` named `{prefix}[j]`, and its tau-derivatives.
-fn generic_tau(table: &mut Symbols, tau: Var, prefix: &str, n: usize) -> (Vec<Var>, [Poly; 4]) {
-    let ident = prefix.replace('.', "_");
-    let vars: Vec<Var> = (0..n).map(|j| table.var(&format!("{ident}_{j}"))).collect();
-    let mut p = Poly::zero();
-    for (j, v) in vars.iter().enumerate() {
-        p += Poly::monomial(q(1, 1), &[(*v, 1), (tau, j as i32)]);
-    }
-    let d1 = p.deriv(tau);
-    let d2 = d1.deriv(tau);
-    let d3 = d2.deriv(tau);
-    (vars, [p, d1, d2, d3])
-}
-
-fn subst_all(p: &Poly, subs: &[(Var, Poly)]) -> Poly {
-    let mut out = p.clone();
-    for (v, by) in subs {
-        out = out
-            .subst(*v, by)
-            .expect("atoms appear with nonnegative powers");
-    }
-    out
-}
-
-/// Collect `p` by powers `0..n` of `v` (panics on other powers: a derivation bug).
-fn collect(p: &Poly, v: Var, n: usize) -> Vec<Poly> {
-    let by = p.coeffs_in(v);
-    assert!(
-        by.keys().all(|&e| e >= 0 && (e as usize) < n),
-        "powers out of range: {:?}",
-        by.keys().collect::<Vec<_>>()
-    );
-    (0..n)
-        .map(|e| by.get(&(e as i32)).cloned().unwrap_or_else(Poly::zero))
-        .collect()
-}
-
 fn lit(n: usize) -> Literal {
     Literal::usize_unsuffixed(n)
 }
@@ -227,46 +190,84 @@ pub fn tau_sizes(shape: Shape) -> (usize, usize) {
 }
 
 /// `sa_at`: `P_i` and `N_i` as polynomials in tau at one `s`, from the pieces at that `s`.
+///
+/// As in [`emit_sa_witness`], `P_i = sum_k c_ik w_k U_k` over rotor-independent numerators
+/// `U_k = D^3 u_k`, and so `N_i = sum_k c_ik w_k V_k` with `V_k = U_k' D - 3 U_k D'`
+/// (`d/dtau (U_k / D^3) = V_k / D^4`); both are built once as products of tau-polynomials
+/// (the pieces' tau-derivatives) and combined per rotor, checked symbolically against
+/// [`Atoms::numerators`].
 fn emit_sa_at(at: &Atoms, shape: Shape) -> TokenStream {
     let (np, nn) = tau_sizes(shape);
-    let mut t2 = Atoms::new();
-    let tau = t2.table.var("tau");
-    let (dv, dp) = generic_tau(&mut t2.table, tau, "pc.d", shape.nd);
-    let (xv, xp) = generic_tau(&mut t2.table, tau, "pc.x", shape.nx);
-    let (yv, yp) = generic_tau(&mut t2.table, tau, "pc.y", shape.nx);
-    let (pv, pp) = generic_tau(&mut t2.table, tau, "pc.psi", shape.nd);
+    let t2 = Atoms::new();
     let _ = at;
-    let mut subs: Vec<(Var, Poly)> = Vec::new();
-    for r in 0..4 {
-        subs.push((t2.d[r], dp[r].clone()));
-        subs.push((t2.x[r], xp[r].clone()));
-        subs.push((t2.y[r], yp[r].clone()));
-    }
-    subs.push((t2.psi[0], pp[0].clone()));
-    subs.push((t2.psi[1], pp[1].clone()));
     let mut g = Graph::new();
-    let mut map = std::collections::HashMap::new();
-    for (name, vs) in [("d", &dv), ("x", &xv), ("y", &yv), ("psi", &pv)] {
-        for (j, v) in vs.iter().enumerate() {
-            map.insert(*v, g.input(&format!("pc.{name}[{j}]")));
+    let mut atoms = std::collections::HashMap::new();
+    for (name, vars, n) in [
+        ("d", t2.d.to_vec(), shape.nd),
+        ("x", t2.x.to_vec(), shape.nx),
+        ("y", t2.y.to_vec(), shape.nx),
+        ("psi", t2.psi.to_vec(), shape.nd),
+    ] {
+        let inputs: Vec<NodeId> = (0..n)
+            .map(|j| g.input(&format!("pc.{name}[{j}]")))
+            .collect();
+        for (r, &v) in vars.iter().enumerate() {
+            // d^r/dtau^r: coefficient of tau^m is c[m + r] (m + r)! / m!.
+            let mut c: Vec<NodeId> = (r..n)
+                .map(|j| {
+                    let f: f64 = ((j - r + 1)..=j).map(|x| x as f64).product();
+                    let fc = g.constant(f);
+                    g.mul(fc, inputs[j])
+                })
+                .collect();
+            if c.is_empty() {
+                c.push(g.constant(0.0));
+            }
+            atoms.insert(v, SPoly { lo: 0, c });
         }
     }
-    map.insert(t2.s, g.input("s"));
-    for k in 0..4 {
-        map.insert(t2.w[k], g.input(&format!("w[{k}]")));
+    let mut scalars = std::collections::HashMap::new();
+    scalars.insert(t2.s, g.input("s"));
+    let wn: Vec<NodeId> = (0..4).map(|k| g.input(&format!("w[{k}]"))).collect();
+    let u = input_numerators(&t2);
+    check_decomposition(&t2, &u, &|i| t2.numerators(i).0);
+    let mut memo = std::collections::HashMap::new();
+    let mut up = Vec::new();
+    for p in &u {
+        let m = eval_over_s(&mut g, p, None, &scalars, &atoms, &mut memo);
+        up.push(dense(&mut g, &m, np));
     }
-    let horner: Vec<Var> = t2.w.iter().copied().chain([t2.s]).collect();
-    let mut p_out = Vec::new();
-    let mut n_out = Vec::new();
+    let p_out = combine_rotors(&mut g, &wn, &up);
+    // N_i = P_i' D - 3 P_i D' (d/dtau (P_i / D^3) = N_i / D^4), checked symbolically.
     for i in 0..4 {
         let (p, n) = t2.numerators(i);
-        let p = subst_all(&p, &subs);
-        let n = subst_all(&n, &subs);
-        for c in collect(&p, tau, np) {
-            p_out.push(g.poly(&c, &|v| map[&v], &horner));
-        }
-        for c in collect(&n, tau, nn) {
-            n_out.push(g.poly(&c, &|v| map[&v], &horner));
+        let d0 = Poly::var(t2.d[0]);
+        let via = &(&t2.total_deriv(&p) * &d0) - &(&p * &Poly::var(t2.d[1])).scale(&q(3, 1));
+        assert_eq!(via, n, "N_{i} is not P_{i}' D - 3 P_{i} D'");
+    }
+    let (dd, d1) = (atoms[&t2.d[0]].clone(), atoms[&t2.d[1]].clone());
+    let three = g.constant(3.0);
+    let mut n_out = Vec::new();
+    for i in 0..4 {
+        let pi = SPoly {
+            lo: 0,
+            c: p_out[i * np..(i + 1) * np].to_vec(),
+        };
+        let dpi = SPoly {
+            lo: 0,
+            c: (1..np)
+                .map(|j| {
+                    let f = g.constant(j as f64);
+                    g.mul(f, pi.c[j])
+                })
+                .collect(),
+        };
+        let a = sp_mul(&mut g, &dpi, &dd);
+        let b = sp_mul(&mut g, &pi, &d1);
+        assert_eq!((a.c.len(), b.c.len()), (nn, nn));
+        for j in 0..nn {
+            let b3 = g.mul(three, b.c[j]);
+            n_out.push(g.sub(a.c[j], b3));
         }
     }
     let all: Vec<NodeId> = p_out.iter().chain(&n_out).copied().collect();
@@ -285,69 +286,206 @@ fn emit_sa_at(at: &Atoms, shape: Shape) -> TokenStream {
     }
 }
 
+/// A polynomial in `s` with graph-node coefficients: `c[j]` multiplies `s^(lo + j)`.
+#[derive(Clone)]
+struct SPoly {
+    lo: i32,
+    c: Vec<NodeId>,
+}
+
+/// The product of two [`SPoly`] (Cauchy product, straight-line).
+fn sp_mul(g: &mut Graph, a: &SPoly, b: &SPoly) -> SPoly {
+    let n = a.c.len() + b.c.len() - 1;
+    let c = (0..n)
+        .map(|k| {
+            let terms: Vec<NodeId> = (0..a.c.len())
+                .filter(|&i| k >= i && k - i < b.c.len())
+                .map(|i| g.mul(a.c[i], b.c[k - i]))
+                .collect();
+            g.sum(&terms)
+        })
+        .collect();
+    SPoly { lo: a.lo + b.lo, c }
+}
+
+/// `p` (a polynomial in the atoms and `s` only) over `s`-polynomial atoms: each monomial's
+/// atom product is built factor by factor (atoms in variable order), every prefix product
+/// memoised, so that products shared between monomials are computed once.
+///
+/// `shift` (if any) is the polynomial's own variable (a power of it shifts the result);
+/// `scalars` are variables entering as plain factors.
+fn eval_over_s(
+    g: &mut Graph,
+    p: &Poly,
+    shift_var: Option<Var>,
+    scalars: &std::collections::HashMap<Var, NodeId>,
+    atoms: &std::collections::HashMap<Var, SPoly>,
+    memo: &mut std::collections::HashMap<Vec<Var>, SPoly>,
+) -> std::collections::BTreeMap<i32, NodeId> {
+    let mut out: std::collections::BTreeMap<i32, Vec<NodeId>> = Default::default();
+    for (mono, c) in p.terms() {
+        let mut factors = Vec::new();
+        let mut shift = 0;
+        let mut cn = g.constant_q(c);
+        for &(v, e) in mono {
+            if Some(v) == shift_var {
+                shift += e;
+            } else if let Some(&x) = scalars.get(&v) {
+                let xe = g.powi(x, e);
+                cn = g.mul(cn, xe);
+            } else {
+                assert!(e > 0 && atoms.contains_key(&v), "not an atom power");
+                factors.extend(std::iter::repeat_n(v, e as usize));
+            }
+        }
+        assert!(!factors.is_empty(), "a constant term in an atom polynomial");
+        for k in 1..=factors.len() {
+            if !memo.contains_key(&factors[..k]) {
+                let prod = if k == 1 {
+                    atoms[&factors[0]].clone()
+                } else {
+                    let prev = memo[&factors[..k - 1]].clone();
+                    sp_mul(g, &prev, &atoms[&factors[k - 1]])
+                };
+                memo.insert(factors[..k].to_vec(), prod);
+            }
+        }
+        let prod = &memo[&factors[..]];
+        for (j, &node) in prod.c.iter().enumerate() {
+            let t = g.mul(cn, node);
+            out.entry(prod.lo + j as i32 + shift).or_default().push(t);
+        }
+    }
+    out.into_iter().map(|(e, ts)| (e, g.sum(&ts))).collect()
+}
+
+/// The rotor-independent numerators `U_k = D^3 u_k` (`u_1 = D`, `u_2 = theta''`,
+/// `u_3 = phi''`, `u_4 = Psi`) in the atoms and `s`.
+fn input_numerators(t2: &Atoms) -> [Poly; 4] {
+    let d0 = Poly::var(t2.d[0]);
+    let s2 = Poly::monomial(q(1, 1), &[(t2.s, 2)]);
+    [
+        d0.pow(4),
+        &t2.second_deriv_over_d(&t2.x).num * &s2,
+        -&(&t2.second_deriv_over_d(&t2.y).num * &s2),
+        &Poly::var(t2.psi[0]) * &d0.pow(3),
+    ]
+}
+
+/// The weight of `U_k` in rotor `i`'s `P_i` (23), times `w_k`: 1 for `k = 0`, else
+/// `s_k / 2` with the rotor's sign.
+fn input_weight(i: usize, k: usize) -> Q {
+    if k == 0 {
+        q(1, 1)
+    } else {
+        q(SIGNS[i][k - 1], 2)
+    }
+}
+
+/// Checks symbolically that `sum_k input_weight(i, k) w_k parts[k]` is `whole(i)`.
+fn check_decomposition(t2: &Atoms, parts: &[Poly; 4], whole: &dyn Fn(usize) -> Poly) {
+    for i in 0..4 {
+        let mut sum = Poly::zero();
+        for (k, u) in parts.iter().enumerate() {
+            sum += &(u * &Poly::var(t2.w[k])).scale(&input_weight(i, k));
+        }
+        assert_eq!(sum, whole(i), "rotor {i} is not the weighted sum (23)");
+    }
+}
+
+/// Per rotor and coefficient, `sum_k input_weight(i, k) w_k u[k][e]`.
+fn combine_rotors(g: &mut Graph, wn: &[NodeId], u: &[Vec<NodeId>]) -> Vec<NodeId> {
+    let mut outs = Vec::new();
+    for i in 0..4 {
+        for e in 0..u[0].len() {
+            let mut terms = Vec::new();
+            for k in 0..4 {
+                let cw = g.constant_q(&input_weight(i, k));
+                let wk = g.mul(cw, wn[k]);
+                terms.push(g.mul(wk, u[k][e]));
+            }
+            outs.push(g.sum(&terms));
+        }
+    }
+    outs
+}
+
+/// Coefficients `0..n` of a sparse result; entries beyond must be constant zero.
+fn dense(g: &mut Graph, m: &std::collections::BTreeMap<i32, NodeId>, n: usize) -> Vec<NodeId> {
+    for (&e, &id) in m {
+        assert!(
+            (e >= 0 && (e as usize) < n) || g.as_constant(id) == Some(0.0),
+            "power {e} out of range"
+        );
+    }
+    (0..n)
+        .map(|e| {
+            m.get(&(e as i32))
+                .copied()
+                .unwrap_or_else(|| g.constant(0.0))
+        })
+        .collect()
+}
+
 /// `sa_witness`: `P_i(tau, s)` and `D(tau, s)^3` as polynomials in `s` at one `tau`.
+///
+/// `P_i = D^3 T_i` is a signed, weighted sum (23) of four rotor-independent numerators
+/// `D^3 u_k` (`u_1 = D`, `u_2 = theta''`, `u_3 = phi''`, `u_4 = Psi`), so those are built once
+/// as products of `s`-polynomials (the atoms at `tau`), then combined per rotor. The
+/// decomposition is checked against [`Atoms::numerators`] symbolically.
 fn emit_sa_witness(shape: Shape) -> TokenStream {
     let mut t2 = Atoms::new();
     let s = t2.s;
-    // Atom A^(r) at tau*: sum over Laurent slots p of a_{r,p} s^(p-2).
-    let mut subs: Vec<(Var, Poly)> = Vec::new();
-    let mut inputs: Vec<(Var, String)> = Vec::new();
-    // D and Psi carry s^0..s^2 only (z and yaw have k_z <= 2); X, Y s^-2..s^2.
-    let mut laurent = |table: &mut Symbols, name: &str, r: usize| -> Poly {
-        let mut p = Poly::zero();
-        let first = if name == "x" || name == "y" { 0 } else { 2 };
-        for slot in first..NSP {
-            let v = table.var(&format!("a_{name}_{r}_{slot}"));
-            inputs.push((v, format!("a.{name}[{r}][{slot}]")));
-            p += Poly::monomial(q(1, 1), &[(v, 1), (s, slot as i32 - 2)]);
-        }
-        p
-    };
-    for r in 0..4 {
-        let dd = laurent(&mut t2.table, "d", r);
-        let xx = laurent(&mut t2.table, "x", r);
-        let yy = laurent(&mut t2.table, "y", r);
-        subs.push((t2.d[r], dd));
-        subs.push((t2.x[r], xx));
-        subs.push((t2.y[r], yy));
-    }
-    for r in 0..2 {
-        let pp = laurent(&mut t2.table, "psi", r);
-        subs.push((t2.psi[r], pp));
-    }
     let mut g = Graph::new();
-    let mut map = std::collections::HashMap::new();
-    for (v, e) in &inputs {
-        map.insert(*v, g.input(e));
-    }
-    for k in 0..4 {
-        map.insert(t2.w[k], g.input(&format!("w[{k}]")));
-    }
-    let horner: Vec<Var> = t2.w.to_vec();
-    let nw = WITNESS_DEGREE + 1;
-    let mut outs = Vec::new();
-    for i in 0..4 {
-        let (p, _) = t2.numerators(i);
-        // Only D^(0..=2), X^(0..=2) enter P.
-        let p = subst_all(&p, &subs);
-        for c in collect(&p, s, nw) {
-            outs.push(g.poly(&c, &|v| map[&v], &horner));
+    let mut atoms = std::collections::HashMap::new();
+    // Atom A^(r) at tau*: sum over Laurent slots p of a_{r,p} s^(p-2). D and Psi carry
+    // s^0..s^2 only (z and yaw have k_z <= 2); X, Y s^-2..s^2.
+    for (name, vars) in [
+        ("d", t2.d.to_vec()),
+        ("x", t2.x.to_vec()),
+        ("y", t2.y.to_vec()),
+        ("psi", t2.psi.to_vec()),
+    ] {
+        let first = if name == "x" || name == "y" { 0 } else { 2 };
+        for (r, &v) in vars.iter().enumerate() {
+            let c = (first..NSP)
+                .map(|slot| g.input(&format!("a.{name}[{r}][{slot}]")))
+                .collect();
+            atoms.insert(
+                v,
+                SPoly {
+                    lo: first as i32 - 2,
+                    c,
+                },
+            );
         }
     }
-    let d3 = subst_all(&Poly::var(t2.d[0]).pow(3), &subs);
-    for c in collect(&d3, s, 7) {
-        outs.push(g.poly(&c, &|v| map[&v], &horner));
+    let mut wn = Vec::new();
+    for k in 0..4 {
+        wn.push(g.input(&format!("w[{k}]")));
     }
-    let d1 = subst_all(&Poly::var(t2.d[0]), &subs);
-    for c in collect(&d1, s, 3) {
-        outs.push(g.poly(&c, &|v| map[&v], &horner));
+    let inputs = input_numerators(&t2);
+    check_decomposition(&t2, &inputs, &|i| t2.numerators(i).0);
+    let none = std::collections::HashMap::new();
+    let mut memo = std::collections::HashMap::new();
+    let nw = WITNESS_DEGREE + 1;
+    let mut u = Vec::new();
+    for p in &inputs {
+        let m = eval_over_s(&mut g, p, Some(s), &none, &atoms, &mut memo);
+        u.push(dense(&mut g, &m, nw));
     }
+    let mut outs = combine_rotors(&mut g, &wn, &u);
+    let d0 = Poly::var(t2.d[0]);
+    let d3 = eval_over_s(&mut g, &d0.pow(3), Some(s), &none, &atoms, &mut memo);
+    outs.extend(dense(&mut g, &d3, 7));
+    let d1 = eval_over_s(&mut g, &d0, Some(s), &none, &atoms, &mut memo);
+    outs.extend(dense(&mut g, &d1, 3));
     let (stmts, exprs) = g.emit(&outs);
     let pe = array_2d(&exprs[..4 * nw], nw);
     let d3e = &exprs[4 * nw..4 * nw + 7];
     let d1e = &exprs[4 * nw + 7..];
     let nwl = lit(nw);
-    let _ = shape;
+    let _ = (shape, &mut t2);
     quote! {
         /// At one `tau`: `P_i(tau, s)` (9 coefficients in `s`, lowest first), `D(tau, s)^3`
         /// (7) and `D(tau, s)` (3), from the pieces' tau-derivatives there (`sa_atoms`).

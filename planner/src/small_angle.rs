@@ -443,7 +443,9 @@ macro_rules! small_angle_pair {
                 (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
             }
 
-            /// Outcome of the sweep; a feasible end keeps what was computed there.
+            /// Outcome of the sweep; a feasible end keeps what was computed there (no heap:
+            /// the large variant stays inline).
+            #[allow(clippy::large_enum_variant)]
             pub(crate) enum Outcome {
                 /// The largest feasible `s`, everything at it, and the extrema there.
                 Feasible(f64, At, [Extremum; 4]),
