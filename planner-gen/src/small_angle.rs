@@ -394,6 +394,7 @@ fn check_decomposition(t2: &Atoms, parts: &[Poly; 4], whole: &dyn Fn(usize) -> P
 }
 
 /// Per rotor and coefficient, `sum_k input_weight(i, k) w_k u[k][e]`.
+#[allow(clippy::needless_range_loop)]
 fn combine_rotors(g: &mut Graph, wn: &[NodeId], u: &[Vec<NodeId>]) -> Vec<NodeId> {
     let mut outs = Vec::new();
     for i in 0..4 {
@@ -440,11 +441,12 @@ fn emit_sa_witness(shape: Shape) -> TokenStream {
     let mut atoms = std::collections::HashMap::new();
     // Atom A^(r) at tau*: sum over Laurent slots p of a_{r,p} s^(p-2). D and Psi carry
     // s^0..s^2 only (z and yaw have k_z <= 2); X, Y s^-2..s^2.
+    // sa_atoms carries the atoms P_i needs: D, X, Y up to r = 2, Psi.
     for (name, vars) in [
-        ("d", t2.d.to_vec()),
-        ("x", t2.x.to_vec()),
-        ("y", t2.y.to_vec()),
-        ("psi", t2.psi.to_vec()),
+        ("d", t2.d[..3].to_vec()),
+        ("x", t2.x[..3].to_vec()),
+        ("y", t2.y[..3].to_vec()),
+        ("psi", t2.psi[..1].to_vec()),
     ] {
         let first = if name == "x" || name == "y" { 0 } else { 2 };
         for (r, &v) in vars.iter().enumerate() {
@@ -561,16 +563,21 @@ fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
             .collect();
         piece_vals.push(quote! { #field: [#(#vals),*] });
     }
-    // sa_atoms: at one tau, the r-th tau-derivative of every Laurent slot.
+    // sa_atoms: at one tau, the r-th tau-derivative of every Laurent slot, as far as P_i
+    // needs them (D, X, Y up to r = 2, Psi r = 0). D and Psi carry s^0..s^2 only.
     let mut atom_vals = Vec::new();
     for (k, name) in names.iter().enumerate() {
         let field = format_ident!("{}", name);
-        let rmax = if k == 3 { 2 } else { 4 };
+        let rmax = if k == 3 { 1 } else { 3 };
         let mut rs = Vec::new();
         for r in 0..rmax {
             let mut slots = Vec::new();
             for slot in 0..NSP {
                 let sl = lit(slot);
+                if (k == 0 || k == 3) && slot < 2 {
+                    slots.push(quote! { 0.0 });
+                    continue;
+                }
                 // sum_j j!/(j-r)! c[j][slot] tau^(j-r), Horner.
                 let mut acc: Option<TokenStream> = None;
                 for j in (r..sizes[k]).rev() {
@@ -625,14 +632,14 @@ fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
         /// `a.<piece>[r][p + 2]`.
         #[derive(Clone, Copy, Debug)]
         pub struct SaAtoms {
-            /// `D^(r)`, r = 0..=3.
-            pub d: [[f64; 5]; 4],
-            /// `X^(r)`.
-            pub x: [[f64; 5]; 4],
-            /// `Y^(r)`.
-            pub y: [[f64; 5]; 4],
-            /// `Psi^(r)`, r = 0, 1.
-            pub psi: [[f64; 5]; 2],
+            /// `D^(r)`, r = 0..=2.
+            pub d: [[f64; 5]; 3],
+            /// `X^(r)`, r = 0..=2.
+            pub x: [[f64; 5]; 3],
+            /// `Y^(r)`, r = 0..=2.
+            pub y: [[f64; 5]; 3],
+            /// `Psi`.
+            pub psi: [[f64; 5]; 1],
         }
         /// The prepared pieces from the boundary values and `w = [.., g, 1/g]`.
         pub fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> SaCoeffs {

@@ -68,7 +68,22 @@ fn horner_s(q: &[f64; NW], x: f64) -> f64 {
 /// re-examined: `q` is probed at `scale 2^-j`, and the search repeats on `[0, 2 x]` around the
 /// largest probe `x` with `q(x) <= 0` (or around the root found), where the coefficients are
 /// balanced.
+///
+/// A `q` not positive at `scale` beyond its evaluation's rounding (`64 eps sum_k |q_k|
+/// scale^k`: a bound met to rounding, found violated by an ulp) certifies nothing, and its
+/// root so close to `scale` would be lost in the Bernstein coefficients' rounding: the
+/// answer is `scale` itself, no step.
 fn largest_root_below(q: &[f64; NW], scale: f64) -> f64 {
+    let (mut v, mut a) = (0.0, 0.0);
+    let mut j = NW;
+    while j > 0 {
+        j -= 1;
+        v = v * scale + q[j];
+        a = a * scale + q[j].abs();
+    }
+    if !(v > 64.0 * f64::EPSILON * a) {
+        return scale;
+    }
     let mut hi = scale;
     let mut r = largest_root_scaled(q, hi);
     for _ in 0..8 {
@@ -160,31 +175,48 @@ fn thrust_witness(p: &[f64; NW], d3: &[f64; 7], bound: f64, sign: f64) -> [f64; 
 
 /// Fujiwara's bound for a witness `q` with positive leading coefficient: `q > 0` for every
 /// `s` beyond it. `None` if the leading coefficient is not positive.
+#[cfg(test)]
 fn asymptotic_bound(q: &[f64; NW]) -> Option<f64> {
-    let mag = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    bound_from_log(q, asymptotic_log_bound(q)?)
+}
+
+/// `log2` of (an upper bound within a factor 1.1 on) half of Fujiwara's bound
+/// `2 max_k |q_k / q_top|^(1 / (top - k))` on the roots of `q`; `None` unless the leading
+/// coefficient is positive. Cheap enough to rank many witnesses; [`bound_from_log`] turns
+/// it into the bound.
+fn asymptotic_log_bound(q: &[f64; NW]) -> Option<f64> {
+    let mut mag: f64 = 0.0;
+    for v in q {
+        mag = mag.max(v.abs());
+    }
     if !(mag > 0.0 && mag.is_finite()) {
         return None;
     }
-    let mut top = None;
+    let mut top = NW;
     for k in (1..NW).rev() {
         if q[k].abs() > 1e-12 * mag {
-            top = Some(k);
+            top = k;
             break;
         }
     }
-    let top = top?;
-    if q[top] <= 0.0 {
+    if top == NW || q[top] <= 0.0 {
         return None;
     }
-    // Every root z has |z| <= 2 max_k |q_k / q_top|^(1 / (top - k)) (Fujiwara); the
-    // rounding-level coefficients above `top` are covered by the check below. Evaluated in
-    // log2 with upper bounds (within a factor 1.1), no `pow`.
+    // The rounding-level coefficients above `top` are covered by the check in
+    // `bound_from_log`. Evaluated in log2 with upper bounds, no `pow`.
+    let inv = 1.0 / q[top];
     let mut l = f64::NEG_INFINITY;
     for (k, &v) in q.iter().enumerate().take(top) {
         if v != 0.0 {
-            l = l.max(log2_upper((v / q[top]).abs()) / (top - k) as f64);
+            l = l.max(log2_upper((v * inv).abs()) / (top - k) as f64);
         }
     }
+    Some(l)
+}
+
+/// The root bound from [`asymptotic_log_bound`], `None` unless `q` is positive there.
+fn bound_from_log(q: &[f64; NW], l: f64) -> Option<f64> {
+    // (1 + 1e-9) covers the rounding of the ratios and logs above.
     let scale = 2.0 * exp2_upper(l) * (1.0 + 1e-9) + f64::MIN_POSITIVE;
     if !(horner_s(q, scale) > 0.0) {
         return None;
@@ -224,6 +256,14 @@ fn exp2_upper(y: f64) -> f64 {
 fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
     let scale = asymptotic_bound(q)?;
     Some(largest_root_below(q, scale))
+}
+
+/// Points of the start's uniform grid in tau (ends included).
+const START_GRID: usize = 5;
+
+/// The start grid's `g`-th point.
+fn start_tau(g: usize) -> f64 {
+    g as f64 / (START_GRID - 1) as f64
 }
 
 /// A bound found violated at a known `tau`, carried to the next step of the sweep.
@@ -306,47 +346,56 @@ macro_rules! small_angle_pair {
             /// the candidate with the smallest bound overall gets its largest root isolated
             /// (any one certifies `(root, inf)`). Every other thrust candidate that still
             /// fails at `s_0` is handed to the sweep's first step.
-            fn start(p: &Prepared) -> Option<(f64, [Witness; 8], usize)> {
+            fn start(p: &Prepared) -> Option<(f64, [Witness; 8], usize, [[f64; NW]; 8])> {
                 // Every grid point's candidates and `D^3`; per candidate the grid point with
                 // the smallest root bound.
-                let mut grid = [[[0.0; NW]; 9]; 9];
-                let mut d3s = [[0.0; 7]; 9];
-                let mut best = [(f64::INFINITY, 0usize); 9];
-                for g in 0..=8 {
-                    let tau = g as f64 / 8.0;
-                    let (pw, d3, d1) = witness_polys(p, tau);
-                    grid[g] = start_candidates(p, &pw, &d3, &d1);
+                let mut d3s = [[0.0; 7]; START_GRID];
+                let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
+                    let (pw, d3, d1) = witness_polys(p, start_tau(g));
                     d3s[g] = d3;
-                    for (k, q) in grid[g].iter().enumerate() {
-                        if let Some(b) = asymptotic_bound(q) {
-                            if b < best[k].0 {
-                                best[k] = (b, g);
+                    start_candidates(p, &pw, &d3, &d1)
+                });
+                let mut best = [(f64::INFINITY, 0usize); 9];
+                for (g, cands) in grid.iter().enumerate() {
+                    for (k, q) in cands.iter().enumerate() {
+                        if let Some(l) = asymptotic_log_bound(q) {
+                            if l < best[k].0 {
+                                best[k] = (l, g);
                             }
                         }
                     }
                 }
-                let mut first = 0;
-                for k in 1..9 {
-                    if best[k].0 < best[first].0 {
-                        first = k;
+                // The candidate with the smallest bound that checks out.
+                let (s0, _) = loop {
+                    let mut first = 0;
+                    for k in 1..9 {
+                        if best[k].0 < best[first].0 {
+                            first = k;
+                        }
                     }
-                }
-                let (b, g0) = best[first];
-                if !b.is_finite() {
-                    return None;
-                }
-                let s0 = largest_root_below(&grid[g0][first], b);
-                // Carry, per rotor and side, the grid point violating the bound most at s0.
+                    let (l, g0) = best[first];
+                    if !(l < f64::INFINITY) {
+                        return None;
+                    }
+                    let q = &grid[g0][first];
+                    match bound_from_log(q, l) {
+                        Some(b) => break (largest_root_below(q, b), first),
+                        None => best[first].0 = f64::INFINITY,
+                    }
+                };
+                // Carry, per rotor and side, the grid point violating the bound most at s0,
+                // with its witness polynomial (positive at s0: it certifies the first step).
                 let none = Witness {
                     rotor: 0,
                     upper: true,
                     tau: 0.0,
                 };
                 let mut carry = [none; 8];
+                let mut qs = [[0.0; NW]; 8];
                 let mut n = 0;
                 for k in 1..9 {
                     let mut top = (0.0, 0usize);
-                    for g in 0..=8 {
+                    for g in 0..START_GRID {
                         let d3 = horner_s7(&d3s[g], s0);
                         let q = horner_s(&grid[g][k], s0);
                         if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
@@ -357,12 +406,14 @@ macro_rules! small_angle_pair {
                         carry[n] = Witness {
                             rotor: (k - 1) / 2,
                             upper: k % 2 == 0,
-                            tau: top.1 as f64 / 8.0,
+                            tau: start_tau(top.1),
                         };
+                        qs[n] = grid[top.1][k];
                         n += 1;
                     }
                 }
-                Some((s0, carry, n))
+                Some((s0, carry, n, qs))
+
             }
 
             /// `(N, N')` of `n` at `x`.
@@ -458,7 +509,7 @@ macro_rules! small_angle_pair {
             /// only a step they cannot refute pays for the exact extrema of every rotor, and
             /// only that can declare feasibility.
             pub(crate) fn sweep(p: &Prepared, s_min: f64, max_iter: usize) -> Outcome {
-                let Some((mut s, mut carry, mut n_carry)) = start(p) else {
+                let Some((mut s, mut carry, mut n_carry, qs)) = start(p) else {
                     return Outcome::Other(if no_motion(p) {
                         Sweep::NoMotion
                     } else {
@@ -479,6 +530,31 @@ macro_rules! small_angle_pair {
                         (tight_lower, -1.0)
                     }
                 };
+                // The start's carried witnesses come with their polynomials, positive at s0:
+                // they certify the first step as they are (refined from the next step on).
+                if n_carry > 0 && !(s.is_nan() || s < s_min) {
+                    let mut next = s;
+                    for (k, q) in qs.iter().take(n_carry).enumerate() {
+                        let r = largest_root_below(q, s);
+                        #[cfg(feature = "trace")]
+                        {
+                            extern crate std;
+                            let w = carry[k];
+                            std::eprintln!("  start rotor {} upper {} tau {} q(s) {:e} root {r:e} q {q:?}", w.rotor, w.upper, w.tau, horner_s(q, s));
+                        }
+                        let _ = k;
+                        next = next.min(r);
+                    }
+                    #[cfg(feature = "trace")]
+                    {
+                        extern crate std;
+                        std::eprintln!(
+                            "sa s = {s:.15e} tf = {:.12} refuted by {n_carry} start witness(es)",
+                            1.0 / s
+                        );
+                    }
+                    s = if next >= s { s * (1.0 - 1e-15) } else { next };
+                }
                 for _ in 0..max_iter {
                     if s.is_nan() || s < s_min {
                         return Outcome::Other(Sweep::Infeasible);
@@ -509,9 +585,14 @@ macro_rules! small_angle_pair {
                                     }
                                 };
                                 let q = thrust_witness(&pw[w.rotor], &d3, b, sign);
-                                next = next.min(largest_root_below(&q, s));
-                                carry[refuted] = Witness { tau, ..w };
-                                refuted += 1;
+                                let r = largest_root_below(&q, s);
+                                // A witness whose sign at s is lost in rounding refutes
+                                // nothing; the exact extrema decide instead.
+                                if r < s {
+                                    next = next.min(r);
+                                    carry[refuted] = Witness { tau, ..w };
+                                    refuted += 1;
+                                }
                             }
                         }
                         n_carry = refuted;
@@ -552,9 +633,17 @@ macro_rules! small_angle_pair {
                                     if sign * (val - b) > 0.0 {
                                         let (pw, d3, _) = witness_polys(p, w.tau);
                                         let q = thrust_witness(&pw[i], &d3, b, sign);
-                                        next = next.min(largest_root_below(&q, s));
-                                        carry[n_carry] = w;
-                                        n_carry += 1;
+                                        let r = largest_root_below(&q, s);
+                                        #[cfg(feature = "trace")]
+                                        {
+                                            extern crate std;
+                                            std::eprintln!("  rotor {i} upper {} tau {} val {val} q(s) {:e} root {r:e} q {q:?}", w.upper, w.tau, horner_s(&q, s));
+                                        }
+                                        if r < s {
+                                            next = next.min(r);
+                                            carry[n_carry] = w;
+                                            n_carry += 1;
+                                        }
                                     }
                                 }
                             }

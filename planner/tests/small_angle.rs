@@ -196,3 +196,36 @@ fn energy_by_quadrature_matches_dense_trapezoid() {
     j *= h;
     assert!((p.energy - j).abs() < 1e-8 * j, "{} vs {j}", p.energy);
 }
+
+/// Missions around Table I (goals, moving starts, margins varied), both degree pairs: under
+/// 3/7 the thrust at tau = 1 depends on t_f, and witnesses there can meet their bound to
+/// rounding at the current point, whose root must not be taken for a step over everything
+/// below (it once made feasible missions "infeasible up to the horizon"). Every one plans,
+/// holds its bounds and fails them just below.
+#[test]
+fn missions_around_table_i() {
+    for k in 0..64 {
+        let d = if k % 2 == 0 {
+            Degrees::D5_9
+        } else {
+            Degrees::D3_7
+        };
+        let mut m = table_i_sa(d);
+        let f = |a: usize, b: usize| ((k * a + b) % 17) as f64 / 16.0 - 0.5;
+        m.goal.x[0] += 20.0 * f(3, 1);
+        m.goal.y[0] += 20.0 * f(5, 2);
+        m.goal.z[0] += 6.0 * f(7, 3);
+        m.start.x[1] = 2.0 * f(11, 4);
+        m.start.y[1] = 2.0 * f(13, 5);
+        m.start.z[1] = 0.8 * f(2, 6);
+        m.limits.margin = 0.1 * (f(9, 7) + 0.5);
+        let p = plan_min_time(&m).unwrap_or_else(|e| panic!("mission {k}: {e}"));
+        assert!(dense_violation(&p, 20_000) <= 1e-10, "mission {k}");
+        let below = evaluate_at(&m, p.tf * (1.0 - 1e-6)).unwrap();
+        assert!(
+            dense_violation(&below, 20_000) > 0.0,
+            "mission {k}: t_f = {}",
+            p.tf
+        );
+    }
+}
