@@ -672,7 +672,8 @@ fn binom(n: usize, k: usize) -> f64 {
 ///
 /// Method: Bernstein coefficients on `[0, 1]`; a cell whose Bernstein coefficients have no
 /// sign variation holds no root; exactly one variation, exactly one root (Descartes' rule in
-/// the Bernstein basis), found by [`NEWTON_STEPS`] bracketed Newton steps on the power form;
+/// the Bernstein basis), found by at most [`NEWTON_STEPS`] bracketed Newton steps on the
+/// power form, started where the control polygon crosses zero;
 /// two or more, the cell is halved by de Casteljau, down to [`DEPTH`] levels. A zero at a
 /// halving point is recorded. A cell still holding two or more variations at depth
 /// [`DEPTH`] (roots closer than `2^-DEPTH`, or a multiple root) gives one Newton candidate
@@ -761,6 +762,24 @@ pub fn emit_isolation(n: usize) -> TokenStream {
         }
     };
     let steps: Vec<TokenStream> = (0..NEWTON_STEPS).map(|_| newton_step.clone()).collect();
+    // Start of Newton: where the control polygon crosses zero (last sign change of the
+    // Bernstein coefficients, zeros skipped), usually close to the root.
+    let cross_steps: Vec<TokenStream> = (0..=n)
+        .map(|k| {
+            let kl = lit(k);
+            let kf = codegen::float_literal(k as f64);
+            quote! {
+                if b[#kl] != 0.0 {
+                    if last_i >= 0.0 && ((b[#kl] > 0.0) != (last_b > 0.0)) {
+                        t = last_i + (#kf - last_i) * (last_b / (last_b - b[#kl]));
+                    }
+                    last_i = #kf;
+                    last_b = b[#kl];
+                }
+            }
+        })
+        .collect();
+    let nf = codegen::float_literal(n as f64);
     // cells
     let mut cells = Vec::new();
     for k in 0..=DEPTH {
@@ -777,7 +796,7 @@ pub fn emit_isolation(n: usize) -> TokenStream {
             }
         } else {
             quote! {
-                out.push(solve(a, lo, hi, pos));
+                out.push(solve(a, b, lo, hi, pos));
                 if hi > out.unresolved_hi { out.unresolved_hi = hi; }
             }
         };
@@ -785,7 +804,7 @@ pub fn emit_isolation(n: usize) -> TokenStream {
             fn #nm(a: &[f64; #n1], b: &[f64; #n1], lo: f64, hi: f64, out: &mut Roots) {
                 let (v, pos) = variations(b);
                 if v == 0 { return; }
-                if v == 1 { out.push(solve(a, lo, hi, pos)); return; }
+                if v == 1 { out.push(solve(a, b, lo, hi, pos)); return; }
                 #body
             }
         });
@@ -844,9 +863,14 @@ pub fn emit_isolation(n: usize) -> TokenStream {
             /// Bracketed Newton in `[lo, hi]`, where the polynomial has the sign `pos_at_lo`
             /// just right of `lo`.
             #[inline(always)]
-            fn solve(a: &[f64; #n1], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+            fn solve(a: &[f64; #n1], b: &[f64; #n1], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+                let mut t = 0.5 * #nf;
+                let mut last_i = -1.0f64;
+                let mut last_b = 0.0f64;
+                #(#cross_steps)*
                 let (mut lo, mut hi) = (lo, hi);
-                let mut x = 0.5 * (lo + hi);
+                let x = lo + (hi - lo) * (t / #nf);
+                let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
                 let mut done = false;
                 #(#steps)*
                 let _ = done;

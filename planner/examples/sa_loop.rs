@@ -4,7 +4,7 @@
 use planner::{plan_min_time, Degrees, Mission, Model};
 
 fn mixed(k: usize) -> Mission {
-    let d = if k % 2 == 0 {
+    let d = if k.is_multiple_of(2) {
         Degrees::D5_9
     } else {
         Degrees::D3_7

@@ -24,9 +24,18 @@
 //!
 //! Roots in `s` are isolated by the same generated Bernstein code (degree 8, on
 //! `sigma = s / s_k`), conservatively: a cell left unresolved at the deepest level counts
-//! as a root at its right end. The start: at 9 fixed `tau`, every witness polynomial whose
-//! leading coefficient is positive is positive beyond its largest root (found on
-//! `[0, Cauchy bound]`); `s_0` is the smallest such root.
+//! as a root at its right end; a witness whose sign at `s_k` is within its evaluation's
+//! rounding certifies nothing and gives no step. The start: at 5 fixed `tau`, every witness
+//! polynomial whose leading coefficient is positive is positive beyond its largest root;
+//! the one with the smallest (Fujiwara) root bound gives `s_0`, and per rotor and side the
+//! grid witness failing most at `s_0` certifies the first step as it is.
+//!
+//! As in [`crate::min_time`], the witnesses of one step are carried: refined at the next
+//! `s` by two guarded Newton steps on `N_i` and, while they still fail (by more than
+//! `1e-13`), they certify that step by themselves. Only a step they cannot refute pays for
+//! the exact extrema of every rotor, the only place feasibility is declared; the plan
+//! reuses them. The Table I missions take 4 (5/9) and 2 (3/7) steps and one exact-extrema
+//! evaluation.
 //!
 //! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
 //! root (relative ~1e-13) could be stepped over; the bounds are tightened by

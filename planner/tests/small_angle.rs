@@ -204,8 +204,8 @@ fn energy_by_quadrature_matches_dense_trapezoid() {
 /// holds its bounds and fails them just below.
 #[test]
 fn missions_around_table_i() {
-    for k in 0..64 {
-        let d = if k % 2 == 0 {
+    for k in 0..64usize {
+        let d = if k.is_multiple_of(2) {
             Degrees::D5_9
         } else {
             Degrees::D3_7
