@@ -768,13 +768,17 @@ pub fn emit_isolation(n: usize) -> TokenStream {
         .map(|k| {
             let kl = lit(k);
             let kf = codegen::float_literal(k as f64);
+            let keep = if k < n {
+                quote! { last_i = #kf; last_b = b[#kl]; }
+            } else {
+                quote! {}
+            };
             quote! {
                 if b[#kl] != 0.0 {
                     if last_i >= 0.0 && ((b[#kl] > 0.0) != (last_b > 0.0)) {
                         t = last_i + (#kf - last_i) * (last_b / (last_b - b[#kl]));
                     }
-                    last_i = #kf;
-                    last_b = b[#kl];
+                    #keep
                 }
             }
         })
