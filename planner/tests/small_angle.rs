@@ -3,6 +3,8 @@
 #![allow(clippy::needless_range_loop)]
 
 mod common;
+#[path = "common/missions.rs"]
+mod missions;
 use planner::{plan_min_time, Degrees, Mission, Model};
 
 fn table_i_sa(d: Degrees) -> Mission {
@@ -22,65 +24,14 @@ fn table_i_model_5() {
 }
 
 use common::{dense_extrema, dense_violation, is_expected_refusal, Rng};
-use planner::{evaluate_at, FlatState, Limits, PlanError, ThrustConstraints, Vehicle};
+use planner::{evaluate_at, PlanError, ThrustConstraints};
 
+/// The random missions of the hover tests (x, y derivative scales 2, 1, 0.8, 0.6), planned
+/// under model (5).
 fn random_mission(r: &mut Rng, k: usize) -> Mission {
-    let degrees = if k.is_multiple_of(2) {
-        Degrees::D5_9
-    } else {
-        Degrees::D3_7
-    };
-    let mass = r.range(1.0, 3.0);
-    let gravity = if r.next() < 0.5 { 9.8 } else { 9.81 };
-    let hover = r.range(0.3, 0.6);
-    let vehicle = Vehicle {
-        mass,
-        arm: r.range(0.15, 0.35),
-        inertia: [r.range(0.5, 3.0), r.range(0.5, 3.0), r.range(0.8, 4.0)],
-        yaw_moment: r.range(0.5, 1.5),
-        thrust_max: mass * gravity / (4.0 * hover),
-        gravity,
-    };
-    let (kz, kxy) = (degrees.k_z(), degrees.k_xy());
-    let state = |r: &mut Rng, pos: f64, moving: bool| {
-        let mut s = FlatState::default();
-        let scales_xy = [pos, 2.0, 1.0, 0.8, 0.6];
-        let scales_z = [pos * 0.3, 0.8, 0.8];
-        let scales_yaw = [1.5, 0.4, 0.2];
-        for j in 0..=kxy {
-            let on = j == 0 || moving;
-            s.x[j] = if on { r.sym(scales_xy[j]) } else { 0.0 };
-            s.y[j] = if on { r.sym(scales_xy[j]) } else { 0.0 };
-        }
-        for j in 0..=kz {
-            let on = j == 0 || moving;
-            s.z[j] = if on { r.sym(scales_z[j]) } else { 0.0 };
-            s.yaw[j] = if on { r.sym(scales_yaw[j]) } else { 0.0 };
-        }
-        s
-    };
-    let moving_start = r.next() < 0.7;
-    let start = state(r, 10.0, moving_start);
-    let moving_goal = r.next() < 0.3;
-    let goal = state(r, 30.0, moving_goal);
-    let mut loss = [0.0; 4];
-    for l in loss.iter_mut() {
-        if r.next() < 0.4 {
-            *l = r.range(0.0, 0.2);
-        }
-    }
     Mission {
-        degrees,
         model: Model::SmallAngle,
-        vehicle,
-        start,
-        goal,
-        limits: Limits {
-            margin: r.range(0.0, 0.15),
-            loss,
-            ..Limits::default()
-        },
-        ..Mission::default()
+        ..missions::random_mission_with(r, k, [2.0, 1.0, 0.8, 0.6], None)
     }
 }
 
