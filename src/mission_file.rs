@@ -2,7 +2,7 @@
 //! (design.md §4).
 //!
 //! Every field is optional but `goal`; what is left out takes the paper's value (the
-//! vehicle of its ref. [18], 5/9 polynomials, the hover model (6), minimal time (29),
+//! vehicle of its ref. \[18\], 5/9 polynomials, the hover model (6), minimal time (29),
 //! margin `rho = 0.1`, no loss, horizon 1000 s).
 //!
 //! ```toml

@@ -2,7 +2,7 @@
 
 /// Physical parameters of the quadrotor (paper §II, model (1)-(2)).
 ///
-/// The default is the paper's vehicle (its ref. [18], with `T_max = 8 N`).
+/// The default is the paper's vehicle (its ref. \[18\], with `T_max = 8 N`).
 ///
 /// ```
 /// let v = planner::Vehicle::default();

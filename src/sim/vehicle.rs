@@ -5,7 +5,7 @@ use planner::Vehicle;
 /// Drag coefficients `k1..k6` of model (1): `k1..k3` on the translational velocities
 /// (N s/m), `k4..k6` on the angular rates.
 ///
-/// The default is the paper's (its ref. [18]): `k1 = k2 = k3 = 0.01`, `k4 = k5 = k6 = 0.012`.
+/// The default is the paper's (its ref. \[18\]): `k1 = k2 = k3 = 0.01`, `k4 = k5 = k6 = 0.012`.
 pub const DEFAULT_DRAG: [f64; 6] = [0.01, 0.01, 0.01, 0.012, 0.012, 0.012];
 
 /// A quadrotor as the simulator sees it: the physical parameters of the planner's
