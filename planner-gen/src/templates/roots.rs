@@ -79,13 +79,30 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
         } else {
             arg
         };
-        2.0 * r * libm::cos(libm::acos(arg) / 3.0)
+        2.0 * r * cos_third_acos(arg)
     } else {
         0.0
     };
     let m = w - a3;
     let m = newton_cubic(a, b, c, m);
     newton_cubic(a, b, c, m)
+}
+
+/// `cos(acos(x) / 3)` for `x` in [-1, 1]: the largest root of Chebyshev's `4c^3 - 3c = x`.
+/// As a function of `u = sqrt((1 + x) / 2)` it is analytic on [0, 1]; this degree-8
+/// interpolant at Chebyshev nodes is within 4e-9 of it, and the caller polishes the cubic's
+/// root by Newton steps. Cheaper than `acos` and `cos`.
+#[inline(always)]
+fn cos_third_acos(x: f64) -> f64 {
+    let u = libm::sqrt(0.5 * (1.0 + x));
+    0.5000000037331843
+        + u * (0.5773496613984053
+            + u * (-0.11109449276736458
+                + u * (0.053279350849311666
+                    + u * (-0.03192541214311058
+                        + u * (0.019600320935692174
+                            + u * (-0.01023750832617285
+                                + u * (0.00365411956618189 + u * -0.0006260453227772546)))))))
 }
 
 #[inline(always)]
