@@ -113,3 +113,5 @@ pub fn write_to(dir: &std::path::Path) -> Result<std::path::PathBuf, GenError> {
 mod ladder_test;
 #[cfg(test)]
 mod templates_test;
+#[cfg(test)]
+mod test_util;

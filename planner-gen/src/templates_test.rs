@@ -1,47 +1,7 @@
 #![allow(dead_code)]
 include!("templates/roots.rs");
 include!("templates/extrema.rs");
-
-fn eval(a: &[f64], x: f64) -> f64 {
-    a.iter().rev().fold(0.0, |acc, c| acc * x + c)
-}
-
-/// Roots of a by dense sign changes + bisection (reference for simple roots).
-fn ref_roots(a: &[f64]) -> Vec<f64> {
-    let n = 20000;
-    let mut out = vec![];
-    for i in 0..n {
-        let (mut lo, mut hi) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
-        let (flo, fhi) = (eval(a, lo), eval(a, hi));
-        if flo == 0.0 {
-            out.push(lo);
-            continue;
-        }
-        if flo * fhi < 0.0 {
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if eval(a, mid) * eval(a, lo) <= 0.0 {
-                    hi = mid
-                } else {
-                    lo = mid
-                }
-            }
-            out.push(0.5 * (lo + hi));
-        }
-    }
-    out
-}
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-}
+use crate::test_util::{eval, from_roots, ref_roots, Lcg};
 
 #[test]
 fn quartic_candidates_cover_roots() {
@@ -54,15 +14,7 @@ fn quartic_candidates_cover_roots() {
             let rs: Vec<f64> = (0..4).map(|_| r.next() * 1.4 - 0.2).collect();
             let s = (r.next() - 0.5) * 1e3;
             // expand product
-            let mut c = vec![s];
-            for &x in &rs {
-                let mut n = vec![0.0; c.len() + 1];
-                for (i, &ci) in c.iter().enumerate() {
-                    n[i + 1] += ci;
-                    n[i] -= ci * x;
-                }
-                c = n;
-            }
+            let c = from_roots(s, &rs);
             [c[0], c[1], c[2], c[3], c[4]]
         } else if k == 1 {
             [
@@ -113,20 +65,6 @@ fn quartic_candidates_cover_roots() {
         }
     }
     eprintln!("worst {worst:e}");
-}
-
-/// Expand `scale * prod (x - r)` into coefficients, lowest first.
-fn from_roots(scale: f64, roots: &[f64]) -> Vec<f64> {
-    let mut c = vec![scale];
-    for &x in roots {
-        let mut n = vec![0.0; c.len() + 1];
-        for (i, &ci) in c.iter().enumerate() {
-            n[i + 1] += ci;
-            n[i] -= ci * x;
-        }
-        c = n;
-    }
-    c
 }
 
 fn nearest(c: &[f64], x: f64) -> f64 {

@@ -91,34 +91,50 @@ pub(crate) fn assemble_with<K: Kernel<NT>, const NT: usize>(
             }
         }
     }
-    let mut extrema = [RotorExtrema {
-        min: 0.0,
-        t_min: 0.0,
-        max: 0.0,
-        t_max: 0.0,
-    }; 4];
-    for (r, e) in extrema.iter_mut().zip(ext.iter()) {
-        *r = RotorExtrema {
-            min: e.min,
-            t_min: e.at_min * tf,
-            max: e.max,
-            t_max: e.at_max * tf,
-        };
-    }
-    Plan {
-        mission: *m,
+    plan_from(
+        m,
         tf,
-        z: tau_poly(&f[0], m.degrees, false),
-        x: tau_poly(&f[1], m.degrees, true),
-        y: tau_poly(&f[2], m.degrees, true),
-        yaw: tau_poly(&f[3], m.degrees, false),
-        extrema,
-        binding: Binding {
+        &f,
+        &ext,
+        Binding {
             constraint,
             time: at * tf,
             value,
             bound,
         },
-        energy: j * tf,
+        j * tf,
+    )
+}
+
+/// Each rotor's extrema over `[0, t_f]` in seconds, from extrema over `tau` in `[0, 1]`.
+pub(crate) fn rotor_extrema(ext: &[crate::generated::Extremum; 4], tf: f64) -> [RotorExtrema; 4] {
+    core::array::from_fn(|i| RotorExtrema {
+        min: ext[i].min,
+        t_min: ext[i].at_min * tf,
+        max: ext[i].max,
+        t_max: ext[i].at_max * tf,
+    })
+}
+
+/// A [`Plan`] from its parts: the flat outputs' coefficients in `tau` (z, x, y, yaw), the
+/// thrust extrema over `tau`, the binding constraint and the energy `J`.
+pub(crate) fn plan_from(
+    m: &Mission,
+    tf: f64,
+    flat: &[[f64; 10]; 4],
+    ext: &[crate::generated::Extremum; 4],
+    binding: Binding,
+    energy: f64,
+) -> Plan {
+    Plan {
+        mission: *m,
+        tf,
+        z: tau_poly(&flat[0], m.degrees, false),
+        x: tau_poly(&flat[1], m.degrees, true),
+        y: tau_poly(&flat[2], m.degrees, true),
+        yaw: tau_poly(&flat[3], m.degrees, false),
+        extrema: rotor_extrema(ext, tf),
+        binding,
+        energy,
     }
 }

@@ -176,12 +176,7 @@ impl ThrustConstraints {
             Prepared::D37(p) => min_time::all_extrema::<generated::D37, 4>(p, s),
             Prepared::SmallAngle(p) => small_angle::extrema_at(p, s),
         };
-        core::array::from_fn(|i| RotorExtrema {
-            min: e[i].min,
-            t_min: e[i].at_min * tf,
-            max: e[i].max,
-            t_max: e[i].at_max * tf,
-        })
+        build::rotor_extrema(&e, tf)
     }
 }
 

@@ -48,7 +48,7 @@ use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
 use crate::kernel::Kernel;
 use crate::min_time::{worst, Sweep, MAX_ITER, TIGHTEN};
-use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
+use crate::plan::{Binding, Plan};
 use crate::{Degrees, Mission};
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
@@ -700,36 +700,19 @@ macro_rules! small_angle_pair {
                     }
                 }
                 let f = <$kernel as Kernel<$nk>>::flat_coeffs(&m.start, &m.goal, tf);
-                let mut extrema = [RotorExtrema {
-                    min: 0.0,
-                    t_min: 0.0,
-                    max: 0.0,
-                    t_max: 0.0,
-                }; 4];
-                for (r, e) in extrema.iter_mut().zip(ext.iter()) {
-                    *r = RotorExtrema {
-                        min: e.min,
-                        t_min: e.at_min * tf,
-                        max: e.max,
-                        t_max: e.at_max * tf,
-                    };
-                }
-                Plan {
-                    mission: *m,
+                crate::build::plan_from(
+                    m,
                     tf,
-                    z: tau_poly(&f[0], m.degrees, false),
-                    x: tau_poly(&f[1], m.degrees, true),
-                    y: tau_poly(&f[2], m.degrees, true),
-                    yaw: tau_poly(&f[3], m.degrees, false),
-                    extrema,
-                    binding: Binding {
+                    &f,
+                    &ext,
+                    Binding {
                         constraint,
                         time: at_tau * tf,
                         value,
                         bound,
                     },
-                    energy: j * tf,
-                }
+                    j * tf,
+                )
             }
 
             pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
@@ -780,11 +763,6 @@ macro_rules! small_angle_pair {
             }
         }
     };
-}
-
-fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
-    let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
-    TauPoly { c: *c, len }
 }
 
 /// Minimum of the cubic `D` (5/9) on [0, 1].

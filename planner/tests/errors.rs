@@ -206,7 +206,7 @@ fn extreme_inputs_give_finite_plans_or_errors() {
         seed ^= seed << 17;
         seed
     };
-    let mut value = |next: &mut dyn FnMut() -> u64| -> f64 {
+    let value = |next: &mut dyn FnMut() -> u64| -> f64 {
         let r = next();
         let mag = [0.0, 1e-300, 1e-12, 1e-3, 1.0, 1e3, 1e12, 1e300][(r % 8) as usize];
         if r & 8 == 0 {

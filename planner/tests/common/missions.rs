@@ -3,7 +3,7 @@
 //! roll (30) from the flat outputs, independent of the generated extrema.
 #![allow(dead_code, clippy::needless_range_loop)]
 
-use super::common::Rng;
+use super::common::{golden, Rng};
 use planner::{Degrees, FlatState, Limits, Mission, Plan, Vehicle};
 
 /// A random mission with the x, y derivative scales `[pos, 2.0, 0.5, 0.4, 0.3]` and a random
@@ -83,31 +83,6 @@ pub fn random_mission_with(
         horizon,
         ..Mission::default()
     }
-}
-
-fn golden(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, max: bool) -> (f64, f64) {
-    let sgn = if max { -1.0 } else { 1.0 };
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let mut c = b - r * (b - a);
-    let mut d = a + r * (b - a);
-    let (mut fc, mut fd) = (sgn * f(c), sgn * f(d));
-    for _ in 0..80 {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - r * (b - a);
-            fc = sgn * f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + r * (b - a);
-            fd = sgn * f(d);
-        }
-    }
-    let t = 0.5 * (a + b);
-    (t, f(t))
 }
 
 /// Dense `(min, max)` of pitch (k = 0) or roll (k = 1) over `[0, t_f]`: a grid of `n`

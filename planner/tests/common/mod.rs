@@ -45,7 +45,8 @@ pub fn dense_extrema(p: &Plan, n: usize) -> [(f64, f64, f64, f64); 4] {
     })
 }
 
-fn golden(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, max: bool) -> (f64, f64) {
+/// Golden-section search for the maximum (`max`) or minimum of `f` on `[a, b]`: `(t, f(t))`.
+pub fn golden(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, max: bool) -> (f64, f64) {
     let sgn = if max { -1.0 } else { 1.0 };
     let r = 0.5 * (5f64.sqrt() - 1.0);
     let mut c = b - r * (b - a);
