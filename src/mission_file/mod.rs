@@ -1,0 +1,77 @@
+//! Mission files: the on-disk (TOML) and batch (JSON) form of a [`planner::Mission`]
+//! (design.md §4).
+//!
+//! Every field is optional but `goal`; what is left out takes the paper's value (the
+//! vehicle of its ref. \[18\], 5/9 polynomials, the hover model (6), minimal time (29),
+//! margin `rho = 0.1`, no loss, horizon 1000 s).
+//!
+//! ```toml
+//! degrees = "5/9"          # or "3/7"
+//! model = "hover"          # "hover" = model (6), "small-angle" = model (5)
+//! objective = "time"       # "time" (29) | "energy" (39) | { weighted = 0.5 } (40)
+//! horizon = 1000.0         # largest t_f searched, s
+//!
+//! [vehicle]
+//! mass = 2.0
+//! arm = 0.2
+//! inertia = [1.25, 1.25, 2.5]
+//! yaw_moment = 1.0         # C of (2)
+//! thrust_max = 8.0         # N, per rotor
+//! gravity = 9.8
+//!
+//! [start]                  # value then derivatives; missing entries are 0
+//! x = [0.0]
+//!
+//! [goal]
+//! x = [20.0]
+//! y = [30.0]
+//! z = [4.0]
+//!
+//! [limits]
+//! margin = 0.1             # rho of (29)
+//! loss = [0.0, 0.0, 0.0, 0.25]   # delta_i of (41)/(47)
+//! pitch_max = 0.3          # rad, (32)
+//! roll_max = 0.3
+//! ignore_upper = [2]       # rotor numbers (1..4) whose upper bound is left out
+//! ```
+//!
+//! This layer checks the shape of the file (field names, types, list lengths, rotor
+//! numbers); the numbers themselves (NaN, infinities, ranges, derivatives the chosen
+//! degrees cannot impose) are checked by the planner, whose [`planner::PlanError`] names
+//! the field the same way. A list may be as long as a [`FlatState`] holds (x, y: value and
+//! 4 derivatives; z, yaw: value and 2 derivatives); under 3/7 the entries beyond what the
+//! degrees carry must be 0, which the planner checks
+//! ([`planner::PlanError::TooManyDerivatives`]).
+//!
+//! ```
+//! let m = quadplan::mission_file::parse_toml("[goal]\nx = [20.0]\ny = [30.0]\nz = [4.0]\n")
+//!     .unwrap();
+//! assert_eq!(m, planner::Mission::table_i(planner::Degrees::D5_9));
+//! ```
+
+mod convert;
+mod decode;
+mod errors;
+mod schema;
+
+pub use convert::to_file;
+pub use decode::{decode_json, decode_toml};
+pub use errors::{Format, MissionFileError};
+pub use schema::{
+    DegreesName, LimitsFile, MissionFile, ModelName, ObjectiveSpec, StateFile, VehicleFile,
+};
+
+use planner::Mission;
+
+/// Parse a TOML mission file into a [`Mission`].
+///
+/// TOML can write `nan` and `inf`; they are passed on, and the planner refuses them with
+/// [`planner::PlanError::InvalidInput`].
+pub fn parse_toml(text: &str) -> Result<Mission, MissionFileError> {
+    decode_toml(text)?.to_mission()
+}
+
+/// Parse one JSON mission (the same structure as the TOML file) into a [`Mission`].
+pub fn parse_json(text: &str) -> Result<Mission, MissionFileError> {
+    decode_json(text)?.to_mission()
+}
