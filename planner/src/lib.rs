@@ -32,20 +32,27 @@ mod error;
 mod feasible_set;
 mod generated;
 mod kernel;
+mod legs;
 mod min_time;
 mod mission;
 mod plan;
 mod small_angle;
 mod thrust;
+mod trajectory;
 mod validate;
 mod vehicle;
 
 pub use angles::{AngleConstraints, AngleExtrema};
 pub use energy::{unconstrained_energy_optimum, EnergyIndex, EnergyOptimum, Violation};
 pub use error::{Constraint, End, PlanError, Side};
+pub use legs::{
+    leg_at, plan_route, route_duration, route_sample, route_samples, worst_violation, FixedLegs,
+    Leg, LegFailure, Route, RouteError, RouteSamples, Stop, Waypoint, BOUND_TOLERANCE,
+};
 pub use mission::{Degrees, FlatState, Limits, Mission, Model, Objective, DEFAULT_HORIZON};
 pub use plan::{Binding, FlatSample, Plan, RotorExtrema, TauPoly, MAX_COEFFS};
 pub use thrust::{nominal_inputs, nominal_thrusts, thrusts_from_inputs, SIGNS};
+pub use trajectory::{Sample, SampleTimes, Samples, TimePoly, TimePolys};
 pub use vehicle::Vehicle;
 
 /// Plan `mission` for its objective: the global minimum over the feasible `t_f` of the
