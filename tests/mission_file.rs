@@ -294,7 +294,7 @@ fn unknown_fields_are_named_with_their_table() {
     let e = toml_err("[goal]\nvx = [1]\n");
     assert_eq!(
         e,
-        "goal.vx (line 2, column 1): unknown field `vx`, expected one of `x`, `y`, `z`, `yaw`"
+        "goal.vx (line 2, column 1): unknown field `vx`, expected one of `x`, `y`, `z`, `yaw`, `duration`"
     );
     let e = toml_err(&format!("{GOAL}[limits]\nrho = 0.1\n"));
     assert!(

@@ -374,16 +374,21 @@ fn noise_is_seeded() {
 #[test]
 fn bad_scenarios_name_the_field() {
     let cases = [
-        ("[trajectory]\nwaypoints = []\n", "trajectory.waypoints"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0 }]\n[[fault]]\nrotor = 5\nloss = 0.1\ntime = 1.0\n", "fault[0].rotor = 5"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0 }]\n[[fault]]\nrotor = 1\nloss = 1.5\ntime = 1.0\n", "fault[0].loss = 1.5"),
-        ("step = -1.0\n[trajectory]\nwaypoints = [{ x = 1.0 }]\n", "step = -1"),
-        ("plant = \"quantum\"\n[trajectory]\nwaypoints = [{ x = 1.0 }]\n", "plant = \"quantum\""),
-        ("[trajectory]\nmargin = 0.7\nwaypoints = [{ x = 1.0 }]\n", "trajectory.margin = 0.7"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0, duration = -2.0 }]\n", "trajectory.waypoints[0].duration = -2"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0 }]\n[controller]\npoles_xy = [-1.0, 2.0, -1.0, -1.0]\n", "controller.poles_xy[1]"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0, q = 2.0 }]\n", "unknown field `q`"),
-        ("[trajectory]\nwaypoints = [{ x = 1.0 }]\n[vehicle]\nmass = 0.0\n", "vehicle.mass = 0"),
+        ("[trajectory]\nwaypoints = []\n", "trajectory (line 1, column 1): missing field `goal`"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[[fault]]\nrotor = 5\nloss = 0.1\ntime = 1.0\n", "fault[0].rotor = 5"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[[fault]]\nrotor = 1\nloss = 1.5\ntime = 1.0\n", "fault[0].loss = 1.5"),
+        ("step = -1.0\n[trajectory]\ngoal = { x = [1.0] }\n", "step = -1"),
+        ("plant = \"quantum\"\n[trajectory]\ngoal = { x = [1.0] }\n", "plant (line 1, column 9): unknown variant `quantum`"),
+        ("[trajectory]\nlimits = { margin = 0.7 }\ngoal = { x = [1.0] }\n", "limits.margin = 0.7"),
+        ("[trajectory]\ngoal = { x = [1.0], duration = -2.0 }\n", "leg 1 (start -> goal): invalid duration = -2"),
+        ("[trajectory]\nwaypoints = [{ x = [1.0], duration = -2.0 }]\ngoal = { x = [1.0] }\n", "leg 1 (start -> waypoint 1): invalid duration = -2"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[controller]\npoles_xy = [-1.0, 2.0, -1.0, -1.0]\n", "controller.poles_xy[1]"),
+        ("[trajectory]\ngoal = { x = [1.0], q = 2.0 }\n", "trajectory.goal.q (line 2, column 21): unknown field `q`"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[vehicle]\nmass = 0.0\n", "vehicle.mass = 0"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[vehicle]\ndrag = [0.0]\n", "vehicle.drag must have 6 entries, got 1"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[trajectory.vehicle]\nmass = 2.0\n", "trajectory.vehicle is not allowed"),
+        ("[trajectory]\nstart = { x = [1.0], duration = 1.0 }\ngoal = { x = [1.0] }\n", "trajectory.start.duration is not allowed"),
+        ("[trajectory]\ngoal = { x = [1.0] }\n[controller]\nmodel = \"pid\"\n", "controller.model (line 4, column 9): unknown variant `pid`"),
     ];
     for (text, want) in cases {
         let e = Scenario::from_toml(text, "bad").unwrap_err().0;

@@ -1,36 +1,107 @@
 //! Schema to planner types and back: defaults filled in, list lengths and rotor numbers
 //! checked; the numbers themselves are left to the planner.
 
-use planner::{Degrees, FlatState, Limits, Mission, Model, Objective, Vehicle};
+use planner::{Degrees, FlatState, Limits, Mission, Model, Objective, Route, Vehicle, Waypoint};
 
 use super::{LimitsFile, MissionFile, MissionFileError, StateFile, VehicleFile};
 
+/// A mission file's content: the mission (start, goal, vehicle, limits, objective) and the
+/// waypoints between start and goal; one leg without waypoints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MissionRoute {
+    /// The mission: `start` and `goal` are the route's ends.
+    pub mission: Mission,
+    /// The states visited in order between start and goal.
+    pub waypoints: Vec<Waypoint>,
+    /// `goal.duration`: the fixed duration of the last leg, s.
+    pub goal_duration: Option<f64>,
+}
+
+impl MissionRoute {
+    /// The planner's view of it.
+    pub fn route(&self) -> Route<'_> {
+        Route {
+            mission: &self.mission,
+            waypoints: &self.waypoints,
+            goal_duration: self.goal_duration,
+        }
+    }
+
+    /// Number of legs (`waypoints.len() + 1`).
+    pub fn legs(&self) -> usize {
+        self.waypoints.len() + 1
+    }
+}
+
+impl VehicleFile {
+    /// The planner's vehicle: the paper's values where left out; `inertia` must have 3
+    /// entries. `drag` is left to [`VehicleFile::drag`].
+    pub fn to_vehicle(&self) -> Result<Vehicle, MissionFileError> {
+        let mut vehicle = Vehicle::default();
+        set(&mut vehicle.mass, self.mass);
+        set(&mut vehicle.arm, self.arm);
+        if let Some(j) = &self.inertia {
+            vehicle.inertia = fixed("vehicle.inertia", j)?;
+        }
+        set(&mut vehicle.yaw_moment, self.yaw_moment);
+        set(&mut vehicle.thrust_max, self.thrust_max);
+        set(&mut vehicle.gravity, self.gravity);
+        Ok(vehicle)
+    }
+
+    /// The drag `k1..k6` of model (1), if given: exactly 6 entries.
+    pub fn drag(&self) -> Result<Option<[f64; 6]>, MissionFileError> {
+        self.drag
+            .as_deref()
+            .map(|d| fixed("vehicle.drag", d))
+            .transpose()
+    }
+}
+
 impl MissionFile {
-    /// Convert to a [`Mission`], filling in the defaults and checking list lengths and rotor
-    /// numbers. The numbers themselves are left to the planner.
-    pub fn to_mission(&self) -> Result<Mission, MissionFileError> {
+    /// Convert to a [`MissionRoute`], filling in the defaults and checking list lengths and
+    /// rotor numbers. The numbers themselves are left to the planner.
+    pub fn to_route(&self) -> Result<MissionRoute, MissionFileError> {
         let defaults = Mission::default();
         let degrees = self.degrees.map_or(defaults.degrees, Degrees::from);
         let model = self.model.map_or(defaults.model, Model::from);
         let objective = self.objective.map_or(defaults.objective, Objective::from);
 
-        let mut vehicle = Vehicle::default();
-        if let Some(v) = &self.vehicle {
-            set(&mut vehicle.mass, v.mass);
-            set(&mut vehicle.arm, v.arm);
-            if let Some(j) = &v.inertia {
-                vehicle.inertia = fixed("vehicle.inertia", j)?;
+        let vehicle = match &self.vehicle {
+            Some(v) if v.drag.is_some() => {
+                return Err(MissionFileError::NotAllowed {
+                    field: "vehicle.drag".to_string(),
+                    reason: "the planning models (5)/(6) have no drag; give it in a scenario's [vehicle] for `quadplan simulate`",
+                })
             }
-            set(&mut vehicle.yaw_moment, v.yaw_moment);
-            set(&mut vehicle.thrust_max, v.thrust_max);
-            set(&mut vehicle.gravity, v.gravity);
-        }
+            Some(v) => v.to_vehicle()?,
+            None => Vehicle::default(),
+        };
 
         let start = match &self.start {
+            Some(s) if s.duration.is_some() => {
+                return Err(MissionFileError::NotAllowed {
+                    field: "start.duration".to_string(),
+                    reason:
+                        "no leg ends at the start; a duration belongs to a waypoint or the goal",
+                })
+            }
             Some(s) => state("start", s, degrees)?,
             None => FlatState::default(),
         };
         let goal = state("goal", &self.goal, degrees)?;
+        let waypoints = self
+            .waypoints
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(i, w)| {
+                Ok(Waypoint {
+                    state: state(&format!("waypoints[{i}]"), w, degrees)?,
+                    duration: w.duration,
+                })
+            })
+            .collect::<Result<Vec<_>, MissionFileError>>()?;
 
         let mut limits = Limits::default();
         if let Some(l) = &self.limits {
@@ -48,7 +119,7 @@ impl MissionFile {
             }
         }
 
-        Ok(Mission {
+        let mission = Mission {
             degrees,
             model,
             objective,
@@ -57,7 +128,30 @@ impl MissionFile {
             goal,
             limits,
             horizon: self.horizon.unwrap_or(defaults.horizon),
+        };
+        Ok(MissionRoute {
+            mission,
+            waypoints,
+            goal_duration: self.goal.duration,
         })
+    }
+
+    /// Convert a one-leg mission file (no waypoints, no `goal.duration`) to a [`Mission`];
+    /// see [`MissionFile::to_route`] for the general case.
+    pub fn to_mission(&self) -> Result<Mission, MissionFileError> {
+        let route = self.to_route()?;
+        if !route.waypoints.is_empty() || route.goal_duration.is_some() {
+            return Err(MissionFileError::NotAllowed {
+                field: if route.waypoints.is_empty() {
+                    "goal.duration"
+                } else {
+                    "waypoints"
+                }
+                .to_string(),
+                reason: "a route, not a single mission: read it with parse_route_toml / parse_route_json",
+            });
+        }
+        Ok(route.mission)
     }
 }
 
@@ -123,6 +217,7 @@ pub fn to_file(mission: &Mission) -> MissionFile {
         model: Some(mission.model.into()),
         objective: Some(mission.objective.into()),
         horizon: Some(mission.horizon),
+        waypoints: None,
         vehicle: Some(VehicleFile {
             mass: Some(v.mass),
             arm: Some(v.arm),
@@ -130,6 +225,7 @@ pub fn to_file(mission: &Mission) -> MissionFile {
             yaw_moment: Some(v.yaw_moment),
             thrust_max: Some(v.thrust_max),
             gravity: Some(v.gravity),
+            drag: None,
         }),
         start: Some(state_file(&mission.start)),
         goal: state_file(&mission.goal),
@@ -149,6 +245,7 @@ fn state_file(s: &FlatState) -> StateFile {
         y: Some(trimmed(&s.y)),
         z: Some(trimmed(&s.z)),
         yaw: Some(trimmed(&s.yaw)),
+        duration: None,
     }
 }
 

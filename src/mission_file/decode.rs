@@ -1,9 +1,17 @@
 //! Text to schema: TOML and JSON decoding with the path, line and column of an error.
 
+use serde::de::DeserializeOwned;
+
 use super::{Format, MissionFile, MissionFileError};
 
 /// Decode a TOML mission file without converting it.
 pub fn decode_toml(text: &str) -> Result<MissionFile, MissionFileError> {
+    decode_toml_as(text)
+}
+
+/// Decode TOML text into any serde schema (a mission file, a scenario), with the errors of
+/// [`decode_toml`]: the path of the field, its line and column, the decoder's message.
+pub fn decode_toml_as<T: DeserializeOwned>(text: &str) -> Result<T, MissionFileError> {
     let de = toml::Deserializer::new(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = path_string(e.path());

@@ -61,6 +61,14 @@ pub enum MissionFileError {
         /// Entries given.
         len: usize,
     },
+    /// A field that this kind of file does not take (`start.duration`, a mission's
+    /// `vehicle.drag` ...).
+    NotAllowed {
+        /// The field.
+        field: String,
+        /// Why, and what to do instead.
+        reason: &'static str,
+    },
     /// `limits.ignore_upper` names a rotor that does not exist.
     RotorNumber {
         /// The number given.
@@ -119,6 +127,9 @@ impl fmt::Display for MissionFileError {
                 expected,
                 len,
             } => write!(f, "{field} must have {expected} entries, got {len}"),
+            MissionFileError::NotAllowed { field, reason } => {
+                write!(f, "{field} is not allowed: {reason}")
+            }
             MissionFileError::RotorNumber { value } => write!(
                 f,
                 "limits.ignore_upper contains {value}, but the rotors are numbered 1 to 4"

@@ -54,8 +54,8 @@ mod decode;
 mod errors;
 mod schema;
 
-pub use convert::to_file;
-pub use decode::{decode_json, decode_toml};
+pub use convert::{to_file, MissionRoute};
+pub use decode::{decode_json, decode_toml, decode_toml_as};
 pub use errors::{Format, MissionFileError};
 pub use schema::{
     DegreesName, LimitsFile, MissionFile, ModelName, ObjectiveSpec, StateFile, VehicleFile,
@@ -74,4 +74,14 @@ pub fn parse_toml(text: &str) -> Result<Mission, MissionFileError> {
 /// Parse one JSON mission (the same structure as the TOML file) into a [`Mission`].
 pub fn parse_json(text: &str) -> Result<Mission, MissionFileError> {
     decode_json(text)?.to_mission()
+}
+
+/// Parse a TOML mission file, waypoints included, into a [`MissionRoute`].
+pub fn parse_route_toml(text: &str) -> Result<MissionRoute, MissionFileError> {
+    decode_toml(text)?.to_route()
+}
+
+/// Parse one JSON mission, waypoints included, into a [`MissionRoute`].
+pub fn parse_route_json(text: &str) -> Result<MissionRoute, MissionFileError> {
+    decode_json(text)?.to_route()
 }

@@ -116,9 +116,15 @@ pub struct VehicleFile {
     /// `g`, m/s^2.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gravity: Option<f64>,
+    /// Drag `k1..k6` of model (1): exactly 6 entries. Scenarios only (the simulated plant);
+    /// a mission file refuses it, the planning models (5)/(6) have no drag.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag: Option<Vec<f64>>,
 }
 
-/// `[start]` / `[goal]`: each flat output as its value then its time derivatives.
+/// `[start]` / `[goal]` / `[[waypoints]]`: each flat output as its value then its time
+/// derivatives, and for a waypoint or the goal the optional fixed duration of the leg that
+/// ends there.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
 #[serde(deny_unknown_fields)]
 pub struct StateFile {
@@ -134,6 +140,10 @@ pub struct StateFile {
     /// F4 = yaw (rad), up to 3 entries.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub yaw: Option<Vec<f64>>,
+    /// The duration of the leg ending here, s (waypoints and goal; refused for the start).
+    /// Without it the leg is optimised for the mission's objective.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
 }
 
 /// `[limits]`: the bounds (29)/(32)/(47).
@@ -179,6 +189,9 @@ pub struct MissionFile {
     /// The state at `t0 = 0` (default: at rest at the origin, yaw 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub start: Option<StateFile>,
+    /// Intermediate full flat states visited in order between start and goal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub waypoints: Option<Vec<StateFile>>,
     /// The state at `t_f`: the one required table.
     pub goal: StateFile,
     /// The bounds (default: margin 0.1, no loss, no angle bounds).

@@ -22,8 +22,10 @@ use planner::FlatSample;
 
 use super::{Gains, SimVehicle, State};
 
-/// The model the controller is derived from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The model the controller is derived from (`"small-angle"` or `"hover"` in scenario
+/// files).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum DesignModel {
     /// Model (4): small angles, drag kept, yaw 0 (the paper's §III controller).
     SmallAngle,

@@ -5,8 +5,9 @@
 
 use super::{Plant, SimVehicle, State};
 
-/// The integration scheme.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The integration scheme (`"euler"` or `"rk4"` in scenario files).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Integrator {
     /// Explicit Euler, `s + h f(s)`: Simulink's ODE1, the paper's (§V).
     Euler,

@@ -2,8 +2,9 @@
 
 use super::{SimVehicle, State};
 
-/// Which model the simulator integrates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which model the simulator integrates (`"nonlinear"` or `"linear"` in scenario files).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Plant {
     /// The nonlinear model (1), with the drag terms `k1..k6`.
     Nonlinear,
