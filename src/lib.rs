@@ -5,5 +5,7 @@ pub mod baselines;
 pub mod cli;
 pub mod energy_report;
 pub mod mission_file;
+mod plot;
 pub mod report;
 pub mod sim;
+pub mod trajectory;

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use serde::Serialize;
@@ -10,6 +10,8 @@ use serde::Serialize;
 use super::summary::PlanSummary;
 use super::{io_failure, plan_error_exit_code, print_error, EXIT_BAD_INPUT};
 use crate::mission_file;
+use crate::trajectory::{self, svg, ExportError, Trajectory};
+use planner::{LegFailure, RouteError, Stop};
 
 /// Arguments of `quadplan plan`.
 #[derive(Args, Debug, Clone)]
@@ -28,6 +30,29 @@ pub struct PlanArgs {
     /// §V-C) and the bound it violates, if any.
     #[arg(long, conflicts_with = "jsonl")]
     pub unconstrained_energy: bool,
+    /// Sample the trajectory every DT seconds (and at its end): a CSV time series with the
+    /// header t,x,x1,...,pitch,roll (README.md), on stdout or into --out.
+    #[arg(long, value_name = "DT", allow_negative_numbers = true,
+          conflicts_with_all = ["jsonl", "unconstrained_energy", "export"])]
+    pub samples: Option<f64>,
+    /// Export the trajectory for a vehicle: `crazyflie` (piecewise polynomials of degree 7,
+    /// one CSV row per segment; 3/7 plans only), on stdout or into --out.
+    #[arg(long, value_name = "FORMAT", conflicts_with_all = ["jsonl", "unconstrained_energy"])]
+    pub export: Option<ExportFormat>,
+    /// Write the --samples or --export CSV into FILE instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Write figures of the plan into DIR: thrusts.svg, path.svg, and angles.svg when pitch
+    /// or roll are bounded.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["jsonl", "unconstrained_energy"])]
+    pub svg: Option<PathBuf>,
+}
+
+/// The vehicle formats of `--export`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// The Crazyflie's piecewise-polynomial CSV (`Duration,x^0,...,yaw^7`).
+    Crazyflie,
 }
 
 /// Run `quadplan plan`; returns the exit code.
@@ -52,7 +77,7 @@ pub fn run(args: &PlanArgs) -> i32 {
             return EXIT_BAD_INPUT;
         }
     };
-    let mission = match mission_file::parse_toml(&text) {
+    let route = match mission_file::parse_route_toml(&text) {
         Ok(m) => m,
         Err(e) => {
             print_error(&format_args!("{name}: {e}"));
@@ -60,27 +85,111 @@ pub fn run(args: &PlanArgs) -> i32 {
         }
     };
     if args.unconstrained_energy {
-        return unconstrained_energy(&mission, args.json);
+        if route.legs() > 1 || route.goal_duration.is_some() {
+            print_error(&"--unconstrained-energy plans one free leg: the mission has waypoints or a goal.duration");
+            return EXIT_BAD_INPUT;
+        }
+        return unconstrained_energy(&route.mission, args.json);
     }
-    let plan = match planner::plan(&mission) {
-        Ok(p) => p,
+    let csv_to_stdout = (args.samples.is_some() || args.export.is_some()) && args.out.is_none();
+    if args.out.is_some() && args.samples.is_none() && args.export.is_none() {
+        print_error(&"--out names the file of --samples or --export: give one of them");
+        return EXIT_BAD_INPUT;
+    }
+    if csv_to_stdout && args.json {
+        print_error(&"--json and the CSV would both go to stdout: write the CSV with --out FILE");
+        return EXIT_BAD_INPUT;
+    }
+    let trajectory = match Trajectory::plan(route) {
+        Ok(t) => t,
         Err(e) => {
-            print_error(&e);
-            return plan_error_exit_code(&e);
+            let (message, code) = route_error(&e);
+            print_error(&message);
+            return code;
         }
     };
-    let summary = PlanSummary::new(&plan);
+    if let Some(dir) = &args.svg {
+        let title = mission_title(path);
+        if let Err(e) = svg::write_figures(dir, &title, &trajectory) {
+            print_error(&e);
+            return super::EXIT_NO_PLAN;
+        }
+    }
+    if let Some(code) = write_csv(args, &trajectory) {
+        if code != 0 || csv_to_stdout {
+            return code;
+        }
+    }
+    let summary = PlanSummary::from_trajectory(&trajectory);
     let mut out = io::stdout().lock();
     let written = if args.json {
         serde_json::to_writer(&mut out, &summary)
             .map_err(io::Error::from)
             .and_then(|()| out.write_all(b"\n"))
     } else {
-        out.write_all(summary.text(&mission).as_bytes())
+        out.write_all(summary.text(&trajectory.route.mission).as_bytes())
     };
     match written.and_then(|()| out.flush()) {
         Ok(()) => 0,
         Err(e) => io_failure(&e),
+    }
+}
+
+/// `--samples` / `--export` into `--out` or stdout: `None` when neither is asked for, else
+/// the exit code.
+fn write_csv(args: &PlanArgs, t: &Trajectory) -> Option<i32> {
+    let write = |out: &mut dyn Write| match (args.samples, args.export) {
+        (Some(dt), _) => trajectory::write_samples(t, dt, out),
+        (None, Some(ExportFormat::Crazyflie)) => trajectory::write_crazyflie(t, out),
+        (None, None) => Ok(()),
+    };
+    if args.samples.is_none() && args.export.is_none() {
+        return None;
+    }
+    let result = match &args.out {
+        Some(file) => match std::fs::File::create(file) {
+            Ok(mut f) => write(&mut f),
+            Err(e) => {
+                print_error(&format_args!("cannot create {}: {e}", file.display()));
+                return Some(EXIT_BAD_INPUT);
+            }
+        },
+        None => write(&mut io::stdout().lock()),
+    };
+    Some(match result {
+        Ok(()) => 0,
+        Err(ExportError::Refused(m)) => {
+            print_error(&m);
+            EXIT_BAD_INPUT
+        }
+        Err(ExportError::Io(e)) => io_failure(&e),
+    })
+}
+
+/// The figures' title: the mission file's stem.
+fn mission_title(path: &Path) -> String {
+    path.file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| *s != "-")
+        .unwrap_or("mission")
+        .to_string()
+}
+
+/// The message and exit code of a route without plan. A one-leg mission keeps the
+/// planner's own message; with waypoints the message names the leg.
+pub fn route_error(e: &RouteError) -> (String, i32) {
+    match e {
+        RouteError::Leg {
+            leg: 1,
+            from: Stop::Start,
+            to: Stop::Goal,
+            failure: LegFailure::Plan(p),
+        } => (p.to_string(), plan_error_exit_code(p)),
+        RouteError::Leg {
+            failure: LegFailure::Plan(p),
+            ..
+        } => (e.to_string(), plan_error_exit_code(p)),
+        _ => (e.to_string(), super::EXIT_NO_PLAN),
     }
 }
 
@@ -141,21 +250,22 @@ pub fn batch<R: Read, W: Write>(input: R, output: W) -> io::Result<()> {
         if text.is_empty() {
             continue;
         }
-        match mission_file::parse_json(text) {
+        match mission_file::parse_route_json(text) {
             Err(e) => {
                 message.clear();
                 let _ = write!(message, "{e}");
                 write_error(&mut out, &message, "input", number)?;
             }
-            Ok(mission) => match planner::plan(&mission) {
-                Ok(plan) => {
-                    serde_json::to_writer(&mut out, &PlanSummary::new(&plan))?;
+            Ok(route) => match Trajectory::plan(route) {
+                Ok(t) => {
+                    serde_json::to_writer(&mut out, &PlanSummary::from_trajectory(&t))?;
                     out.write_all(b"\n")?;
                 }
                 Err(e) => {
+                    let (text, code) = route_error(&e);
                     message.clear();
-                    let _ = write!(message, "{e}");
-                    let kind = if plan_error_exit_code(&e) == EXIT_BAD_INPUT {
+                    message.push_str(&text);
+                    let kind = if code == EXIT_BAD_INPUT {
                         "input"
                     } else {
                         "plan"

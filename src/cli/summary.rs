@@ -3,27 +3,12 @@
 
 use std::fmt::Write as _;
 
-use planner::{Constraint, Mission, Plan, Side};
+use planner::{Leg, Mission, Plan};
 use serde::Serialize;
 
 use crate::mission_file::{DegreesName, ModelName, ObjectiveSpec};
-
-/// The constraint that decides `t_f`, in the JSON output.
-#[derive(Serialize, Clone, Debug, PartialEq)]
-pub struct BindingSummary {
-    /// `"thrust"`, `"pitch"` or `"roll"`.
-    pub constraint: &'static str,
-    /// 1-based rotor number for a thrust constraint, `null` for an angle.
-    pub rotor: Option<u8>,
-    /// `"upper"` or `"lower"`.
-    pub side: &'static str,
-    /// When the constraint is tight, s.
-    pub time: f64,
-    /// The thrust (or angle, rad) there.
-    pub value: f64,
-    /// The bound it meets.
-    pub bound: f64,
-}
+pub use crate::trajectory::BindingSummary;
+use crate::trajectory::{Segment, Trajectory};
 
 /// A plan, as `quadplan plan --json` prints it (one object, one line).
 ///
@@ -55,49 +40,74 @@ pub struct PlanSummary {
     pub degrees: DegreesName,
     /// `"hover"` or `"small-angle"`.
     pub model: ModelName,
-}
-
-impl BindingSummary {
-    /// A constraint tight (or violated) at `time` with `value` against `bound`.
-    pub fn from_constraint(c: Constraint, time: f64, value: f64, bound: f64) -> Self {
-        let (constraint, rotor, side) = match c {
-            Constraint::Thrust { rotor, side } => ("thrust", Some(rotor + 1), side),
-            Constraint::Pitch { side } => ("pitch", None, side),
-            Constraint::Roll { side } => ("roll", None, side),
-        };
-        BindingSummary {
-            constraint,
-            rotor,
-            side: side_name(side),
-            time,
-            value,
-            bound,
-        }
-    }
+    /// The piecewise trajectory, one segment per leg (one for a mission without waypoints).
+    pub segments: Vec<Segment>,
 }
 
 impl PlanSummary {
-    /// The summary of `plan`.
+    /// The summary of a one-leg `plan`.
     pub fn new(plan: &Plan) -> Self {
-        let m = &plan.mission;
-        let b = &plan.binding;
-        let e = &plan.extrema;
+        let leg = Leg {
+            t0: 0.0,
+            plan: *plan,
+            fixed: false,
+            violation: None,
+        };
+        Self::of_legs(&[leg])
+    }
+
+    /// The summary of a planned route: `tf` the total duration, `energy` the sum over the
+    /// legs, each rotor's extrema over all legs (times from the start), `binding` the leg
+    /// binding closest to its bound (the first on a tie).
+    pub fn from_trajectory(t: &Trajectory) -> Self {
+        Self::of_legs(&t.legs)
+    }
+
+    fn of_legs(legs: &[Leg]) -> Self {
+        let m = &legs[0].plan.mission;
         let bounds = |i: usize| m.limits.thrust_bounds(i);
+        let mut thrust_min = [f64::INFINITY; 4];
+        let mut thrust_max = [f64::NEG_INFINITY; 4];
+        let mut t_thrust_min = [0.0; 4];
+        let mut t_thrust_max = [0.0; 4];
+        for leg in legs {
+            for (i, e) in leg.plan.extrema.iter().enumerate() {
+                if e.min < thrust_min[i] {
+                    thrust_min[i] = e.min;
+                    t_thrust_min[i] = leg.t0 + e.t_min;
+                }
+                if e.max > thrust_max[i] {
+                    thrust_max[i] = e.max;
+                    t_thrust_max[i] = leg.t0 + e.t_max;
+                }
+            }
+        }
+        let slack = |l: &Leg| (l.plan.binding.value - l.plan.binding.bound).abs();
+        let tight = legs
+            .iter()
+            .fold(&legs[0], |a, l| if slack(l) < slack(a) { l } else { a });
+        let b = &tight.plan.binding;
         PlanSummary {
-            tf: plan.tf,
-            energy: plan.energy,
-            thrust_min: [e[0].min, e[1].min, e[2].min, e[3].min],
-            thrust_max: [e[0].max, e[1].max, e[2].max, e[3].max],
-            t_thrust_min: [e[0].t_min, e[1].t_min, e[2].t_min, e[3].t_min],
-            t_thrust_max: [e[0].t_max, e[1].t_max, e[2].t_max, e[3].t_max],
+            tf: planner::route_duration(legs),
+            energy: legs.iter().map(|l| l.plan.energy).sum(),
+            thrust_min,
+            thrust_max,
+            t_thrust_min,
+            t_thrust_max,
             thrust_lower: [bounds(0).0, bounds(1).0, bounds(2).0, bounds(3).0],
             thrust_upper: core::array::from_fn(|i| {
                 (!m.limits.skip_upper[i]).then_some(bounds(i).1)
             }),
-            binding: BindingSummary::from_constraint(b.constraint, b.time, b.value, b.bound),
+            binding: BindingSummary::from_constraint(
+                b.constraint,
+                tight.t0 + b.time,
+                b.value,
+                b.bound,
+            ),
             objective: m.objective.into(),
             degrees: m.degrees.into(),
             model: m.model.into(),
+            segments: legs.iter().map(Segment::new).collect(),
         }
     }
 
@@ -155,13 +165,27 @@ impl PlanSummary {
                 self.thrust_lower[i],
             );
         }
+        if self.segments.len() > 1 {
+            let _ = writeln!(s);
+            let _ = writeln!(s, "leg  t0 (s)      duration (s)  binding");
+            for (i, g) in self.segments.iter().enumerate() {
+                let b = &g.binding;
+                let what = match b.rotor {
+                    Some(r) => format!("rotor {r} {}", b.side),
+                    None => format!("{} {}", b.side, b.constraint),
+                };
+                let _ = writeln!(
+                    s,
+                    "{:<3}  {:<11.6}  {:<12.6}  {what} at t = {:.4} s: {:.6} against {:.6}",
+                    i + 1,
+                    g.t0,
+                    g.duration,
+                    b.time,
+                    b.value,
+                    b.bound
+                );
+            }
+        }
         s
-    }
-}
-
-fn side_name(side: Side) -> &'static str {
-    match side {
-        Side::Lower => "lower",
-        Side::Upper => "upper",
     }
 }

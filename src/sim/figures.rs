@@ -17,21 +17,7 @@ pub struct Event {
     pub label: String,
 }
 
-const FONT: &str = "sans-serif";
-const SIM: RGBColor = RGBColor(31, 119, 180);
-const REF: RGBColor = RGBColor(255, 127, 14);
-const CMD: RGBColor = RGBColor(150, 150, 150);
-const BOUND: RGBColor = BLACK;
-const MARGIN: RGBColor = RGBColor(214, 39, 40);
-const EVENT: [RGBColor; 3] = [
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-];
-
-fn e<E: std::fmt::Debug>(what: &str) -> impl Fn(E) -> String + '_ {
-    move |err| format!("cannot draw {what}: {err:?}")
-}
+use crate::plot::{e, range, BOUND, CMD, EVENT, FONT, MARGIN, REF, SIM};
 
 /// Writes `flat_outputs.svg`, `thrusts.svg` and `path.svg` of `run` into `dir` (created if
 /// missing) and returns their paths.
@@ -56,20 +42,6 @@ pub fn write_figures(
     thrusts(&paths[1], title, r, events)?;
     path3d(&paths[2], title, r)?;
     Ok(paths.to_vec())
-}
-
-fn range(vals: impl Iterator<Item = f64>, min_span: f64) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in vals.filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !lo.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let span = (hi - lo).max(min_span);
-    let mid = 0.5 * (hi + lo);
-    (mid - 0.55 * span, mid + 0.55 * span)
 }
 
 fn flat_outputs(path: &Path, title: &str, r: &[Record], events: &[Event]) -> Result<(), String> {
