@@ -147,9 +147,10 @@ impl AngleConstraints {
             "the pitch and roll bounds (32) under the small-angle model (5)",
         )?;
         let w = weights(mission);
+        let (start, goal) = mission.relative_ends();
         let inner = match mission.degrees {
-            Degrees::D5_9 => Prepared::D59(D59::angle_coeffs(&mission.start, &mission.goal, &w)),
-            Degrees::D3_7 => Prepared::D37(D37::angle_coeffs(&mission.start, &mission.goal, &w)),
+            Degrees::D5_9 => Prepared::D59(D59::angle_coeffs(&start, &goal, &w)),
+            Degrees::D3_7 => Prepared::D37(D37::angle_coeffs(&start, &goal, &w)),
         };
         Ok(AngleConstraints { inner })
     }

@@ -2,8 +2,9 @@
 
 use crate::error::{Constraint, PlanError};
 use crate::kernel::Kernel;
-use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep, MAX_ITER};
+use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep};
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
+use crate::search::MAX_ITER;
 use crate::{Degrees, Mission};
 
 /// `[1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]`.
@@ -22,7 +23,10 @@ pub(crate) fn prepare<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Prepared<N
         }
     }
     Prepared {
-        c: K::thrust_coeffs(&m.start, &m.goal, &weights(m)),
+        c: {
+            let (start, goal) = m.relative_ends();
+            K::thrust_coeffs(&start, &goal, &weights(m))
+        },
         lower: l.margin,
         upper,
     }
@@ -46,6 +50,17 @@ pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Pl
         }
         Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
     }
+}
+
+/// The flat outputs' coefficients in `tau` (z, x, y, yaw) at `tf`: of the move relative to
+/// the start, with the start's values added back to the constant terms.
+pub(crate) fn flat_coeffs<K: Kernel<NT>, const NT: usize>(m: &Mission, tf: f64) -> [[f64; 10]; 4] {
+    let (start, goal) = m.relative_ends();
+    let mut f = K::flat_coeffs(&start, &goal, tf);
+    for (fk, o) in f.iter_mut().zip(m.offset()) {
+        fk[0] += o;
+    }
+    f
 }
 
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
@@ -80,7 +95,7 @@ pub(crate) fn assemble_with<K: Kernel<NT>, const NT: usize>(
         }
         _ => (slack_neg, 0.0),
     };
-    let f = K::flat_coeffs(&m.start, &m.goal, tf);
+    let f = flat_coeffs::<K, NT>(m, tf);
     let t = K::thrust_at(&p.c, s);
     // J = t_f * int_0^1 sum_i T_i(tau)^2 dtau (34), exact for polynomials.
     let mut j = 0.0;

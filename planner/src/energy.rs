@@ -62,9 +62,15 @@ impl EnergyKernel for D37 {
     }
 }
 
+/// The Laurent coefficients of `J` (of the move relative to the start).
+pub(crate) fn energy_coeffs<K: EnergyKernel>(m: &Mission) -> [f64; NE] {
+    let (start, goal) = m.relative_ends();
+    K::energy_coeffs(&start, &goal, &weights(m))
+}
+
 /// `J(t_f)` of `m` by the generated code.
 pub(crate) fn energy_of<K: EnergyKernel>(m: &Mission, tf: f64) -> f64 {
-    K::energy_at(&K::energy_coeffs(&m.start, &m.goal, &weights(m)), tf)
+    K::energy_at(&energy_coeffs::<K>(m), tf)
 }
 
 /// A mission's energy index (34) as a function of `t_f` (hover model), from the generated
@@ -86,9 +92,10 @@ impl EnergyIndex {
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         input_checks(mission)?;
         let w = weights(mission);
+        let (start, goal) = mission.relative_ends();
         let e = match mission.degrees {
-            Degrees::D5_9 => D59::energy_coeffs(&mission.start, &mission.goal, &w),
-            Degrees::D3_7 => D37::energy_coeffs(&mission.start, &mission.goal, &w),
+            Degrees::D5_9 => D59::energy_coeffs(&start, &goal, &w),
+            Degrees::D3_7 => D37::energy_coeffs(&start, &goal, &w),
         };
         Ok(EnergyIndex {
             e,
@@ -223,7 +230,7 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     let f = feasible_set::prepare::<K, NT, NA>(m);
     let (top, top_eval) = feasible_set::largest_feasible::<K, NT, NA>(m, &f)?;
     let lo = 1.0 / m.horizon;
-    let e = K::energy_coeffs(&m.start, &m.goal, &weights(m));
+    let e = energy_coeffs::<K>(m);
     let mut best = (objective::<K>(&e, alpha, top), top, top_eval);
     if top > lo {
         let (c, n) = stationary_points(&e, alpha, lo, top);
@@ -349,7 +356,7 @@ pub fn unconstrained_energy_optimum(mission: &Mission) -> Result<EnergyOptimum, 
 fn unconstrained<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
 ) -> Result<EnergyOptimum, PlanError> {
-    let e = K::energy_coeffs(&m.start, &m.goal, &weights(m));
+    let e = energy_coeffs::<K>(m);
     // s^2 J'(s) = sum_p (p - 1) e_p s^p: -e_0 at s = 0, and its leading coefficient
     // (p - 1) e_p > 0 (e_p is the integral of a square) when J depends on s at all.
     let top = (2..NE).rev().find(|&p| e[p] != 0.0);

@@ -20,10 +20,11 @@ use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
 use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
-use crate::generated::{unit_roots_quartic, Extremum};
+use crate::generated::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
-use crate::min_time::{self, Prepared, Sweep, MAX_ITER, TIGHTEN};
+use crate::min_time::{self, Prepared, Sweep};
 use crate::plan::{Binding, Plan};
+use crate::search::{horner, nearest_root, MAX_ITER, REFUTE, TIGHTEN};
 use crate::Mission;
 
 /// A mission's prepared constraints: thrusts, and pitch and roll.
@@ -58,7 +59,10 @@ pub(crate) fn prepare<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     let amax = angles::bounds(m);
     // The angle coefficients only when an angle is bounded (they are not used otherwise).
     let a = if amax[0].is_finite() || amax[1].is_finite() {
-        K::angle_coeffs(&m.start, &m.goal, &build::weights(m))
+        {
+            let (start, goal) = m.relative_ends();
+            K::angle_coeffs(&start, &goal, &build::weights(m))
+        }
     } else {
         [[[0.0; NS]; NA]; 2]
     };
@@ -215,63 +219,6 @@ fn angle_witness<const NA: usize>(
     q
 }
 
-fn horner(q: &[f64; NS], x: f64) -> f64 {
-    (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
-}
-
-/// One Newton step on `a` from `r`, kept only if it stays in `[0, 1]` and lowers `|a|`.
-fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
-    let f = horner(a, r);
-    let d = ((4.0 * a[4] * r + 3.0 * a[3]) * r + 2.0 * a[2]) * r + a[1];
-    let n = r - f / d;
-    if n.is_finite() && (0.0..=1.0).contains(&n) && horner(a, n).abs() < f.abs() {
-        n
-    } else {
-        r
-    }
-}
-
-/// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
-/// `s`), or `None` if `q > 0` all the way to `end`. Candidates that are no roots (complex real
-/// parts) are taken only where `q` is within rounding of 0, which only shortens the step.
-fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
-    let h = end - s;
-    // Taylor shift to s, then scale: Q(sigma) = q(s + sigma h), sigma in [0, 1].
-    let mut c = *q;
-    for i in 0..NS - 1 {
-        for j in (i..NS - 1).rev() {
-            c[j] += s * c[j + 1];
-        }
-    }
-    let mut a = [0.0; NS];
-    let mut f = 1.0;
-    let mut mag: f64 = 0.0;
-    for p in 0..NS {
-        a[p] = c[p] * f;
-        mag = mag.max(a[p].abs());
-        f *= h;
-    }
-    let tol = 1e-9 * mag;
-    let mut best = f64::INFINITY;
-    for r in unit_roots_quartic(&a) {
-        // A root that rounding put at (or clamped to) 0 is the current point: kept, it gives
-        // the minimal step below.
-        if r >= 0.0 && r < best && horner(&a, r) <= tol {
-            best = r;
-        }
-    }
-    if best > 1.0 {
-        return None;
-    }
-    // Two guarded Newton steps on Q itself: a root next to the current point, which the
-    // closed form may round onto 0, is resolved to its own (tiny) distance.
-    let best = newton_toward(&a, best);
-    let best = newton_toward(&a, best);
-    // Never stay on the current point.
-    let best = if best < 1e-15 { 1e-15 } else { best };
-    Some(s + best * h)
-}
-
 /// Outcome of a search.
 pub(crate) enum Search {
     /// The feasible `s` found, and the exact extrema there.
@@ -405,7 +352,7 @@ fn walk<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
                 };
                 let w = Witness { tau, ..w };
                 let (sign, b) = f.tight(&w);
-                if sign * v - b > 1e-13 {
+                if sign * v - b > REFUTE {
                     match nearest_root(&f.quartic(&w), s, end) {
                         Some(r) => take(r),
                         None => return Search::Empty,
@@ -733,22 +680,4 @@ pub(crate) fn at<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Plan {
     let f = prepare::<K, NT, NA>(m);
     assemble::<K, NT, NA>(m, &f, s)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nearest_root_of_a_quartic_in_both_directions() {
-        // q(s) = s^4 - 0.25 s^2 = s^2 (s - 0.5)(s + 0.5): positive above 0.5.
-        let q = [0.0, 0.0, -0.25, 0.0, 1.0];
-        let r = nearest_root(&q, 0.9, 0.01).unwrap();
-        assert!((r - 0.5).abs() < 1e-14, "{r}");
-        // q(s) = (s - 0.1)(s - 0.3) negative between: from 0.05 upwards, root at 0.1.
-        let q = [0.03, -0.4, 1.0, 0.0, 0.0];
-        let r = nearest_root(&q, 0.05, 0.2).unwrap();
-        assert!((r - 0.1).abs() < 1e-14, "{r}");
-        assert!(nearest_root(&q, 0.05, 0.08).is_none());
-    }
 }

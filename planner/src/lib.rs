@@ -35,6 +35,7 @@ mod kernel;
 mod min_time;
 mod mission;
 mod plan;
+mod search;
 mod small_angle;
 mod thrust;
 mod validate;

@@ -21,19 +21,15 @@
 //!
 //! A witness quartic touches the envelope `max_tau T_i(tau, s)` at `s_k` (envelope theorem),
 //! so the steps converge quadratically once close. The sweep runs against bounds tightened by
-//! [`TIGHTEN`] and stops at the first `s` that keeps the true bounds, so the returned plan
+//! [`TIGHTEN`](crate::search::TIGHTEN) and stops at the first `s` that keeps the true bounds, so the returned plan
 //! holds them exactly in floating point. Residual risk: a feasible interval of `s` narrower
 //! than the rounding of one quartic root (relative ~1e-13) could be stepped over. For the
 //! Table I missions the sweep takes 2-3 steps and one evaluation of the closed-form extrema.
 
 use crate::error::{Constraint, Side};
-use crate::generated::{unit_roots_quartic, Extremum};
+use crate::generated::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
-
-/// How much the sweep tightens every bound, so that it stops strictly inside them.
-pub const TIGHTEN: f64 = 1e-12;
-/// Iteration budget of the sweep (bounded time); typical missions need 4 to 10.
-pub const MAX_ITER: usize = 64;
+use crate::search::{horner, nearest_root, REFUTE, TIGHTEN};
 
 /// A mission's prepared constraints for one degree pair.
 pub(crate) struct Prepared<const NT: usize> {
@@ -120,41 +116,6 @@ fn witness<const NT: usize>(
     }
     q[0] -= sign * bound;
     q
-}
-
-fn horner(q: &[f64; NS], x: f64) -> f64 {
-    (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
-}
-
-/// The largest root of `q` in `[0, scale)` given `q(scale) > 0`, or 0 if there is none:
-/// `q > 0` on `(root, scale]`. Candidates that are not roots (complex real parts) are
-/// accepted only if `q` is within rounding of 0 there, which only shortens the step.
-fn largest_root_below(q: &[f64; NS], scale: f64) -> f64 {
-    // Q(sigma) = q(scale sigma), sigma in [0, 1].
-    let mut a = [0.0; NS];
-    let mut f = 1.0;
-    let mut mag: f64 = 0.0;
-    for p in 0..NS {
-        a[p] = q[p] * f;
-        mag = mag.max(a[p].abs());
-        f *= scale;
-    }
-    let tol = 1e-9 * mag;
-    let mut best = 0.0;
-    for r in unit_roots_quartic(&a) {
-        // A root within rounding of the current point (r = 1 after clamping) counts too:
-        // skipping it would step over the whole interval below it.
-        if r > best && r <= 1.0 && horner(&a, r) <= tol {
-            best = r;
-        }
-    }
-    // Never step onto the current point itself.
-    let best = if best > 1.0 - 1e-15 {
-        1.0 - 1e-15
-    } else {
-        best
-    };
-    best * scale
 }
 
 /// Outcome of the sweep.
@@ -281,7 +242,7 @@ fn asymptotic_start<K: Kernel<NT>, const NT: usize>(
     for &qp in q.iter().take(top) {
         b = b.max((qp / lc).abs());
     }
-    let s0 = largest_root_below(&q, 1.0 + b);
+    let s0 = nearest_root(&q, 1.0 + b, 0.0).unwrap_or(0.0);
     // Carry the chosen witness and every other one that still fails at s0.
     let mut carry = [none; 8];
     let mut m = 0;
@@ -382,9 +343,9 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
                 let (tau, v) = refine(&t[w.rotor], w.tau, w.upper);
                 let (b, sign) = bound(&w);
                 // Well above rounding, or the step would be negligible.
-                if sign * (v - b) > 1e-13 {
+                if sign * (v - b) > REFUTE {
                     let q = witness(&p.c, w.rotor, tau, b, sign);
-                    next = next.min(largest_root_below(&q, s));
+                    next = next.min(nearest_root(&q, s, 0.0).unwrap_or(0.0));
                     carry[refuted] = Witness { tau, ..w };
                     refuted += 1;
                 }
@@ -419,7 +380,7 @@ pub(crate) fn sweep<K: Kernel<NT>, const NT: usize>(
                     let val = if w.upper { e.max } else { e.min };
                     if sign * (val - b) > 0.0 {
                         let q = witness(&p.c, i, w.tau, b, sign);
-                        next = next.min(largest_root_below(&q, s));
+                        next = next.min(nearest_root(&q, s, 0.0).unwrap_or(0.0));
                         carry[n_carry] = w;
                         n_carry += 1;
                     }
@@ -449,6 +410,7 @@ mod tests {
     use super::*;
     use crate::build::prepare;
     use crate::generated::D59;
+    use crate::search::MAX_ITER;
     use crate::{Degrees, Mission};
 
     #[test]

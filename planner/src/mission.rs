@@ -186,4 +186,35 @@ impl Mission {
             ..Mission::rest_to_rest(FlatState::at_rest(20.0, 30.0, 4.0, 0.0))
         }
     }
+
+    /// Start and goal relative to the start's position (x, y, z and yaw values): the
+    /// dynamics are translation invariant (only derivatives enter (23) and (30)), and the
+    /// generated coefficients then see the move itself, not two large nearby numbers. The
+    /// offset returns only in the plan's polynomials' constant terms ([`Mission::offset`]).
+    pub(crate) fn relative_ends(&self) -> (FlatState, FlatState) {
+        let o = self.offset();
+        let mut start = self.start;
+        let mut goal = self.goal;
+        for (k, &ok) in o.iter().enumerate() {
+            let (a, b) = match k {
+                0 => (&mut start.z[0], &mut goal.z[0]),
+                1 => (&mut start.x[0], &mut goal.x[0]),
+                2 => (&mut start.y[0], &mut goal.y[0]),
+                _ => (&mut start.yaw[0], &mut goal.yaw[0]),
+            };
+            *a = 0.0;
+            *b -= ok;
+        }
+        (start, goal)
+    }
+
+    /// The start's z, x, y and yaw values (the order of the generated flat outputs).
+    pub(crate) fn offset(&self) -> [f64; 4] {
+        [
+            self.start.z[0],
+            self.start.x[0],
+            self.start.y[0],
+            self.start.yaw[0],
+        ]
+    }
 }

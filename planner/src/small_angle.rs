@@ -39,16 +39,16 @@
 //!
 //! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
 //! root (relative ~1e-13) could be stepped over; the bounds are tightened by
-//! [`crate::min_time::TIGHTEN`] and the final `s` is checked against the true ones.
+//! [`crate::search::TIGHTEN`] and the final `s` is checked against the true ones.
 
 // `!(x > 0.0)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
-use crate::kernel::Kernel;
-use crate::min_time::{worst, Sweep, MAX_ITER, TIGHTEN};
+use crate::min_time::{worst, Sweep};
 use crate::plan::{Binding, Plan};
+use crate::search::{MAX_ITER, REFUTE, TIGHTEN};
 use crate::{Degrees, Mission};
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
@@ -316,7 +316,10 @@ macro_rules! small_angle_pair {
                 }
                 let w = crate::build::weights(m);
                 Prepared {
-                    c: $code::sa_coeffs(&m.start, &m.goal, &w),
+                    c: {
+                        let (start, goal) = m.relative_ends();
+                        $code::sa_coeffs(&start, &goal, &w)
+                    },
                     w,
                     lower: l.margin,
                     upper,
@@ -584,7 +587,7 @@ macro_rules! small_angle_pair {
                             let (tau, v) = refine(&a, &w);
                             let (b, sign) = bound(&w);
                             // Well above rounding, or the step would be negligible.
-                            if sign * (v - b) > 1e-13 {
+                            if sign * (v - b) > REFUTE {
                                 let (pw, d3) = match cached {
                                     Some((t, pw, d3)) if t == tau => (pw, d3),
                                     _ => {
@@ -699,7 +702,7 @@ macro_rules! small_angle_pair {
                         j += wq * t * t;
                     }
                 }
-                let f = <$kernel as Kernel<$nk>>::flat_coeffs(&m.start, &m.goal, tf);
+                let f = crate::build::flat_coeffs::<$kernel, $nk>(m, tf);
                 crate::build::plan_from(
                     m,
                     tf,
