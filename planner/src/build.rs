@@ -1,10 +1,8 @@
 //! From a mission to a [`Plan`]: prepare the constraints, run the search, assemble.
 
-use crate::error::{Constraint, PlanError};
 use crate::kernel::Kernel;
-use crate::min_time::{all_extrema, sweep, worst, Prepared, Sweep};
+use crate::min_time::Prepared;
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
-use crate::search::MAX_ITER;
 use crate::{Degrees, Mission};
 
 /// `[1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]`.
@@ -32,26 +30,6 @@ pub(crate) fn prepare<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Prepared<N
     }
 }
 
-/// Minimal-time plan (29)/(47).
-pub(crate) fn min_time<K: Kernel<NT>, const NT: usize>(m: &Mission) -> Result<Plan, PlanError> {
-    let p = prepare::<K, NT>(m);
-    let s_min = 1.0 / m.horizon;
-    match sweep::<K, NT>(&p, s_min, MAX_ITER) {
-        Sweep::Feasible(s, ext) => Ok(assemble_with::<K, NT>(m, &p, s, ext)),
-        Sweep::NoMotion => Err(PlanError::NoMotion),
-        Sweep::Infeasible => {
-            let ext = all_extrema::<K, NT>(&p, s_min);
-            let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
-            Err(PlanError::NoFeasibleTime {
-                horizon: m.horizon,
-                constraint,
-                violation,
-            })
-        }
-        Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
-    }
-}
-
 /// The flat outputs' coefficients in `tau` (z, x, y, yaw) at `tf`: of the move relative to
 /// the start, with the start's values added back to the constant terms.
 pub(crate) fn flat_coeffs<K: Kernel<NT>, const NT: usize>(m: &Mission, tf: f64) -> [[f64; 10]; 4] {
@@ -66,59 +44,6 @@ pub(crate) fn flat_coeffs<K: Kernel<NT>, const NT: usize>(m: &Mission, tf: f64) 
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
     let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
     TauPoly { c: *c, len }
-}
-
-pub(crate) fn assemble<K: Kernel<NT>, const NT: usize>(
-    m: &Mission,
-    p: &Prepared<NT>,
-    s: f64,
-) -> Plan {
-    assemble_with::<K, NT>(m, p, s, all_extrema::<K, NT>(p, s))
-}
-
-/// [`assemble`] with the extrema at `s` already known.
-pub(crate) fn assemble_with<K: Kernel<NT>, const NT: usize>(
-    m: &Mission,
-    p: &Prepared<NT>,
-    s: f64,
-    ext: [crate::generated::Extremum; 4],
-) -> Plan {
-    let tf = 1.0 / s;
-    let (constraint, slack_neg, at) = worst(p.lower, &p.upper, &ext);
-    let (value, bound) = match constraint {
-        Constraint::Thrust { rotor, side } => {
-            let e = &ext[rotor as usize];
-            match side {
-                crate::Side::Lower => (e.min, p.lower),
-                crate::Side::Upper => (e.max, p.upper[rotor as usize]),
-            }
-        }
-        _ => (slack_neg, 0.0),
-    };
-    let f = flat_coeffs::<K, NT>(m, tf);
-    let t = K::thrust_at(&p.c, s);
-    // J = t_f * int_0^1 sum_i T_i(tau)^2 dtau (34), exact for polynomials.
-    let mut j = 0.0;
-    for ti in &t {
-        for (a, ca) in ti.iter().enumerate() {
-            for (b, cb) in ti.iter().enumerate() {
-                j += ca * cb / (a + b + 1) as f64;
-            }
-        }
-    }
-    plan_from(
-        m,
-        tf,
-        &f,
-        &ext,
-        Binding {
-            constraint,
-            time: at * tf,
-            value,
-            bound,
-        },
-        j * tf,
-    )
 }
 
 /// Each rotor's extrema over `[0, t_f]` in seconds, from extrema over `tau` in `[0, 1]`.

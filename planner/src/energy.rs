@@ -24,9 +24,10 @@ use core::fmt;
 
 use crate::build::weights;
 use crate::error::{Constraint, PlanError};
-use crate::feasible_set::{self, FullKernel, Search};
+use crate::feasible_set::{self, FullKernel};
 use crate::generated::{code, D37, D59};
 use crate::plan::Plan;
+use crate::search::Walk;
 use crate::{validate, Degrees, FlatState, Mission};
 
 /// Number of Laurent coefficients of `J`.
@@ -268,14 +269,18 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
                 feasible_set::search_down::<K, NT, NA>(&f, pts[k + 1], pts[k])
             };
             match found {
-                Search::Found(s, ev) => {
+                Walk::Found(s, at) => {
                     let v = objective::<K>(&e, alpha, s);
                     if v < best.0 {
+                        let ev = match at.eval {
+                            Some(ev) => ev,
+                            None => feasible_set::eval::<K, NT, NA>(&f, s),
+                        };
                         best = (v, s, ev);
                     }
                 }
-                Search::Empty => {}
-                Search::Budget(s) => return Err(PlanError::NotConverged { tf: 1.0 / s }),
+                Walk::Empty => {}
+                Walk::Budget(s) => return Err(PlanError::NotConverged { tf: 1.0 / s }),
             }
         }
     }

@@ -22,10 +22,14 @@ use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
-use crate::min_time::{self, Prepared, Sweep};
+use crate::min_time::{self, Prepared};
 use crate::plan::{Binding, Plan};
-use crate::search::{horner, nearest_root, MAX_ITER, REFUTE, TIGHTEN};
+use crate::search::{
+    self, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk, MAX_W, REFUTE,
+    TIGHTEN,
+};
 use crate::Mission;
+use core::marker::PhantomData;
 
 /// A mission's prepared constraints: thrusts, and pitch and roll.
 pub(crate) struct Feasible<const NT: usize, const NA: usize> {
@@ -219,27 +223,14 @@ fn angle_witness<const NA: usize>(
     q
 }
 
-/// Outcome of a search.
-pub(crate) enum Search {
-    /// The feasible `s` found, and the exact extrema there.
-    Found(f64, Eval),
-    /// Certified: no feasible `s` in the interval.
-    Empty,
-    /// Budget exhausted at this `s`.
-    Budget(f64),
-}
-
 /// A constraint found violated at a known `tau`, carried to the next step of a search:
 /// `idx` 0..4 is a rotor's thrust, 4 and 5 are pitch and roll; `upper` the side.
 #[derive(Clone, Copy)]
-struct Witness {
+pub(crate) struct Witness {
     idx: usize,
     upper: bool,
     tau: f64,
 }
-
-/// At most every side of every constraint.
-const MAX_W: usize = 12;
 
 const NO_WITNESS: Witness = Witness {
     idx: 0,
@@ -300,156 +291,261 @@ fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
     (x, v)
 }
 
-/// The certified walk from `from` towards `end` (either direction) under every constraint.
-///
-/// The witnesses at hand (`carry`) are refined at the current `s` by Newton on `d/dtau` and,
-/// while one still fails (by more than 1e-13 against the tightened bound), their quartics
-/// step the walk past their certified-infeasible stretches (the farthest of their nearest
-/// roots; `Empty` when one fails all the way to `end`). Only when none fails are the exact
-/// extrema of every constraint computed: no violation is the only way to `Found`; otherwise
-/// the violated extrema are the next witnesses. `known`: the thrust extrema at `from`, if
-/// already computed.
-fn walk<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    from: f64,
-    end: f64,
-    mut carry: [Witness; MAX_W],
-    mut n_carry: usize,
-    mut known: Option<[Extremum; 4]>,
-) -> Search {
-    let down = end < from;
-    let mut s = from;
-    for _ in 0..MAX_ITER {
-        if s.is_nan() || (down && s < end) || (!down && s > end) {
-            return Search::Empty;
+/// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
+pub(crate) struct Family<'a, K, const NT: usize, const NA: usize> {
+    f: &'a Feasible<NT, NA>,
+    k: PhantomData<K>,
+}
+
+impl<'a, K, const NT: usize, const NA: usize> Family<'a, K, NT, NA> {
+    pub(crate) fn of(f: &'a Feasible<NT, NA>) -> Self {
+        Family { f, k: PhantomData }
+    }
+}
+
+/// The thrusts and angles in `tau` at one `s` (computed when first needed), and the exact
+/// extrema once checked.
+pub(crate) struct At<const NT: usize, const NA: usize> {
+    s: f64,
+    t: Option<[[f64; NT]; 4]>,
+    a: Option<[[f64; NA]; 2]>,
+    /// The exact extrema, after [`Constraints::check`].
+    pub eval: Option<Eval>,
+}
+
+impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, NA> {
+    fn thrusts<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NT]; 4] {
+        at.t.get_or_insert_with(|| K::thrust_at(&self.f.p.c, at.s))
+    }
+    fn angles<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NA]; 2] {
+        at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
+    }
+}
+
+impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
+    for Family<'_, K, NT, NA>
+{
+    type Witness = Witness;
+    type At = At<NT, NA>;
+
+    fn at(&self, s: f64) -> At<NT, NA> {
+        At {
+            s,
+            t: None,
+            a: None,
+            eval: None,
         }
-        let mut next = s;
-        let mut take = |r: f64| {
-            if (down && r < next) || (!down && r > next) {
-                next = r;
-            }
+    }
+
+    fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
+        let (tau, v) = if w.idx < 4 {
+            refine(&self.thrusts(at)[w.idx], w.tau, w.upper)
+        } else {
+            refine(&self.angles(at)[w.idx - 4], w.tau, w.upper)
         };
-        let mut refuted = 0;
-        if n_carry > 0 {
-            let need_t = carry[..n_carry].iter().any(|w| w.idx < 4);
-            let need_a = carry[..n_carry].iter().any(|w| w.idx >= 4);
-            let t = if need_t {
-                K::thrust_at(&f.p.c, s)
-            } else {
-                [[0.0; NT]; 4]
-            };
-            let a = if need_a {
-                K::angle_at(&f.a, s)
-            } else {
-                [[0.0; NA]; 2]
-            };
-            for k in 0..n_carry {
-                let w = carry[k];
-                let (tau, v) = if w.idx < 4 {
-                    refine(&t[w.idx], w.tau, w.upper)
-                } else {
-                    refine(&a[w.idx - 4], w.tau, w.upper)
-                };
-                let w = Witness { tau, ..w };
-                let (sign, b) = f.tight(&w);
-                if sign * v - b > REFUTE {
-                    match nearest_root(&f.quartic(&w), s, end) {
-                        Some(r) => take(r),
-                        None => return Search::Empty,
-                    }
-                    carry[refuted] = w;
-                    refuted += 1;
-                }
-            }
+        let w = Witness { tau, ..*w };
+        let (sign, b) = self.f.tight(&w);
+        (sign * v - b > REFUTE).then_some(w)
+    }
+
+    fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
+        match nearest_root(&self.f.quartic(w), s, end) {
+            Some(r) => Step::To(r),
+            None => Step::Never,
         }
-        n_carry = refuted;
-        if refuted == 0 {
-            let e = match known.take() {
-                Some(thrust) if s == from => eval_with::<K, NT, NA>(f, s, thrust),
-                _ => eval::<K, NT, NA>(f, s),
+    }
+
+    fn check(&self, at: &mut At<NT, NA>, _s: f64, out: &mut Carry<Witness>) -> bool {
+        let t = self.thrusts(at);
+        let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
+        let f = self.f;
+        let angle = if f.angles_bounded() {
+            let a = self.angles(at);
+            let e = |k: usize| {
+                if f.amax[k].is_finite() {
+                    K::angle_extrema(&a[k])
+                } else {
+                    NONE
+                }
             };
-            let w = worst(f, &e);
-            #[cfg(feature = "trace")]
-            {
-                extern crate std;
-                std::eprintln!(
-                    "walk s = {s:.15e} tf = {:.12} v = {:e} {:?}",
-                    1.0 / s,
-                    w.violation,
-                    w.constraint
-                );
-            }
-            if w.violation <= 0.0 {
-                return Search::Found(s, e);
-            }
+            [e(0), e(1)]
+        } else {
+            [NONE; 2]
+        };
+        let e = Eval { thrust, angle };
+        let feasible = worst(f, &e).violation <= 0.0;
+        if !feasible {
             // Witnesses of the constraints violated against the true bounds, aimed at the
             // tightened ones: each quartic is then clearly positive at `s`.
-            let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| -> bool {
-                if !violated {
-                    return true;
+            let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| {
+                if violated {
+                    out.push(Witness { idx, upper, tau });
                 }
-                let w = Witness { idx, upper, tau };
-                match nearest_root(&f.quartic(&w), s, end) {
-                    Some(r) => take(r),
-                    None => return false,
-                }
-                carry[n_carry] = w;
-                n_carry += 1;
-                true
             };
-            let mut open = true;
             for (i, x) in e.thrust.iter().enumerate() {
-                open &= add(i, true, x.at_max, x.max > f.p.upper[i]);
-                open &= add(i, false, x.at_min, x.min < f.p.lower);
+                add(i, true, x.at_max, x.max > f.p.upper[i]);
+                add(i, false, x.at_min, x.min < f.p.lower);
             }
             for k in 0..2 {
                 let (b, x) = (f.amax[k], &e.angle[k]);
                 if b.is_finite() {
-                    open &= add(4 + k, true, x.at_max, x.max > b);
-                    open &= add(4 + k, false, x.at_min, x.min < -b);
+                    add(4 + k, true, x.at_max, x.max > b);
+                    add(4 + k, false, x.at_min, x.min < -b);
                 }
             }
-            if !open {
-                return Search::Empty;
+        }
+        at.eval = Some(e);
+        feasible
+    }
+
+    /// The start from `s = infinity` under every constraint: for each constraint, the
+    /// coefficient polynomial of its highest power of `s` (above the bound's own power: 0 for
+    /// a thrust, 2 for an angle, see `angles`) is positive (negative) somewhere unless it
+    /// vanishes; at such a `tau_a` (its extreme value: closed form for a cubic, else on a
+    /// 9-point grid refined by Newton) the upper (lower) bound fails for every `s` beyond the
+    /// largest root of the witness quartic. Any one witness certifies `(root, inf)`; the one
+    /// taken has the smallest root as estimated from its two dominant terms, and only its
+    /// quartic is solved. The others that still fail at the start are carried into the walk.
+    fn start(&self) -> Start<Witness> {
+        let f = self.f;
+        // (witness, quartic, estimate, top, |lead value|)
+        let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize, 0.0); MAX_W];
+        let mut n = 0;
+        let mut moving = false;
+        for idx in 0..6 {
+            let angle = idx >= 4;
+            if angle && !f.amax[idx - 4].is_finite() {
+                continue;
+            }
+            let coef = |j: usize, p: usize| {
+                if angle {
+                    f.a[idx - 4][j][p]
+                } else {
+                    f.p.c[idx][j][p]
+                }
+            };
+            let nj = if angle { NA } else { NT };
+            let base = if angle { 2 } else { 0 };
+            let mut top = 0;
+            for pw in 1..NS {
+                if (0..nj).any(|j| coef(j, pw) != 0.0) {
+                    top = pw;
+                }
+            }
+            if !angle && top > 0 {
+                moving = true;
+            }
+            if top <= base {
+                continue;
+            }
+            let (hi, lo) = if !angle && NT <= 4 {
+                // A cubic: its closed-form extrema are cheaper than a grid.
+                let lead: [f64; NT] = core::array::from_fn(|j| coef(j, top));
+                let e = K::extrema(&lead);
+                ((e.at_max, e.max), (e.at_min, e.min))
+            } else {
+                // At most 8 coefficients in tau (the 5/9 angles); the rest stay 0.
+                let mut lead = [0.0; 8];
+                for (j, l) in lead.iter_mut().enumerate().take(nj) {
+                    *l = coef(j, top);
+                }
+                let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
+                for k in 0..=8 {
+                    let x = k as f64 / 8.0;
+                    let v = eval2(&lead, x).0;
+                    if v > hi.1 {
+                        hi = (x, v);
+                    }
+                    if v < lo.1 {
+                        lo = (x, v);
+                    }
+                }
+                (refine(&lead, hi.0, true), refine(&lead, lo.0, false))
+            };
+            let upper_finite = angle || f.p.upper[idx].is_finite();
+            for (ok, upper, (tau, val)) in [
+                (hi.1 > 0.0 && upper_finite, true, hi),
+                (lo.1 < 0.0, false, lo),
+            ] {
+                if !ok {
+                    continue;
+                }
+                let w = Witness { idx, upper, tau };
+                let q = f.quartic(&w);
+                // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
+                let lead = libm::fabs(val);
+                let est = if q[base] < 0.0 {
+                    let r = -q[base] / lead;
+                    match top - base {
+                        1 => r,
+                        2 => libm::sqrt(r),
+                        3 => libm::cbrt(r),
+                        _ => libm::sqrt(libm::sqrt(r)),
+                    }
+                } else {
+                    0.0
+                };
+                cands[n] = (w, q, est, top, lead);
+                n += 1;
             }
         }
-        #[cfg(feature = "trace")]
-        if refuted > 0 {
-            extern crate std;
-            std::eprintln!(
-                "walk s = {s:.15e} tf = {:.12} refuted by {refuted} carried witness(es)",
-                1.0 / s
-            );
+        if !moving || n == 0 {
+            // No thrust depends on `s`, or every highest-power polynomial vanished on the
+            // grid: treated as no motion.
+            return Start::NoMotion;
         }
-        if next == s {
-            // Violated against the true bounds but not the tightened ones: rounding only.
-            next = if down {
-                s * (1.0 - 1e-15)
-            } else {
-                s * (1.0 + 1e-15)
-            };
+        let mut best = 0;
+        for k in 1..n {
+            if cands[k].2 < cands[best].2 {
+                best = k;
+            }
         }
-        s = next;
+        let (_, q, _, top, lead) = cands[best];
+        // Cauchy bound on the positive roots (leading coefficient q[top] ~ |lead| > 0).
+        let lc = if q[top] > 0.0 { q[top] } else { lead };
+        let mut b: f64 = 0.0;
+        for &qp in q.iter().take(top) {
+            b = b.max(libm::fabs(qp / lc));
+        }
+        let Some(s0) = nearest_root(&q, 1.0 + b, 0.0) else {
+            return Start::Infeasible;
+        };
+        let mut carry = Carry::empty(NO_WITNESS);
+        for (k, c) in cands.iter().enumerate().take(n) {
+            if k == best || horner(&c.1, s0) > 0.0 {
+                carry.push(c.0);
+            }
+        }
+        Start::At(s0, carry)
     }
-    Search::Budget(s)
 }
 
-/// The largest feasible `s` in `[lo, hi]`.
+/// The largest feasible `s` in `[lo, hi]`, walking down from `hi`.
 pub(crate) fn search_down<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     hi: f64,
     lo: f64,
-) -> Search {
-    walk::<K, NT, NA>(f, hi, lo, [NO_WITNESS; MAX_W], 0, None)
+) -> Walk<At<NT, NA>> {
+    search::walk(
+        &Family::<K, NT, NA>::of(f),
+        hi,
+        lo,
+        Carry::empty(NO_WITNESS),
+    )
 }
 
-/// The smallest feasible `s` in `[lo, hi]`.
+/// The smallest feasible `s` in `[lo, hi]`, walking up from `lo`.
 pub(crate) fn search_up<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     lo: f64,
     hi: f64,
-) -> Search {
-    walk::<K, NT, NA>(f, lo, hi, [NO_WITNESS; MAX_W], 0, None)
+) -> Walk<At<NT, NA>> {
+    search::walk(
+        &Family::<K, NT, NA>::of(f),
+        lo,
+        hi,
+        Carry::empty(NO_WITNESS),
+    )
 }
 
 fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
@@ -465,162 +561,20 @@ fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     }
 }
 
-/// The start of the walk from `s = infinity` under every constraint (as `min_time`'s sweep
-/// does for the thrusts alone): for each constraint, the coefficient polynomial of its highest
-/// power of `s` (above the bound's own power: 0 for a thrust, 2 for an angle, see `angles`)
-/// is positive (negative) somewhere unless it vanishes; at such a `tau_a` (its extreme value
-/// on a 9-point grid, refined by Newton) the upper (lower) bound fails for every `s` beyond
-/// the largest root of the witness quartic. Any one witness certifies `(root, inf)`; the one
-/// taken has the smallest root as estimated from its two dominant terms, and only its quartic
-/// is solved. The others that still fail at the start are carried into the walk.
-///
-/// `Err(true)`: no thrust depends on `s`; `Err(false)`: certified infeasible for all `s > 0`.
-fn asymptotic_start<const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-) -> Result<(f64, [Witness; MAX_W], usize), bool> {
-    // (witness, quartic, estimate, top)
-    let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
-    let mut n = 0;
-    let mut moving = false;
-    for idx in 0..6 {
-        let angle = idx >= 4;
-        if angle && !f.amax[idx - 4].is_finite() {
-            continue;
-        }
-        let coef = |j: usize, p: usize| {
-            if angle {
-                f.a[idx - 4][j][p]
-            } else {
-                f.p.c[idx][j][p]
-            }
-        };
-        let nj = if angle { NA } else { NT };
-        let base = if angle { 2 } else { 0 };
-        let mut top = 0;
-        for pw in 1..NS {
-            if (0..nj).any(|j| coef(j, pw) != 0.0) {
-                top = pw;
-            }
-        }
-        if !angle && top > 0 {
-            moving = true;
-        }
-        if top <= base {
-            continue;
-        }
-        // At most 8 coefficients in tau (the 5/9 angles); the rest stay 0.
-        let mut lead = [0.0; 8];
-        for (j, l) in lead.iter_mut().enumerate().take(nj) {
-            *l = coef(j, top);
-        }
-        let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
-        for k in 0..=8 {
-            let x = k as f64 / 8.0;
-            let v = eval2(&lead, x).0;
-            if v > hi.1 {
-                hi = (x, v);
-            }
-            if v < lo.1 {
-                lo = (x, v);
-            }
-        }
-        let hi = refine(&lead, hi.0, true);
-        let lo = refine(&lead, lo.0, false);
-        let upper_finite = angle || f.p.upper[idx].is_finite();
-        for (ok, upper, (tau, val)) in [
-            (hi.1 > 0.0 && upper_finite, true, hi),
-            (lo.1 < 0.0, false, lo),
-        ] {
-            if !ok {
-                continue;
-            }
-            let w = Witness { idx, upper, tau };
-            let q = f.quartic(&w);
-            // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
-            let est = if q[base] < 0.0 {
-                let r = -q[base] / libm::fabs(val);
-                match top - base {
-                    1 => r,
-                    2 => libm::sqrt(r),
-                    3 => libm::cbrt(r),
-                    _ => libm::sqrt(libm::sqrt(r)),
-                }
-            } else {
-                0.0
-            };
-            cands[n] = (w, q, est, top);
-            n += 1;
-        }
-    }
-    if !moving {
-        return Err(true);
-    }
-    if n == 0 {
-        // Every highest-power polynomial vanished on the grid: start from the horizon's
-        // other end is impossible; treat as no motion (as `min_time` does).
-        return Err(true);
-    }
-    let mut best = 0;
-    for k in 1..n {
-        if cands[k].2 < cands[best].2 {
-            best = k;
-        }
-    }
-    let (_, q, _, top) = cands[best];
-    // Cauchy bound on the positive roots (leading coefficient q[top] > 0 at tau_a).
-    let lc = q[top];
-    let mut b: f64 = 0.0;
-    for &qp in q.iter().take(top) {
-        b = b.max(libm::fabs(qp / lc));
-    }
-    let Some(s0) = nearest_root(&q, 1.0 + b, 0.0) else {
-        return Err(false);
-    };
-    let mut carry = [NO_WITNESS; MAX_W];
-    let mut m = 0;
-    for (k, c) in cands.iter().enumerate().take(n) {
-        if k == best || horner(&c.1, s0) > 0.0 {
-            carry[m] = c.0;
-            m += 1;
-        }
-    }
-    Ok((s0, carry, m))
-}
-
-/// The largest feasible `s` (the minimal time) and the exact extrema there. Thrusts only:
-/// the sweep of `min_time`. With pitch or roll bounded: the walk under every constraint from
-/// the joint asymptotic start, which certifies everything above its answer infeasible.
+/// The largest feasible `s` (the minimal time) under every constraint, and the exact
+/// extrema there.
 pub(crate) fn largest_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
 ) -> Result<(f64, Eval), PlanError> {
-    let s_min = 1.0 / m.horizon;
-    if !f.angles_bounded() {
-        return match min_time::sweep::<K, NT>(&f.p, s_min, MAX_ITER) {
-            Sweep::Feasible(s, thrust) => Ok((
-                s,
-                Eval {
-                    thrust,
-                    angle: [NONE; 2],
-                },
-            )),
-            Sweep::NoMotion => Err(PlanError::NoMotion),
-            Sweep::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
-            Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
-        };
-    }
-    let (s0, carry, n) = match asymptotic_start(f) {
-        Ok(x) => x,
-        Err(true) => return Err(PlanError::NoMotion),
-        Err(false) => return Err(no_feasible::<K, NT, NA>(m, f)),
-    };
-    if s0 < s_min {
-        return Err(no_feasible::<K, NT, NA>(m, f));
-    }
-    match walk::<K, NT, NA>(f, s0, s_min, carry, n, None) {
-        Search::Found(s, e) => Ok((s, e)),
-        Search::Empty => Err(no_feasible::<K, NT, NA>(m, f)),
-        Search::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    match search::largest(&Family::<K, NT, NA>::of(f), 1.0 / m.horizon) {
+        Largest::Found(s, at) => match at.eval {
+            Some(e) => Ok((s, e)),
+            None => Ok((s, eval::<K, NT, NA>(f, s))),
+        },
+        Largest::NoMotion => Err(PlanError::NoMotion),
+        Largest::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
+        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
     }
 }
 
@@ -635,18 +589,12 @@ pub(crate) fn min_time<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
-/// and the generated energy index `J(t_f)`.
+/// and the energy index `J(t_f)` of (34) by the generated primitive (37).
 pub(crate) fn assemble<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Plan {
-    if !f.angles_bounded() {
-        // The thrusts decide the binding constraint alone.
-        let mut plan = build::assemble::<K, NT>(m, &f.p, s);
-        plan.energy = crate::energy::energy_of::<K>(m, plan.tf);
-        return plan;
-    }
     assemble_with::<K, NT, NA>(m, f, s, &eval::<K, NT, NA>(f, s), None)
 }
 
@@ -658,19 +606,20 @@ pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: us
     e: &Eval,
     energy: Option<&[f64; crate::energy::NE]>,
 ) -> Plan {
-    let mut plan = build::assemble_with::<K, NT>(m, &f.p, s, e.thrust);
+    let tf = 1.0 / s;
     let w = worst(f, e);
-    plan.binding = Binding {
+    let binding = Binding {
         constraint: w.constraint,
-        time: w.tau * plan.tf,
+        time: w.tau * tf,
         value: w.value,
         bound: w.bound,
     };
-    plan.energy = match energy {
-        Some(c) => K::energy_at(c, plan.tf),
-        None => crate::energy::energy_of::<K>(m, plan.tf),
+    let energy = match energy {
+        Some(c) => K::energy_at(c, tf),
+        None => crate::energy::energy_of::<K>(m, tf),
     };
-    plan
+    let flat = build::flat_coeffs::<K, NT>(m, tf);
+    build::plan_from(m, tf, &flat, &e.thrust, binding, energy)
 }
 
 /// The plan at `s`, bounds not enforced.

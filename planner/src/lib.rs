@@ -90,16 +90,9 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
         }
         return small_angle::min_time(mission);
     }
-    if angles {
-        // Pitch and roll bounds (30)-(32): the general feasible-set search.
-        return match mission.degrees {
-            Degrees::D5_9 => feasible_set::min_time::<generated::D59, 6, 8>(mission),
-            Degrees::D3_7 => feasible_set::min_time::<generated::D37, 4, 6>(mission),
-        };
-    }
     match mission.degrees {
-        Degrees::D5_9 => build::min_time::<generated::D59, 6>(mission),
-        Degrees::D3_7 => build::min_time::<generated::D37, 4>(mission),
+        Degrees::D5_9 => feasible_set::min_time::<generated::D59, 6, 8>(mission),
+        Degrees::D3_7 => feasible_set::min_time::<generated::D37, 4, 6>(mission),
     }
 }
 

@@ -1,5 +1,23 @@
-//! What every certified search over `s = 1/t_f` shares: the rounding guards, the iteration
-//! budget, and the nearest root of a witness quartic in `s`.
+//! The certified search over `s = 1/t_f`, once for every family of constraints: the hover
+//! thrusts (29)/(47), the pitch and roll bounds (32), the energy objectives' feasible set and
+//! the small-angle model (5). A family implements [`Constraints`]; [`walk`] and [`largest`]
+//! are the search, with one set of rounding guards, one trace and one iteration budget.
+//!
+//! The walk steps from `s` towards `end` and never steps over a feasible `s`:
+//!
+//! 1. The witnesses at hand (carried from the last step, or from the start) are refined at
+//!    the current `s`; each that still fails certifies the stretch from `s` to the nearest
+//!    root of its witness polynomial infeasible, and the walk moves to the farthest such root
+//!    of all (the nearest when none is certified beyond).
+//! 2. Only a step that no carried witness refutes pays for the family's exact check (the
+//!    closed-form extrema of every constraint): no violation is the only way to declare `s`
+//!    feasible; otherwise the violated extrema are the next witnesses.
+//!
+//! A witness polynomial touches the envelope of its constraint at `s` (envelope theorem), so
+//! the steps converge quadratically once close. The families aim at bounds tightened by
+//! [`TIGHTEN`] and declare feasibility against the true ones, so a returned `s` keeps them
+//! exactly in floating point. Residual risk: a feasible stretch narrower than the rounding of
+//! one root (relative ~1e-13) could be stepped over.
 //!
 //! A witness is a constraint and a `tau*` where it fails at the current `s`; its polynomial
 //! `q(s') = g(tau*, s')` is positive at `s`, so every `s'` between `s` and the nearest root of
@@ -12,8 +30,217 @@
 //!   Counting such a point next to `s` (the old tolerance, `1e-9` of the largest coefficient)
 //!   stalled the searches by steps of one ulp (issue 13, item 1).
 
+// `!(x >= y)` is meant: NaN fails the test.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use crate::generated::unit_roots_quartic;
 use crate::kernel::NS;
+
+/// The most witnesses a walk carries (every side of every constraint of a family).
+pub const MAX_W: usize = 12;
+
+/// Where a witness's polynomial takes the walk.
+pub(crate) enum Step {
+    /// To this `s`: everything between is certified infeasible.
+    To(f64),
+    /// The witness fails all the way to the end of the walk.
+    Never,
+    /// Nothing certified (its sign at `s` is within rounding): no step.
+    Stay,
+}
+
+/// Witnesses carried from one step of a walk to the next.
+#[derive(Clone, Copy)]
+pub(crate) struct Carry<W> {
+    w: [W; MAX_W],
+    n: usize,
+}
+
+impl<W: Copy> Carry<W> {
+    /// No witness; `none` fills the unused slots.
+    pub fn empty(none: W) -> Self {
+        Carry {
+            w: [none; MAX_W],
+            n: 0,
+        }
+    }
+    /// Add a witness (beyond [`MAX_W`] it is dropped: the walk stays certified, only slower).
+    pub fn push(&mut self, w: W) {
+        if let Some(slot) = self.w.get_mut(self.n) {
+            *slot = w;
+            self.n += 1;
+        }
+    }
+    /// The witnesses, in order.
+    pub fn as_slice(&self) -> &[W] {
+        &self.w[..self.n]
+    }
+}
+
+/// A family of constraints over `s`: what the walk needs of it.
+pub(crate) trait Constraints {
+    /// A constraint found violated at a known `tau`.
+    type Witness: Copy;
+    /// Everything the family evaluates at one `s` (the exact check's results included).
+    type At;
+    /// The family evaluated at `s`.
+    fn at(&self, s: f64) -> Self::At;
+    /// A precondition that fails at `s` (under (5): `D > 0`), and where it takes the walk;
+    /// the carried witnesses wait. `None`: it holds.
+    fn singular(&self, _at: &mut Self::At, _s: f64, _end: f64) -> Option<Step> {
+        None
+    }
+    /// The witness refined at `s` (towards its constraint's extremum), if it still fails
+    /// there by more than [`REFUTE`] against the tightened bound.
+    fn refine(&self, at: &mut Self::At, w: &Self::Witness) -> Option<Self::Witness>;
+    /// Where the witness polynomial of `w` takes the walk from `s` towards `end`.
+    fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64) -> Step;
+    /// The exact check at `s`: `true` if every constraint holds (against the true bounds);
+    /// otherwise the violated constraints' witnesses are pushed to `out`.
+    fn check(&self, at: &mut Self::At, s: f64, out: &mut Carry<Self::Witness>) -> bool;
+    /// The asymptotic start: `s_0` with `(s_0, inf)` certified infeasible, and the witnesses
+    /// that still fail at `s_0`.
+    fn start(&self) -> Start<Self::Witness>;
+}
+
+/// Where a walk from `s = infinity` starts.
+pub(crate) enum Start<W> {
+    /// At `s_0`, everything above certified infeasible, with these witnesses.
+    At(f64, Carry<W>),
+    /// No constraint depends on `s` (start and goal the same state at rest).
+    NoMotion,
+    /// Certified infeasible for every `s > 0`.
+    Infeasible,
+    /// No certified start found (a limit of the family's start, reported as not converged).
+    Unresolved,
+}
+
+/// Outcome of the search for the largest feasible `s` (the minimal time).
+pub(crate) enum Largest<A> {
+    /// The largest feasible `s` in `[s_min, inf)`, and everything evaluated there.
+    Found(f64, A),
+    /// No constraint depends on `s`.
+    NoMotion,
+    /// Certified: no feasible `s >= s_min`.
+    Infeasible,
+    /// Budget exhausted at this `s`.
+    Budget(f64),
+}
+
+/// The largest feasible `s >= s_min`: the walk down from the asymptotic start, which
+/// certifies everything above its answer infeasible.
+pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64) -> Largest<C::At> {
+    match c.start() {
+        Start::NoMotion => Largest::NoMotion,
+        Start::Infeasible => Largest::Infeasible,
+        Start::Unresolved => Largest::Budget(f64::INFINITY),
+        // Below the horizon's end already (the walk would turn upwards).
+        Start::At(s0, _) if !(s0 >= s_min) => Largest::Infeasible,
+        Start::At(s0, carry) => match walk(c, s0, s_min, carry) {
+            Walk::Found(s, at) => Largest::Found(s, at),
+            Walk::Empty => Largest::Infeasible,
+            Walk::Budget(s) => Largest::Budget(s),
+        },
+    }
+}
+
+/// Outcome of a walk.
+pub(crate) enum Walk<A> {
+    /// The first feasible `s` on the way, and everything evaluated there.
+    Found(f64, A),
+    /// Certified: no feasible `s` between the start and the end.
+    Empty,
+    /// Budget exhausted at this `s`.
+    Budget(f64),
+}
+
+/// The certified walk from `from` towards `end` (either direction; see the module).
+pub(crate) fn walk<C: Constraints>(
+    c: &C,
+    from: f64,
+    end: f64,
+    mut carry: Carry<C::Witness>,
+) -> Walk<C::At> {
+    let down = end < from;
+    let mut s = from;
+    for _ in 0..MAX_ITER {
+        // Also catches s = NaN.
+        if !(if down { s >= end } else { s <= end }) {
+            return Walk::Empty;
+        }
+        let mut next = s;
+        let mut take = |r: f64| {
+            if (down && r < next) || (!down && r > next) {
+                next = r;
+            }
+        };
+        let mut at = c.at(s);
+        if let Some(step) = c.singular(&mut at, s, end) {
+            match step {
+                Step::To(r) => take(r),
+                Step::Never => return Walk::Empty,
+                Step::Stay => {}
+            }
+        } else {
+            let mut kept = Carry { n: 0, ..carry };
+            for w in carry.as_slice() {
+                if let Some(w) = c.refine(&mut at, w) {
+                    match c.step(&mut at, &w, s, end) {
+                        Step::To(r) => {
+                            take(r);
+                            kept.push(w);
+                        }
+                        Step::Never => return Walk::Empty,
+                        Step::Stay => {}
+                    }
+                }
+            }
+            #[cfg(feature = "trace")]
+            if kept.n > 0 {
+                extern crate std;
+                std::eprintln!(
+                    "s = {s:.15e} tf = {:.12} refuted by {} carried witness(es)",
+                    1.0 / s,
+                    kept.n
+                );
+            }
+            if kept.n == 0 {
+                let mut violated = Carry { n: 0, ..carry };
+                let feasible = c.check(&mut at, s, &mut violated);
+                #[cfg(feature = "trace")]
+                {
+                    extern crate std;
+                    std::eprintln!("s = {s:.15e} tf = {:.12} feasible: {feasible}", 1.0 / s);
+                }
+                if feasible {
+                    return Walk::Found(s, at);
+                }
+                for w in violated.as_slice() {
+                    match c.step(&mut at, w, s, end) {
+                        Step::To(r) => {
+                            take(r);
+                            kept.push(*w);
+                        }
+                        Step::Never => return Walk::Empty,
+                        Step::Stay => {}
+                    }
+                }
+            }
+            carry = kept;
+        }
+        if next == s {
+            // Violated against the true bounds but not beyond rounding against the tightened
+            // ones: step by a rounding-scale amount.
+            next = if down {
+                s * (1.0 - 1e-15)
+            } else {
+                s * (1.0 + 1e-15)
+            };
+        }
+        s = next;
+    }
+    Walk::Budget(s)
+}
 
 /// How much the searches tighten every bound, so that they stop strictly inside them.
 pub const TIGHTEN: f64 = 1e-12;
@@ -136,5 +363,70 @@ mod tests {
         let r = nearest_root(&q, s, 0.0).unwrap();
         let rel = (s - r) / s;
         assert!((rel - 5.926e-12).abs() < 1e-14, "{rel:e}");
+    }
+}
+
+#[cfg(test)]
+mod walk_tests {
+    use super::*;
+
+    /// A family infeasible wherever `s > s_star`, with one witness whose polynomial certifies
+    /// a stretch of `frac` of the distance to `s_star` per step.
+    struct Toy {
+        s_star: f64,
+        frac: f64,
+    }
+
+    impl Constraints for Toy {
+        type Witness = ();
+        type At = ();
+        fn at(&self, _s: f64) {}
+        fn refine(&self, _at: &mut (), _w: &()) -> Option<()> {
+            None
+        }
+        fn step(&self, _at: &mut (), _w: &(), s: f64, _end: f64) -> Step {
+            Step::To(s - self.frac * (s - self.s_star))
+        }
+        fn check(&self, _at: &mut (), s: f64, out: &mut Carry<()>) -> bool {
+            if s <= self.s_star {
+                return true;
+            }
+            out.push(());
+            false
+        }
+        fn start(&self) -> Start<()> {
+            Start::At(1.0, Carry::empty(()))
+        }
+    }
+
+    #[test]
+    fn the_walk_finds_the_largest_feasible_s_and_reports_its_budget() {
+        // Full steps: one step to s_star.
+        let found = largest(
+            &Toy {
+                s_star: 0.25,
+                frac: 1.0,
+            },
+            0.01,
+        );
+        assert!(matches!(found, Largest::Found(s, ()) if s == 0.25));
+        // Steps of 1% of the distance do not arrive within the budget.
+        let slow = largest(
+            &Toy {
+                s_star: 0.25,
+                frac: 0.01,
+            },
+            0.01,
+        );
+        assert!(matches!(slow, Largest::Budget(s) if s > 0.25));
+        // The horizon's end above s_star: certified infeasible.
+        let none = largest(
+            &Toy {
+                s_star: 0.25,
+                frac: 1.0,
+            },
+            0.5,
+        );
+        assert!(matches!(none, Largest::Infeasible));
     }
 }

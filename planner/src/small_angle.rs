@@ -46,9 +46,9 @@
 
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
-use crate::min_time::{worst, Sweep};
+use crate::min_time::worst;
 use crate::plan::{Binding, Plan};
-use crate::search::{MAX_ITER, REFUTE, TIGHTEN};
+use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE, TIGHTEN};
 use crate::{Degrees, Mission};
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
@@ -277,7 +277,7 @@ fn start_tau(g: usize) -> f64 {
 
 /// A bound found violated at a known `tau`, carried to the next step of the sweep.
 #[derive(Clone, Copy)]
-struct Witness {
+pub(crate) struct Witness {
     rotor: usize,
     upper: bool,
     tau: f64,
@@ -349,8 +349,8 @@ macro_rules! small_angle_pair {
                 $code::sa_witness(&a, &p.w)
             }
 
-            /// Start of the sweep: `(s_0, inf)` certified infeasible, and the thrust witnesses
-            /// that still fail at `s_0`.
+            /// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
+            /// the start's witnesses, and the thrust witnesses that still fail there.
             ///
             /// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
             /// positive is positive beyond its largest root. Per candidate (the `D` bound,
@@ -358,7 +358,7 @@ macro_rules! small_angle_pair {
             /// the candidate with the smallest bound overall gets its largest root isolated
             /// (any one certifies `(root, inf)`). Every other thrust candidate that still
             /// fails at `s_0` is handed to the sweep's first step.
-            fn start(p: &Prepared) -> Option<(f64, [Witness; 8], usize, [[f64; NW]; 8])> {
+            fn start(p: &Prepared) -> Option<(f64, Carry<Witness>)> {
                 // Every grid point's candidates and `D^3`; per candidate the grid point with
                 // the smallest root bound.
                 let mut d3s = [[0.0; 7]; START_GRID];
@@ -424,8 +424,20 @@ macro_rules! small_angle_pair {
                         n += 1;
                     }
                 }
-                Some((s0, carry, n, qs))
-
+                // The carried witnesses come with their grid polynomials, positive at s0: they
+                // certify the first step as they are (refined from the next step on).
+                let mut s1 = s0;
+                for q in qs.iter().take(n) {
+                    s1 = s1.min(largest_root_below(q, s0));
+                }
+                if s1 >= s0 {
+                    s1 = s0 * (1.0 - 1e-15);
+                }
+                let mut c = Carry::empty(none);
+                for w in carry.iter().take(n) {
+                    c.push(*w);
+                }
+                Some((s1, c))
             }
 
             /// `(N, N')` of `n` at `x`.
@@ -506,167 +518,110 @@ macro_rules! small_angle_pair {
                 (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
             }
 
-            /// Outcome of the sweep; a feasible end keeps what was computed there (no heap:
-            /// the large variant stays inline).
-            #[allow(clippy::large_enum_variant)]
-            pub(crate) enum Outcome {
-                /// The largest feasible `s`, everything at it, and the extrema there.
-                Feasible(f64, At, [Extremum; 4]),
-                /// Anything else.
-                Other(Sweep),
+            /// The thrust bounds under (5) and the precondition `D > 0` as a family for the
+            /// certified search ([`crate::search`]).
+            pub(crate) struct Family<'a>(pub &'a Prepared);
+
+            /// Everything at one `s`, the witness polynomials of the last `tau` used
+            /// (witnesses often share it), and the exact extrema once checked.
+            pub(crate) struct AtS {
+                pub a: At,
+                cached: Option<(f64, [[f64; NW]; 4], [f64; 7])>,
+                pub ext: Option<[Extremum; 4]>,
             }
 
-            /// The sweep over `s` (see the module doc). The witnesses of one step are refined
-            /// at the next `s` and, while they still fail, certify that step by themselves;
-            /// only a step they cannot refute pays for the exact extrema of every rotor, and
-            /// only that can declare feasibility.
-            pub(crate) fn sweep(p: &Prepared, s_min: f64, max_iter: usize) -> Outcome {
-                let Some((mut s, mut carry, mut n_carry, qs)) = start(p) else {
-                    return Outcome::Other(if no_motion(p) {
-                        Sweep::NoMotion
-                    } else {
-                        Sweep::Budget(f64::INFINITY)
-                    });
-                };
-                let tight_upper = [
-                    p.upper[0] - TIGHTEN,
-                    p.upper[1] - TIGHTEN,
-                    p.upper[2] - TIGHTEN,
-                    p.upper[3] - TIGHTEN,
-                ];
-                let tight_lower = p.lower + TIGHTEN;
-                let bound = |w: &Witness| {
+            impl Family<'_> {
+                fn bound(&self, w: &Witness) -> (f64, f64) {
                     if w.upper {
-                        (tight_upper[w.rotor], 1.0)
+                        (self.0.upper[w.rotor] - TIGHTEN, 1.0)
                     } else {
-                        (tight_lower, -1.0)
+                        (self.0.lower + TIGHTEN, -1.0)
                     }
-                };
-                // The start's carried witnesses come with their polynomials, positive at s0:
-                // they certify the first step as they are (refined from the next step on).
-                if n_carry > 0 && !(s.is_nan() || s < s_min) {
-                    let mut next = s;
-                    for (k, q) in qs.iter().take(n_carry).enumerate() {
-                        let r = largest_root_below(q, s);
-                        #[cfg(feature = "trace")]
+                }
+            }
+
+            impl Constraints for Family<'_> {
+                type Witness = Witness;
+                type At = AtS;
+
+                fn at(&self, s: f64) -> AtS {
+                    AtS {
+                        a: at(self.0, s),
+                        cached: None,
+                        ext: None,
+                    }
+                }
+
+                /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
+                fn singular(&self, at: &mut AtS, s: f64, _end: f64) -> Option<Step> {
+                    let (dm, tdm) = d_min(&at.a);
+                    if dm < self.0.d_min {
+                        let (_, _, d1) = witness_polys(self.0, tdm);
+                        return Some(Step::To(largest_root_below(
+                            &d_witness(&d1, self.0.d_min),
+                            s,
+                        )));
+                    }
+                    None
+                }
+
+                fn refine(&self, at: &mut AtS, w: &Witness) -> Option<Witness> {
+                    let (tau, v) = refine(&at.a, w);
+                    let (b, sign) = self.bound(w);
+                    (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
+                }
+
+                /// A witness whose sign at `s` is lost in rounding refutes nothing.
+                fn step(&self, at: &mut AtS, w: &Witness, s: f64, _end: f64) -> Step {
+                    let (pw, d3) = match at.cached {
+                        Some((t, pw, d3)) if t == w.tau => (pw, d3),
+                        _ => {
+                            let (pw, d3, _) = witness_polys(self.0, w.tau);
+                            at.cached = Some((w.tau, pw, d3));
+                            (pw, d3)
+                        }
+                    };
+                    let (b, sign) = self.bound(w);
+                    let r = largest_root_below(&thrust_witness(&pw[w.rotor], &d3, b, sign), s);
+                    if r < s {
+                        Step::To(r)
+                    } else {
+                        Step::Stay
+                    }
+                }
+
+                fn check(&self, at: &mut AtS, _s: f64, out: &mut Carry<Witness>) -> bool {
+                    let p = self.0;
+                    let ext = extrema(&at.a);
+                    let (_, v, _) = worst(p.lower, &p.upper, &ext);
+                    at.ext = Some(ext);
+                    if v <= 0.0 {
+                        return true;
+                    }
+                    for (i, e) in ext.iter().enumerate() {
+                        for (upper, tau, val) in [(true, e.at_max, e.max), (false, e.at_min, e.min)]
                         {
-                            extern crate std;
-                            let w = carry[k];
-                            std::eprintln!("  start rotor {} upper {} tau {} q(s) {:e} root {r:e} q {q:?}", w.rotor, w.upper, w.tau, horner_s(q, s));
+                            let w = Witness {
+                                rotor: i,
+                                upper,
+                                tau,
+                            };
+                            let (b, sign) = self.bound(&w);
+                            if sign * (val - b) > 0.0 {
+                                out.push(w);
+                            }
                         }
-                        let _ = k;
-                        next = next.min(r);
                     }
-                    #[cfg(feature = "trace")]
-                    {
-                        extern crate std;
-                        std::eprintln!(
-                            "sa s = {s:.15e} tf = {:.12} refuted by {n_carry} start witness(es)",
-                            1.0 / s
-                        );
-                    }
-                    s = if next >= s { s * (1.0 - 1e-15) } else { next };
+                    false
                 }
-                for _ in 0..max_iter {
-                    if s.is_nan() || s < s_min {
-                        return Outcome::Other(Sweep::Infeasible);
+
+                fn start(&self) -> Start<Witness> {
+                    match start(self.0) {
+                        Some((s1, carry)) => Start::At(s1, carry),
+                        None if no_motion(self.0) => Start::NoMotion,
+                        None => Start::Unresolved,
                     }
-                    let a = at(p, s);
-                    let (dm, tdm) = d_min(&a);
-                    let mut next = s;
-                    if dm < p.d_min {
-                        // The thrusts are singular here; the carried witnesses wait.
-                        let (_, _, d1) = witness_polys(p, tdm);
-                        next = largest_root_below(&d_witness(&d1, p.d_min), s);
-                    } else {
-                        let mut refuted = 0;
-                        // Witness polynomials of the last tau used (witnesses often share it).
-                        let mut cached: Option<(f64, [[f64; NW]; 4], [f64; 7])> = None;
-                        for k in 0..n_carry {
-                            let w = carry[k];
-                            let (tau, v) = refine(&a, &w);
-                            let (b, sign) = bound(&w);
-                            // Well above rounding, or the step would be negligible.
-                            if sign * (v - b) > REFUTE {
-                                let (pw, d3) = match cached {
-                                    Some((t, pw, d3)) if t == tau => (pw, d3),
-                                    _ => {
-                                        let (pw, d3, _) = witness_polys(p, tau);
-                                        cached = Some((tau, pw, d3));
-                                        (pw, d3)
-                                    }
-                                };
-                                let q = thrust_witness(&pw[w.rotor], &d3, b, sign);
-                                let r = largest_root_below(&q, s);
-                                // A witness whose sign at s is lost in rounding refutes
-                                // nothing; the exact extrema decide instead.
-                                if r < s {
-                                    next = next.min(r);
-                                    carry[refuted] = Witness { tau, ..w };
-                                    refuted += 1;
-                                }
-                            }
-                        }
-                        n_carry = refuted;
-                        #[cfg(feature = "trace")]
-                        if refuted > 0 {
-                            extern crate std;
-                            std::eprintln!(
-                                "sa s = {s:.15e} tf = {:.12} refuted by {refuted} carried witness(es)",
-                                1.0 / s
-                            );
-                        }
-                        if refuted == 0 {
-                            let ext = extrema(&a);
-                            let (_, v, _) = worst(p.lower, &p.upper, &ext);
-                            #[cfg(feature = "trace")]
-                            {
-                                extern crate std;
-                                std::eprintln!("sa s = {s:.15e} tf = {:.12} v = {v:e}", 1.0 / s);
-                            }
-                            if v <= 0.0 {
-                                return Outcome::Feasible(s, a, ext);
-                            }
-                            for (i, e) in ext.iter().enumerate() {
-                                for w in [
-                                    Witness {
-                                        rotor: i,
-                                        upper: true,
-                                        tau: e.at_max,
-                                    },
-                                    Witness {
-                                        rotor: i,
-                                        upper: false,
-                                        tau: e.at_min,
-                                    },
-                                ] {
-                                    let (b, sign) = bound(&w);
-                                    let val = if w.upper { e.max } else { e.min };
-                                    if sign * (val - b) > 0.0 {
-                                        let (pw, d3, _) = witness_polys(p, w.tau);
-                                        let q = thrust_witness(&pw[i], &d3, b, sign);
-                                        let r = largest_root_below(&q, s);
-                                        #[cfg(feature = "trace")]
-                                        {
-                                            extern crate std;
-                                            std::eprintln!("  rotor {i} upper {} tau {} val {val} q(s) {:e} root {r:e} q {q:?}", w.upper, w.tau, horner_s(&q, s));
-                                        }
-                                        if r < s {
-                                            next = next.min(r);
-                                            carry[n_carry] = w;
-                                            n_carry += 1;
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
-                    if next >= s {
-                        next = s * (1.0 - 1e-15);
-                    }
-                    s = next;
                 }
-                Outcome::Other(Sweep::Budget(s))
             }
 
             /// The plan at `s`, or the precondition's error.
@@ -674,7 +629,10 @@ macro_rules! small_angle_pair {
                 let a = at(p, s);
                 let (dm, _) = d_min(&a);
                 if !(dm > 0.0) {
-                    return Err(PlanError::CollectiveThrustNotPositive { tf: 1.0 / s, value: dm });
+                    return Err(PlanError::CollectiveThrustNotPositive {
+                        tf: 1.0 / s,
+                        value: dm,
+                    });
                 }
                 let ext = extrema(&a);
                 Ok(assemble_at(m, p, s, &a, &ext))
@@ -721,14 +679,13 @@ macro_rules! small_angle_pair {
             pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
                 let p = prepare(m);
                 let s_min = 1.0 / m.horizon;
-                let outcome = match sweep(&p, s_min, MAX_ITER) {
-                    Outcome::Feasible(s, a, ext) => return Ok(assemble_at(m, &p, s, &a, &ext)),
-                    Outcome::Other(o) => o,
-                };
-                match outcome {
-                    Sweep::Feasible(s, _) => assemble(m, &p, s),
-                    Sweep::NoMotion => Err(PlanError::NoMotion),
-                    Sweep::Infeasible => {
+                match largest(&Family(&p), s_min) {
+                    Largest::Found(s, at) => match at.ext {
+                        Some(ext) => Ok(assemble_at(m, &p, s, &at.a, &ext)),
+                        None => assemble(m, &p, s),
+                    },
+                    Largest::NoMotion => Err(PlanError::NoMotion),
+                    Largest::Infeasible => {
                         let a = at(&p, s_min);
                         let (dm, _) = d_min(&a);
                         if !(dm > 0.0) {
@@ -745,7 +702,7 @@ macro_rules! small_angle_pair {
                             violation,
                         })
                     }
-                    Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+                    Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
                 }
             }
 

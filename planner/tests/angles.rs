@@ -87,7 +87,8 @@ fn plans_with_angle_bounds_hold_them_and_are_minimal() {
             "mission {k}: violated by {v:e} at t_f = {}",
             p.tf
         );
-        let below = evaluate_at(&m, p.tf * (1.0 - 1e-6)).unwrap();
+        let below = evaluate_at(&m, p.tf * (1.0 - 1e-6))
+            .unwrap_or_else(|e| panic!("mission {k}: {e} {p:?}"));
         let vb = dense_violation(&below, 3000).max(dense_angle_violation(&below, 3000));
         assert!(
             vb > 0.0,
