@@ -1,0 +1,133 @@
+//! quadplan on a Cortex-M flight controller, under QEMU (mps2-an386: Cortex-M4F;
+//! mps2-an500: Cortex-M7). Plans the missions of `missions.rs`, prints each t_f with every
+//! digit and the instructions it took, then the stack high-water mark, over semihosting.
+//!
+//! Instructions per plan: QEMU runs with `-icount shift=0` (one instruction per ns of
+//! virtual time) and SysTick counts the core clock; a calibration loop of known length gives
+//! instructions per tick, so the figure does not depend on the board's clock.
+#![no_std]
+#![no_main]
+
+#[path = "../../src/missions.rs"]
+mod missions;
+
+use core::sync::atomic::{AtomicU32, Ordering};
+
+use cortex_m::peripheral::{syst::SystClkSource, SYST};
+use cortex_m_rt::{entry, exception};
+use cortex_m_semihosting::{debug, hprintln};
+
+/// SysTick reload: the 24-bit counter's full range.
+const RELOAD: u32 = 0x00FF_FFFF;
+/// SysTick wraps counted by the exception handler.
+static WRAPS: AtomicU32 = AtomicU32::new(0);
+
+#[exception]
+fn SysTick() {
+    WRAPS.fetch_add(1, Ordering::Relaxed);
+}
+
+/// Ticks since the counter started (SysTick counts down).
+fn ticks() -> u64 {
+    loop {
+        let w = WRAPS.load(Ordering::Relaxed);
+        let v = SYST::get_current();
+        if WRAPS.load(Ordering::Relaxed) == w {
+            return u64::from(w) * u64::from(RELOAD + 1) + u64::from(RELOAD - v);
+        }
+    }
+}
+
+/// Runs exactly `2 n` instructions (a `subs` and a taken `bne` per iteration).
+fn known_loop(n: u32) {
+    // SAFETY: a register-only countdown loop; touches no memory.
+    unsafe {
+        core::arch::asm!("1:", "subs {0}, #1", "bne 1b", inout(reg) n => _, options(nomem, nostack));
+    }
+}
+
+/// The stack is painted with this word below the current frame; the high-water mark is the
+/// lowest address that no longer holds it.
+const PAINT: u32 = 0xC0FF_EE00;
+/// How much of the stack is painted and watched, bytes.
+const WATCHED: usize = 64 * 1024;
+
+extern "C" {
+    static _stack_start: u32;
+}
+
+fn stack_top() -> usize {
+    core::ptr::addr_of!(_stack_start) as usize
+}
+
+/// Paints `WATCHED` bytes below the stack pointer (minus a guard for this frame).
+#[inline(never)]
+fn paint_stack() {
+    let sp = cortex_m::register::msp::read() as usize - 256;
+    let lo = stack_top() - WATCHED;
+    let mut a = lo;
+    while a < sp {
+        // SAFETY: [lo, sp) is unused stack inside RAM, below every live frame.
+        unsafe { core::ptr::write_volatile(a as *mut u32, PAINT) };
+        a += 4;
+    }
+}
+
+/// Deepest stack use since `paint_stack`, bytes below the stack's top.
+fn stack_used() -> usize {
+    let lo = stack_top() - WATCHED;
+    let mut a = lo;
+    // SAFETY: reads of the painted, word-aligned stack region.
+    while a < stack_top() && unsafe { core::ptr::read_volatile(a as *const u32) } == PAINT {
+        a += 4;
+    }
+    stack_top() - a
+}
+
+#[entry]
+fn main() -> ! {
+    let Some(mut cp) = cortex_m::Peripherals::take() else {
+        debug::exit(debug::EXIT_FAILURE);
+        loop {}
+    };
+    cp.SYST.set_clock_source(SystClkSource::Core);
+    cp.SYST.set_reload(RELOAD);
+    cp.SYST.clear_current();
+    cp.SYST.enable_interrupt();
+    cp.SYST.enable_counter();
+    // The counter reads 0 until its first reload.
+    while SYST::get_current() == 0 {}
+
+    // Calibration: instructions per SysTick tick.
+    let n = 1_000_000;
+    let t0 = ticks();
+    known_loop(n);
+    let calib_ticks = ticks() - t0;
+    hprintln!("calibration {} instructions {} ticks", 2 * n, calib_ticks);
+
+    let mut deepest = 0;
+    for i in 0..missions::COUNT {
+        let m = missions::mission(i);
+        paint_stack();
+        let base = stack_used();
+        let t0 = ticks();
+        let r = planner::plan(&m);
+        let dt = ticks() - t0;
+        deepest = deepest.max(stack_used() - base);
+        let instr = dt * u64::from(2 * n) / calib_ticks.max(1);
+        match r {
+            Ok(p) => hprintln!("mission {} tf {:?} instructions {}", i, p.tf, instr),
+            Err(e) => hprintln!("mission {} error {} instructions {}", i, e, instr),
+        }
+    }
+    hprintln!("stack {} bytes (deepest plan)", deepest);
+    debug::exit(debug::EXIT_SUCCESS);
+    loop {}
+}
+
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo) -> ! {
+    hprintln!("panic: {}", info);
+    debug::exit(debug::EXIT_FAILURE);
+    loop {}
+}
