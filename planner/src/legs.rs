@@ -224,7 +224,7 @@ impl fmt::Display for LegFailure {
                 violation: v,
             } => write!(
                 f,
-                "duration = {duration} s violates the {}: {} {} against {} at t = {} s into the leg (give a longer duration, or none to optimise it)",
+                "duration = {duration} s violates the {}: {} {} the bound {} at t = {} s into the leg (give a longer duration, or none to optimise it)",
                 v.constraint,
                 v.value,
                 if v.value > v.bound { "above" } else { "below" },
@@ -330,8 +330,10 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
                 violation: None,
             },
             Some(d) => {
-                let plan =
+                let mut plan =
                     evaluate_at(&mission, d).map_err(|e| fail(LegFailure::Plan(rename_tf(e))))?;
+                // evaluate_at works in s = 1 / t_f: keep the duration given to the last bit.
+                plan.tf = d;
                 let violation = worst_violation(&plan).map_err(|e| fail(LegFailure::Plan(e)))?;
                 if let (Some(v), FixedLegs::Enforce) = (violation, fixed) {
                     return Err(fail(LegFailure::Violated {

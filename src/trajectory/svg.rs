@@ -19,8 +19,33 @@ const ROTOR: [RGBColor; 4] = [
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
 ];
-/// Points per figure.
-const POINTS: f64 = 2000.0;
+/// Points per figure (the SVG backend rounds to pixels: more only adds jitter).
+const POINTS: f64 = 600.0;
+
+/// The corner of the box `x` x `y` farthest from every point: where a legend hides nothing.
+fn free_corner(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> SeriesLabelPosition {
+    let corners = [
+        (x.1, y.1, SeriesLabelPosition::UpperRight),
+        (x.0, y.1, SeriesLabelPosition::UpperLeft),
+        (x.1, y.0, SeriesLabelPosition::LowerRight),
+        (x.0, y.0, SeriesLabelPosition::LowerLeft),
+    ];
+    let (sx, sy) = ((x.1 - x.0).max(1e-300), (y.1 - y.0).max(1e-300));
+    let clearance = |cx: f64, cy: f64| {
+        points
+            .iter()
+            .map(|&(px, py)| ((px - cx) / sx).abs().max(((py - cy) / sy).abs()))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut best = (f64::NEG_INFINITY, SeriesLabelPosition::UpperRight);
+    for (cx, cy, pos) in corners {
+        let c = clearance(cx, cy);
+        if c > best.0 {
+            best = (c, pos);
+        }
+    }
+    best.1
+}
 
 /// Write the figures of `t` into `dir` (created if missing), titled with `name`; returns
 /// the paths written.
@@ -59,6 +84,8 @@ fn thrusts(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), 
         })),
         0.1,
     );
+    // Headroom above the bounds for the legend.
+    let hi = hi + 0.3 * (hi - lo);
     let mut chart = ChartBuilder::on(&root)
         .caption(&title, (FONT, 18))
         .margin(15)
@@ -83,6 +110,11 @@ fn thrusts(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), 
         .map_err(e("thrusts"))?
         .label(format!("lower bound rho = {lower}"))
         .legend(legend_line(BOUND, 1));
+    let uppers: Vec<(usize, f64)> = (0..4)
+        .filter(|&i| !m.limits.skip_upper[i])
+        .map(|i| (i, m.limits.thrust_bounds(i).1))
+        .collect();
+    let shared = uppers.windows(2).all(|w| w[0].1 == w[1].1);
     for (i, &c) in ROTOR.iter().enumerate() {
         chart
             .draw_series(LineSeries::new(
@@ -92,18 +124,40 @@ fn thrusts(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), 
             .map_err(e("thrusts"))?
             .label(format!("rotor {}", i + 1))
             .legend(legend_line(c, 2));
-        if !m.limits.skip_upper[i] {
-            let upper = m.limits.thrust_bounds(i).1;
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(0.0, upper), (end, upper)],
-                    8,
-                    5,
-                    c.stroke_width(1),
-                ))
-                .map_err(e("thrusts"))?
-                .label(format!("rotor {} upper bound {upper:.4}", i + 1))
-                .legend(legend_line(c, 1));
+    }
+    for (k, &(i, upper)) in uppers.iter().enumerate() {
+        let (c, label) = if shared {
+            (BOUND, format!("upper bound 1 - delta_i - rho = {upper}"))
+        } else {
+            (ROTOR[i], format!("rotor {} upper bound {upper}", i + 1))
+        };
+        let series = chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, upper), (end, upper)],
+                8,
+                5,
+                c.stroke_width(1),
+            ))
+            .map_err(e("thrusts"))?;
+        if !shared || k == 0 {
+            series.label(label).legend(legend_line(c, 1));
+        }
+    }
+    // Leg junctions.
+    let grey = RGBColor(150, 150, 150);
+    for (k, leg) in t.legs.iter().skip(1).enumerate() {
+        let series = chart
+            .draw_series(DashedLineSeries::new(
+                [(leg.t0, lo), (leg.t0, hi)],
+                2,
+                4,
+                grey.stroke_width(1),
+            ))
+            .map_err(e("thrusts"))?;
+        if k == 0 {
+            series
+                .label("leg junction (waypoint)")
+                .legend(legend_line(grey, 1));
         }
     }
     let binding: Vec<(f64, f64)> = t
@@ -121,9 +175,10 @@ fn thrusts(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), 
         .map_err(e("thrusts"))?
         .label("binding constraint")
         .legend(|(x, y)| Circle::new((x + 10, y), 5, MARGIN.stroke_width(2)));
+    let curves: Vec<(f64, f64)> = s.iter().flat_map(|x| x.thrust.map(|v| (x.t, v))).collect();
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(free_corner(&curves, (0.0, end), (lo, hi)))
         .border_style(BLACK)
         .background_style(WHITE.mix(0.85))
         .label_font((FONT, 12))
@@ -232,9 +287,14 @@ fn path3d(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), S
             .map_err(e(title))?
             .label("start, waypoints, goal")
             .legend(|(x, y)| Circle::new((x + 10, y), 4, MARGIN.filled()));
+        let points: Vec<(f64, f64)> = s
+            .iter()
+            .map(|x| (pos(x)[a], pos(x)[b]))
+            .chain(marks.iter().map(|p| (p[a], p[b])))
+            .collect();
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(free_corner(&points, ranges[a], ranges[b]))
             .border_style(BLACK)
             .background_style(WHITE.mix(0.85))
             .label_font((FONT, 11))
@@ -304,9 +364,13 @@ fn angles(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), S
             }
         }
     }
+    let curves: Vec<(f64, f64)> = s
+        .iter()
+        .flat_map(|x| [(x.t, x.pitch), (x.t, x.roll)])
+        .collect();
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(free_corner(&curves, (0.0, end), (lo, hi)))
         .border_style(BLACK)
         .background_style(WHITE.mix(0.85))
         .label_font((FONT, 12))
