@@ -22,7 +22,11 @@
 //! [start]                  # value then derivatives; missing entries are 0
 //! x = [0.0]
 //!
-//! [goal]
+//! [[waypoints]]            # optional, visited in order: full flat states
+//! x = [10.0, 2.0]          # pass through x = 10 m at 2 m/s
+//! duration = 8.0           # optional: the leg ending here takes 8 s (else optimised)
+//!
+//! [goal]                   # `duration` fixes the last leg likewise
 //! x = [20.0]
 //! y = [30.0]
 //! z = [4.0]
@@ -42,6 +46,9 @@
 //! 4 derivatives; z, yaw: value and 2 derivatives); under 3/7 the entries beyond what the
 //! degrees carry must be 0, which the planner checks
 //! ([`planner::PlanError::TooManyDerivatives`]).
+//!
+//! [`parse_toml`] reads a one-leg mission into a [`planner::Mission`]; [`parse_route_toml`]
+//! reads any mission file, waypoints included, into a [`MissionRoute`].
 //!
 //! ```
 //! let m = quadplan::mission_file::parse_toml("[goal]\nx = [20.0]\ny = [30.0]\nz = [4.0]\n")
