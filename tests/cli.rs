@@ -1,43 +1,14 @@
 //! The `quadplan` binary: `plan` (text, --json, --jsonl), the paper report, exit codes, and
 //! every planner error reached through a mission file.
 
+mod common;
+use common::{quadplan, BIN};
 use std::io::Write;
 use std::process::{Command, Stdio};
 
 use serde_json::Value;
 
-const BIN: &str = env!("CARGO_BIN_EXE_quadplan");
 const GOAL: &str = "[goal]\nx = [20.0]\ny = [30.0]\nz = [4.0]\n";
-
-struct Output {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn quadplan(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run quadplan");
-    // Write from another thread: the child may answer before it has read everything.
-    let mut input = child.stdin.take().unwrap();
-    let text = stdin.to_string();
-    let writer = std::thread::spawn(move || {
-        let _ = input.write_all(text.as_bytes());
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    Output {
-        code: out.status.code().expect("exit code"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
 
 /// `quadplan plan -` with the TOML mission on stdin; asserts the failure's exit code and
 /// that stderr is the one line `error: <start>...`.

@@ -1,45 +1,15 @@
 //! The trajectory out of `quadplan plan` (design.md §4b): `--json` segments, `--samples`
 //! CSV, `--export crazyflie`, `--svg`, multi-leg missions, and every new error path.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+
+mod common;
+use common::quadplan;
 
 use planner::route_sample;
 use quadplan::mission_file::parse_route_toml;
 use quadplan::trajectory::{Trajectory, CRAZYFLIE_HEADER, SAMPLE_HEADER};
 use serde_json::Value;
-
-const BIN: &str = env!("CARGO_BIN_EXE_quadplan");
-
-struct Output {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn quadplan(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run quadplan");
-    let mut input = child.stdin.take().unwrap();
-    let text = stdin.to_string();
-    let writer = std::thread::spawn(move || {
-        let _ = input.write_all(text.as_bytes());
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    Output {
-        code: out.status.code().expect("exit code"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
 
 fn ok(args: &[&str], stdin: &str) -> String {
     let out = quadplan(args, stdin);

@@ -28,8 +28,8 @@ use core::fmt;
 
 use crate::trajectory::{Sample, SampleTimes};
 use crate::{
-    evaluate_at, plan, AngleConstraints, Binding, Constraint, FlatState, Mission, Model, Plan,
-    PlanError, RotorExtrema, Side, TauPoly, Violation, MAX_COEFFS,
+    evaluate_at, plan, AngleConstraints, AngleExtrema, Binding, Constraint, FlatState, Mission,
+    Model, Plan, PlanError, RotorExtrema, Side, TauPoly, Violation, MAX_COEFFS,
 };
 
 /// A fixed leg may exceed a bound by this much (normalised thrust, or rad) before it counts
@@ -415,33 +415,16 @@ pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
     }
     if m.limits.pitch_max.is_some() || m.limits.roll_max.is_some() {
         let [pitch, roll] = AngleConstraints::new(m)?.extrema_at(plan.tf);
-        if let Some(b) = m.limits.pitch_max {
-            consider(
-                Constraint::Pitch { side: Side::Upper },
-                pitch.t_max,
-                pitch.max,
-                b,
-            );
-            consider(
-                Constraint::Pitch { side: Side::Lower },
-                pitch.t_min,
-                pitch.min,
-                -b,
-            );
-        }
-        if let Some(b) = m.limits.roll_max {
-            consider(
-                Constraint::Roll { side: Side::Upper },
-                roll.t_max,
-                roll.max,
-                b,
-            );
-            consider(
-                Constraint::Roll { side: Side::Lower },
-                roll.t_min,
-                roll.min,
-                -b,
-            );
+        type Angle = fn(Side) -> Constraint;
+        let pairs: [(Option<f64>, AngleExtrema, Angle); 2] = [
+            (m.limits.pitch_max, pitch, |side| Constraint::Pitch { side }),
+            (m.limits.roll_max, roll, |side| Constraint::Roll { side }),
+        ];
+        for (bound, e, angle) in pairs {
+            if let Some(b) = bound {
+                consider(angle(Side::Upper), e.t_max, e.max, b);
+                consider(angle(Side::Lower), e.t_min, e.min, -b);
+            }
         }
     }
     Ok(worst)

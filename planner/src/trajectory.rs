@@ -52,23 +52,13 @@ impl TimePoly {
             .fold(0.0, |acc, &c| acc * t + c)
     }
 
-    /// Value and time derivatives `0..=4` at `t`.
+    /// Value and time derivatives `0..=4` at `t`: [`TauPoly::derivatives`] with `t_f = 1`.
     pub fn derivatives(&self, t: f64) -> [f64; 5] {
-        let mut out = [0.0; 5];
-        let mut c = self.c;
-        let mut len = self.len.min(MAX_COEFFS);
-        for o in out.iter_mut() {
-            *o = c[..len].iter().rev().fold(0.0, |acc, &cj| acc * t + cj);
-            if len == 0 {
-                break;
-            }
-            for j in 1..len {
-                c[j - 1] = c[j] * j as f64;
-            }
-            len -= 1;
-            c[len] = 0.0;
+        TauPoly {
+            c: self.c,
+            len: self.len.min(MAX_COEFFS),
         }
-        out
+        .derivatives(t, 1.0)
     }
 }
 

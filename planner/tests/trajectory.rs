@@ -8,8 +8,8 @@ mod missions;
 use common::Rng;
 use planner::{
     evaluate_at, plan, plan_min_time, plan_route, route_duration, route_samples, worst_violation,
-    Degrees, FixedLegs, FlatState, Leg, LegFailure, Mission, PlanError, Route, RouteError,
-    SampleTimes, Stop, TimePoly, Waypoint,
+    Constraint, Degrees, FixedLegs, FlatState, Leg, LegFailure, Mission, PlanError, Route,
+    RouteError, SampleTimes, Stop, TimePoly, Waypoint,
 };
 
 /// The magnitude of the terms of derivative `d` of `p` at `t`: the scale of its rounding.
@@ -270,6 +270,28 @@ fn route_errors_name_the_leg() {
     assert_eq!(n, 2);
     let v = legs[0].violation.expect("reported");
     assert!(v.excess > 0.0);
+
+    // An angle bound is checked too: the thrust-minimal duration with a tight pitch bound.
+    let thrust_only = plan(&route.leg(0).0).unwrap().tf;
+    let mut tight = m;
+    tight.limits.pitch_max = Some(0.05);
+    let at_thrust_min = [Waypoint {
+        duration: Some(thrust_only),
+        ..w[0]
+    }];
+    let route_p = Route {
+        mission: &tight,
+        waypoints: &at_thrust_min,
+        goal_duration: None,
+    };
+    match plan_route(&route_p, FixedLegs::Enforce, &mut legs) {
+        Err(RouteError::Leg {
+            leg: 1,
+            failure: LegFailure::Violated { violation, .. },
+            ..
+        }) => assert!(matches!(violation.constraint, Constraint::Pitch { .. })),
+        other => panic!("{other:?}"),
+    }
 
     // A bad duration, and a leg with nothing to plan, name their leg.
     for bad in [0.0, -2.0, f64::NAN] {

@@ -17,7 +17,7 @@ pub struct Event {
     pub label: String,
 }
 
-use crate::plot::{e, range, BOUND, CMD, EVENT, FONT, MARGIN, REF, SIM};
+use crate::plot::{e, path_3d_chart, range, BOUND, CMD, EVENT, FONT, MARGIN, REF, SIM};
 
 /// Writes `flat_outputs.svg`, `thrusts.svg` and `path.svg` of `run` into `dir` (created if
 /// missing) and returns their paths.
@@ -256,24 +256,7 @@ fn path3d(path: &Path, title: &str, r: &[Record]) -> Result<(), String> {
 
     // 3D view: plotters' vertical axis is its second, so draw (x, z, y).
     {
-        let mut chart = ChartBuilder::on(&panels[0])
-            .caption("3D (x, y, z)", (FONT, 16))
-            .margin(10)
-            .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
-            .map_err(e("3D path"))?;
-        chart.with_projection(|mut p| {
-            p.yaw = 0.6;
-            p.pitch = 0.35;
-            p.scale = 0.85;
-            p.into_matrix()
-        });
-        chart
-            .configure_axes()
-            .x_formatter(&|v| format!("x {v:.1}"))
-            .y_formatter(&|v| format!("z {v:.1}"))
-            .z_formatter(&|v| format!("y {v:.1}"))
-            .draw()
-            .map_err(e("3D path"))?;
+        let mut chart = path_3d_chart(&panels[0], "3D (x, y, z)", [xr, yr, zr])?;
         chart
             .draw_series(LineSeries::new(
                 r.iter().map(|x| {

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use plotters::prelude::*;
 
 use super::Trajectory;
-use crate::plot::{e, range, BOUND, FONT, MARGIN};
+use crate::plot::{e, path_3d_chart, range, BOUND, FONT, MARGIN};
 use planner::{route_samples, Constraint, Sample};
 
 /// Rotor colours, rotor 1 first.
@@ -217,24 +217,7 @@ fn path3d(path: &Path, name: &str, t: &Trajectory, s: &[Sample]) -> Result<(), S
     let (xr, yr, zr) = (axis(0), axis(1), axis(2));
     {
         // plotters' vertical axis is its second: draw (x, z, y).
-        let mut chart = ChartBuilder::on(&panels[0])
-            .caption("3D view (x, y, z in m)", (FONT, 16))
-            .margin(10)
-            .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
-            .map_err(e("3D path"))?;
-        chart.with_projection(|mut p| {
-            p.yaw = 0.6;
-            p.pitch = 0.35;
-            p.scale = 0.85;
-            p.into_matrix()
-        });
-        chart
-            .configure_axes()
-            .x_formatter(&|v| format!("x {v:.1}"))
-            .y_formatter(&|v| format!("z {v:.1}"))
-            .z_formatter(&|v| format!("y {v:.1}"))
-            .draw()
-            .map_err(e("3D path"))?;
+        let mut chart = path_3d_chart(&panels[0], "3D view (x, y, z in m)", [xr, yr, zr])?;
         chart
             .draw_series(LineSeries::new(
                 s.iter().map(|x| (x.x[0], x.z[0], x.y[0])),
