@@ -567,3 +567,83 @@ proptest! {
         prop_assert_eq!(parse_json(&json).unwrap(), m);
     }
 }
+
+// ---- waypoints (multi-leg missions) ----
+
+#[test]
+fn waypoints_and_durations_are_read_in_toml_and_json() {
+    use planner::Waypoint;
+    use quadplan::mission_file::{parse_route_json, parse_route_toml};
+    let toml = "[[waypoints]]\nx = [5.0]\ny = [5.0]\nz = [5.0]\n\
+                [[waypoints]]\nx = [10.0, 2.0]\nz = [5.0]\nduration = 8.0\n\
+                [goal]\nx = [1.0]\nduration = 3.5\n";
+    let r = parse_route_toml(toml).unwrap();
+    assert_eq!(
+        r.waypoints,
+        vec![
+            Waypoint::free(FlatState::at_rest(5.0, 5.0, 5.0, 0.0)),
+            Waypoint {
+                state: FlatState {
+                    x: [10.0, 2.0, 0.0, 0.0, 0.0],
+                    ..FlatState::at_rest(0.0, 0.0, 5.0, 0.0)
+                },
+                duration: Some(8.0),
+            },
+        ]
+    );
+    assert_eq!(r.goal_duration, Some(3.5));
+    assert_eq!(r.mission.goal, FlatState::at_rest(1.0, 0.0, 0.0, 0.0));
+    let json = r#"{"waypoints": [{"x": [5], "y": [5], "z": [5]}, {"x": [10, 2], "z": [5], "duration": 8}], "goal": {"x": [1], "duration": 3.5}}"#;
+    assert_eq!(parse_route_json(json).unwrap(), r);
+    // A one-leg reading refuses what it would drop.
+    assert_eq!(
+        toml_err(toml),
+        "waypoints is not allowed: a route, not a single mission: read it with parse_route_toml / parse_route_json"
+    );
+    assert!(
+        toml_err("[goal]\nx = [1.0]\nduration = 2.0\n").starts_with("goal.duration is not allowed")
+    );
+    // Without waypoints the route is the mission.
+    let one = parse_route_toml(GOAL).unwrap();
+    assert_eq!(one.mission, parse_toml(GOAL).unwrap());
+    assert!(one.waypoints.is_empty() && one.goal_duration.is_none());
+}
+
+#[test]
+fn waypoint_errors_name_the_waypoint() {
+    use quadplan::mission_file::parse_route_toml;
+    let err = |t: &str| parse_route_toml(t).unwrap_err().to_string();
+    assert_eq!(
+        err("[[waypoints]]\nx = [1.0]\n[[waypoints]]\nz = [1, 2, 3, 4]\n[goal]\n"),
+        "waypoints[1].z has 4 entries, but degrees 5/9 carry z up to derivative 2 (3 entries)"
+    );
+    assert!(err("[[waypoints]]\nspeed = 1\n[goal]\n")
+        .starts_with("waypoints[0].speed (line 2, column 1): unknown field `speed`"));
+    assert_eq!(
+        err("[start]\nduration = 1.0\n[goal]\n"),
+        "start.duration is not allowed: no leg ends at the start; a duration belongs to a waypoint or the goal"
+    );
+    assert!(err("[vehicle]\ndrag = [0.1]\n[goal]\n").starts_with("vehicle.drag is not allowed"));
+}
+
+#[test]
+fn routes_round_trip_through_toml_and_json() {
+    use quadplan::mission_file::{parse_route_json, parse_route_toml, to_route_file};
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/v_a_waypoints.toml"),
+    )
+    .unwrap();
+    let mut r = parse_route_toml(&text).unwrap();
+    r.waypoints[1].duration = Some(7.25);
+    r.waypoints[0].state.x[3] = 0.125;
+    r.goal_duration = Some(4.0);
+    let file = to_route_file(&r);
+    assert_eq!(
+        parse_route_toml(&toml::to_string(&file).unwrap()).unwrap(),
+        r
+    );
+    assert_eq!(
+        parse_route_json(&serde_json::to_string(&file).unwrap()).unwrap(),
+        r
+    );
+}

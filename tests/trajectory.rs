@@ -461,7 +461,13 @@ fn new_errors_are_one_line_with_their_exit_code() {
         &["plan", "-"],
         "degrees = \"3/7\"\n[[waypoints]]\nx = [1, 0, 0, 0, 1]\n[goal]\nx = [2.0]\n",
         2,
-        "leg 1 (start -> waypoint 1): goal.x gives derivative 4",
+        "leg 1 (start -> waypoint 1): waypoints[0].x gives derivative 4",
+    );
+    fails(
+        &["plan", "-"],
+        "[[waypoints]]\nx = [1.0]\n[[waypoints]]\ny = [nan]\n[goal]\nx = [2.0]\n",
+        2,
+        "leg 2 (waypoint 1 -> waypoint 2): invalid waypoints[1].y[0] = NaN: must be finite",
     );
     fails(
         &["plan", "-", "--unconstrained-energy"],

@@ -247,8 +247,64 @@ impl fmt::Display for RouteError {
                 from,
                 to,
                 failure,
-            } => write!(f, "leg {leg} ({from} -> {to}): {failure}"),
+            } => {
+                write!(f, "leg {leg} ({from} -> {to}): ")?;
+                match failure {
+                    LegFailure::Plan(e) => leg_plan_error(f, e, *from, *to),
+                    _ => write!(f, "{failure}"),
+                }
+            }
         }
+    }
+}
+
+/// The field of a leg's boundary state as the mission file names it: the leg's `start.x` is
+/// `waypoints[0].x` when the leg starts at waypoint 1.
+struct StopField(&'static str, Stop, Stop);
+
+impl fmt::Display for StopField {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let StopField(field, from, to) = *self;
+        let (stop, rest) = match field.split_once('.') {
+            Some(("start", rest)) => (from, rest),
+            Some(("goal", rest)) => (to, rest),
+            _ => return f.write_str(field),
+        };
+        match stop {
+            Stop::Start => write!(f, "start.{rest}"),
+            Stop::Waypoint(n) => write!(f, "waypoints[{}].{rest}", n - 1),
+            Stop::Goal => write!(f, "goal.{rest}"),
+        }
+    }
+}
+
+/// A leg's planner error, its boundary-state fields named as in the mission file.
+fn leg_plan_error(f: &mut fmt::Formatter<'_>, e: &PlanError, from: Stop, to: Stop) -> fmt::Result {
+    match *e {
+        PlanError::InvalidInput {
+            field,
+            index,
+            value,
+            requirement,
+        } => {
+            write!(f, "invalid {}", StopField(field, from, to))?;
+            if let Some(i) = index {
+                write!(f, "[{i}]")?;
+            }
+            write!(f, " = {value}: must be {requirement}")
+        }
+        PlanError::TooManyDerivatives {
+            field,
+            order,
+            max_order,
+            degrees,
+        } => write!(
+            f,
+            "{} gives derivative {order}, but degrees {} carry at most derivative {max_order} for it",
+            StopField(field, from, to),
+            degrees.name()
+        ),
+        _ => write!(f, "{e}"),
     }
 }
 

@@ -239,6 +239,25 @@ pub fn to_file(mission: &Mission) -> MissionFile {
     }
 }
 
+/// The file form of `route`: [`to_file`] of its mission with the waypoints and the goal's
+/// duration. `parse_route_toml(&toml::to_string(&to_route_file(&r))?) == Ok(r)`.
+pub fn to_route_file(route: &MissionRoute) -> MissionFile {
+    let mut file = to_file(&route.mission);
+    file.goal.duration = route.goal_duration;
+    if !route.waypoints.is_empty() {
+        let waypoints = route
+            .waypoints
+            .iter()
+            .map(|w| StateFile {
+                duration: w.duration,
+                ..state_file(&w.state)
+            })
+            .collect();
+        file.waypoints = Some(waypoints);
+    }
+    file
+}
+
 fn state_file(s: &FlatState) -> StateFile {
     StateFile {
         x: Some(trimmed(&s.x)),

@@ -61,7 +61,7 @@ mod decode;
 mod errors;
 mod schema;
 
-pub use convert::{to_file, MissionRoute};
+pub use convert::{to_file, to_route_file, MissionRoute};
 pub use decode::{decode_json, decode_toml, decode_toml_as};
 pub use errors::{Format, MissionFileError};
 pub use schema::{
