@@ -120,7 +120,8 @@ impl Sample {
 /// The times `0, dt, 2 dt, ...` below `end`, then `end` itself: the sampling grid.
 ///
 /// A grid time within `dt * 1e-6` of `end` is left out (the end comes next), so no two
-/// rows are closer than that. `t_i = i dt` is computed, not accumulated.
+/// rows are closer than that, but for `t = 0`, always the first (a step much longer than
+/// `end` gives the two rows `0` and `end`). `t_i = i dt` is computed, not accumulated.
 #[derive(Clone, Copy, Debug)]
 pub struct SampleTimes {
     dt: f64,
@@ -160,7 +161,13 @@ impl SampleTimes {
     /// About how many times the grid holds (`t = 0` to `end` inclusive; exact but for
     /// rounding at the end), as f64: it may be huge.
     pub fn count(end: f64, dt: f64) -> f64 {
-        libm::ceil(end / dt - 1e-6).max(0.0) + 1.0
+        let below = libm::ceil(end / dt - 1e-6).max(0.0);
+        // t = 0 is always a row; with end > 0 it is not the end.
+        if end > 0.0 {
+            below.max(1.0) + 1.0
+        } else {
+            1.0
+        }
     }
 }
 
@@ -171,7 +178,8 @@ impl Iterator for SampleTimes {
             return None;
         }
         let t = self.i as f64 * self.dt;
-        if t < self.end - self.dt * 1e-6 {
+        let first = self.i == 0 && self.end > 0.0;
+        if first || t < self.end - self.dt * 1e-6 {
             self.i += 1;
             return Some(t);
         }

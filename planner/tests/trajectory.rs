@@ -67,7 +67,16 @@ fn coefficients_in_t_reproduce_flat_at_10_4_points() {
 #[test]
 fn samples_cover_the_grid_and_the_end() {
     let p = plan_min_time(&Mission::table_i(Degrees::D5_9)).unwrap();
-    for dt in [0.1, 0.37, 1.0, p.tf, 2.0 * p.tf, p.tf / 7.0] {
+    for dt in [
+        0.1,
+        0.37,
+        1.0,
+        p.tf,
+        2.0 * p.tf,
+        p.tf / 7.0,
+        1e300,
+        p.tf * (1.0 + 1e-7),
+    ] {
         let rows: Vec<_> = p.samples(dt).unwrap().collect();
         assert_eq!(rows[0].t, 0.0);
         assert_eq!(rows.last().unwrap().t, p.tf);
@@ -77,12 +86,17 @@ fn samples_cover_the_grid_and_the_end() {
         }
         let expected = SampleTimes::count(p.tf, dt);
         assert_eq!(rows.len() as f64, expected, "dt = {dt}");
+        assert!(rows.len() >= 2);
         for s in &rows {
             assert_eq!(s.thrust, p.thrust(s.t));
             assert_eq!((s.pitch, s.roll), p.angles(s.t));
             assert_eq!(s.x, p.flat(s.t).x);
         }
     }
+    // A zero-length grid is the one row t = 0.
+    let zero: Vec<f64> = SampleTimes::new(0.0, 0.5).unwrap().collect();
+    assert_eq!(zero, vec![0.0]);
+    assert_eq!(SampleTimes::count(0.0, 0.5), 1.0);
     for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         match p.samples(dt) {
             Err(PlanError::InvalidInput { field: "dt", .. }) => {}

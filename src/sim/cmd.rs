@@ -17,9 +17,9 @@ pub struct SimulateArgs {
     /// Print the summary as JSON on stdout instead of text.
     #[arg(long)]
     pub json: bool,
-    /// Override the scenario's integrator: "euler" or "rk4".
-    #[arg(long)]
-    pub integrator: Option<String>,
+    /// Override the scenario's integrator.
+    #[arg(long, value_enum)]
+    pub integrator: Option<super::Integrator>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -38,16 +38,8 @@ pub fn run(args: &SimulateArgs) -> i32 {
 
 fn simulate(args: &SimulateArgs) -> Result<(), String> {
     let mut scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
-    if let Some(i) = &args.integrator {
-        scenario.config.integrator = match i.as_str() {
-            "euler" => super::Integrator::Euler,
-            "rk4" => super::Integrator::Rk4,
-            o => {
-                return Err(format!(
-                    "invalid --integrator \"{o}\": must be \"euler\" or \"rk4\""
-                ))
-            }
-        };
+    if let Some(i) = args.integrator {
+        scenario.config.integrator = i;
     }
     let outcome = fly(&scenario, !args.quiet)?;
     let files = write_outputs(&scenario, &outcome, &args.out)?;

@@ -6,7 +6,7 @@
 use super::{Plant, SimVehicle, State};
 
 /// The integration scheme (`"euler"` or `"rk4"` in scenario files).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Integrator {
     /// Explicit Euler, `s + h f(s)`: Simulink's ODE1, the paper's (§V).
