@@ -13,8 +13,7 @@
 //! assert_eq!(last.t, plan.tf); // the end is always sampled
 //! ```
 
-use crate::plan::{Plan, TauPoly, MAX_COEFFS};
-use crate::{FlatSample, PlanError};
+use crate::{nominal_thrusts, FlatSample, Plan, PlanError, TauPoly, MAX_COEFFS};
 
 /// A flat output's reference polynomial in **t** (seconds from the segment's start):
 /// `F(t) = sum_j c[j] t^j`, lowest power first. `c[j] = c_tau[j] / t_f^j` of the
@@ -102,7 +101,7 @@ impl Sample {
     /// The sample of `plan` at its own time `local` (clamped to `[0, t_f]`), labelled `t`.
     pub fn of(plan: &Plan, local: f64, t: f64) -> Self {
         let f: FlatSample = plan.flat(local);
-        let thrust = crate::thrust::nominal_thrusts(&plan.mission.vehicle, plan.mission.model, &f);
+        let thrust = nominal_thrusts(&plan.mission.vehicle, plan.mission.model, &f);
         let (pitch, roll) = plan.angles(local);
         Sample {
             t,
