@@ -335,27 +335,35 @@ impl Route<'_> {
         (from, to)
     }
 
-    fn state(&self, stop: Stop) -> FlatState {
+    fn waypoint(&self, n: usize) -> Option<&Waypoint> {
+        n.checked_sub(1).and_then(|k| self.waypoints.get(k))
+    }
+
+    fn state(&self, stop: Stop) -> Option<FlatState> {
         match stop {
-            Stop::Start => self.mission.start,
-            Stop::Waypoint(n) => self.waypoints[n - 1].state,
-            Stop::Goal => self.mission.goal,
+            Stop::Start => Some(self.mission.start),
+            Stop::Waypoint(n) => self.waypoint(n).map(|w| w.state),
+            Stop::Goal => Some(self.mission.goal),
         }
     }
 
-    /// Leg `i`'s (0-based) own mission and its fixed duration, if any.
-    pub fn leg(&self, i: usize) -> (Mission, Option<f64>) {
+    /// Leg `i`'s (0-based) own mission and its fixed duration, if any; `None` past the
+    /// last leg.
+    pub fn leg(&self, i: usize) -> Option<(Mission, Option<f64>)> {
+        if i >= self.legs() {
+            return None;
+        }
         let (from, to) = self.stops(i);
         let mission = Mission {
-            start: self.state(from),
-            goal: self.state(to),
+            start: self.state(from)?,
+            goal: self.state(to)?,
             ..*self.mission
         };
         let duration = match to {
-            Stop::Waypoint(n) => self.waypoints[n - 1].duration,
+            Stop::Waypoint(n) => self.waypoint(n)?.duration,
             _ => self.goal_duration,
         };
-        (mission, duration)
+        Some((mission, duration))
     }
 }
 
@@ -377,7 +385,9 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
             to,
             failure,
         };
-        let (mission, duration) = route.leg(i);
+        let Some((mission, duration)) = route.leg(i) else {
+            break; // i < n = route.legs(): not reached
+        };
         let leg = match duration {
             None => Leg {
                 t0,

@@ -151,7 +151,7 @@ fn routes_are_continuous_free_legs_minimal_fixed_legs_kept() {
                 waypoints: &waypoints[..n],
                 goal_duration: None,
             };
-            let (leg, _) = route.leg(i);
+            let (leg, _) = route.leg(i).unwrap();
             let Ok(p) = plan(&leg) else { continue };
             fixed[i] = true;
             if i < n {
@@ -164,7 +164,7 @@ fn routes_are_continuous_free_legs_minimal_fixed_legs_kept() {
                 waypoints: &waypoints[..n],
                 goal_duration: None,
             };
-            plan(&route.leg(n).0).ok().map(|p| 1.5 * p.tf)
+            plan(&route.leg(n).unwrap().0).ok().map(|p| 1.5 * p.tf)
         } else {
             None
         };
@@ -186,7 +186,7 @@ fn routes_are_continuous_free_legs_minimal_fixed_legs_kept() {
         assert_eq!(count, n + 1);
         let legs = &legs[..count];
         for (i, leg) in legs.iter().enumerate() {
-            let (mission, duration) = route.leg(i);
+            let (mission, duration) = route.leg(i).unwrap();
             assert_eq!(leg.plan.mission, mission);
             if i > 0 {
                 assert_eq!(leg.t0, legs[i - 1].end());
@@ -286,7 +286,8 @@ fn route_errors_name_the_leg() {
     assert!(v.excess > 0.0);
 
     // An angle bound is checked too: the thrust-minimal duration with a tight pitch bound.
-    let thrust_only = plan(&route.leg(0).0).unwrap().tf;
+    let thrust_only = plan(&route.leg(0).unwrap().0).unwrap().tf;
+    assert!(route.leg(2).is_none());
     let mut tight = m;
     tight.limits.pitch_max = Some(0.05);
     let at_thrust_min = [Waypoint {
