@@ -221,6 +221,7 @@ fn samples_csv_parses_back_within_bounds() {
     let (h, rows) = parse_csv(&out);
     assert_eq!(h.join(","), SAMPLE_HEADER);
     assert_eq!(rows.len(), 8); // t_f = 6.96 s: 0, 1, ..., 6 and t_f
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -278,6 +279,7 @@ fn crazyflie_csv_evaluates_to_the_plan() {
         "",
     );
     assert_eq!(std::fs::read_to_string(&f).unwrap(), out);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn svg_texts(path: &Path) -> (Vec<String>, usize) {
@@ -352,6 +354,7 @@ fn svg_figures_parse_and_hold_their_series() {
     );
     assert!(figs2.join("thrusts.svg").exists());
     assert!(!figs2.join("angles.svg").exists());
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -489,6 +492,7 @@ fn new_errors_are_one_line_with_their_exit_code() {
         2,
         "cannot create",
     );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -66,6 +66,9 @@ pub struct Segment {
     pub thrust_min: [f64; 4],
     /// Each rotor's largest normalised thrust over the leg.
     pub thrust_max: [f64; 4],
+    /// Whether the duration was given (not in the JSON: the mission file says it).
+    #[serde(skip)]
+    pub fixed: bool,
 }
 
 /// The coefficients, -0 written as 0.
@@ -94,6 +97,7 @@ impl Segment {
             ),
             thrust_min: p.extrema.map(|e| e.min),
             thrust_max: p.extrema.map(|e| e.max),
+            fixed: leg.fixed,
         }
     }
 }
