@@ -400,6 +400,15 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
                     evaluate_at(&mission, d).map_err(|e| fail(LegFailure::Plan(rename_tf(e))))?;
                 // evaluate_at works in s = 1 / t_f: keep the duration given to the last bit.
                 plan.tf = d;
+                if !finite(&plan) {
+                    return Err(fail(LegFailure::Plan(PlanError::InvalidInput {
+                        field: "duration",
+                        index: None,
+                        value: d,
+                        requirement:
+                            "long enough that the trajectory's coefficients in t are finite",
+                    })));
+                }
                 let violation = worst_violation(&plan).map_err(|e| fail(LegFailure::Plan(e)))?;
                 if let (Some(v), FixedLegs::Enforce) = (violation, fixed) {
                     return Err(fail(LegFailure::Violated {
@@ -421,6 +430,16 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
     Ok(n)
 }
 
+/// Whether the plan's coefficients in t and its energy are finite (a duration near 0
+/// overflows them, and extrema computed from overflowed numbers mean nothing).
+fn finite(plan: &Plan) -> bool {
+    let p = plan.time_polys();
+    [p.x, p.y, p.z, p.yaw]
+        .iter()
+        .all(|q| q.coefficients().iter().all(|c| c.is_finite()))
+        && plan.energy.is_finite()
+}
+
 /// [`evaluate_at`] calls the duration `tf`; in a route it is the waypoint's `duration`.
 fn rename_tf(e: PlanError) -> PlanError {
     match e {
@@ -440,7 +459,7 @@ fn rename_tf(e: PlanError) -> PlanError {
 }
 
 /// The most violated bound of `plan` (thrusts (29)/(47), and pitch/roll (32) when bounded),
-/// beyond [`BOUND_TOLERANCE`].
+/// beyond [`BOUND_TOLERANCE`]; a NaN extremum counts as violated (`excess` infinite).
 pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
     let m = &plan.mission;
     let mut worst: Option<Violation> = None;
@@ -452,6 +471,12 @@ pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
             | Constraint::Pitch { side: Side::Upper }
             | Constraint::Roll { side: Side::Upper } => value - bound,
             _ => bound - value,
+        };
+        // A NaN extremum (a duration so short that the thrusts overflow) violates.
+        let excess = if excess.is_nan() {
+            f64::INFINITY
+        } else {
+            excess
         };
         if excess > BOUND_TOLERANCE && !matches!(worst, Some(w) if w.excess >= excess) {
             worst = Some(Violation {

@@ -308,6 +308,33 @@ fn route_errors_name_the_leg() {
         other => panic!("{other:?}"),
     }
 
+    // Durations so short that the thrusts overflow are violations, not plans.
+    for tiny in [1e-300, 1e-200, 1e-100] {
+        let at = [Waypoint {
+            duration: Some(tiny),
+            ..w[0]
+        }];
+        let route = Route {
+            waypoints: &at,
+            ..route
+        };
+        match plan_route(&route, FixedLegs::Report, &mut legs) {
+            Err(RouteError::Leg {
+                failure: LegFailure::Violated { violation, .. },
+                ..
+            }) => assert!(violation.excess > 0.0),
+            Err(RouteError::Leg {
+                failure:
+                    LegFailure::Plan(PlanError::InvalidInput {
+                        field: "duration", ..
+                    }),
+                ..
+            }) => {}
+            Ok(_) if legs[0].violation.is_some() => {}
+            other => panic!("duration {tiny}: {other:?}"),
+        }
+    }
+
     // A bad duration, and a leg with nothing to plan, name their leg.
     for bad in [0.0, -2.0, f64::NAN] {
         let route = Route {
