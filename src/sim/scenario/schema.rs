@@ -30,7 +30,7 @@ pub(super) struct File {
     pub paper: Option<PaperFile>,
 }
 
-#[derive(Deserialize, Default)]
+#[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct InitialFile {
     pub offset: Option<[f64; 3]>,

@@ -157,14 +157,16 @@ pub(super) fn reference(
 
 /// `[initial]`: the vehicle's start, offset from the trajectory's, with its velocity.
 pub(super) fn initial(i: Option<&InitialFile>, m: &Mission) -> Result<State, ScenarioError> {
-    let i = i.map_or(InitialFile::default(), |i| InitialFile {
-        offset: i.offset,
-        yaw: i.yaw,
-    });
-    let offset = i.offset.unwrap_or([0.0; 3]);
+    let offset = i.and_then(|i| i.offset).unwrap_or([0.0; 3]);
     each("initial.offset", &offset, any, "finite")?;
     let s = &m.start;
-    let yaw = num("initial.yaw", i.yaw, s.yaw[0], any, "finite")?;
+    let yaw = num(
+        "initial.yaw",
+        i.and_then(|i| i.yaw),
+        s.yaw[0],
+        any,
+        "finite",
+    )?;
     let mut state = State::at_rest(
         s.x[0] + offset[0],
         s.y[0] + offset[1],
