@@ -448,3 +448,38 @@ fn report_section_gives_the_replanned_tf_beside_the_papers() {
     assert!(dir.join("thrusts.svg").exists() && dir.join("flat_outputs.svg").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_planned_multi_leg_mission_file_is_flown_as_it_is() {
+    // The mission file, unchanged, as the scenario's [trajectory].
+    let mission: toml::Table = toml::from_str(
+        &std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/v_a_waypoints.toml"),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let mut scenario: toml::Table =
+        toml::from_str("plant = \"linear\"\n[controller]\nmodel = \"hover\"\n").unwrap();
+    scenario.insert("trajectory".into(), toml::Value::Table(mission));
+    let s = Scenario::from_toml(&toml::to_string(&scenario).unwrap(), "v-a minimal").unwrap();
+    let planned = quadplan::trajectory::Trajectory::plan(
+        quadplan::mission_file::parse_route_toml(
+            &std::fs::read_to_string(
+                Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/v_a_waypoints.toml"),
+            )
+            .unwrap(),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let legs: Vec<(f64, f64)> = s.reference.segments().map(|(t0, p)| (t0, p.tf)).collect();
+    let want: Vec<(f64, f64)> = planned.legs.iter().map(|l| (l.t0, l.plan.tf)).collect();
+    assert_eq!(legs, want, "the scenario flies the plan of `quadplan plan`");
+    let out = s.run(|_, _| {}).unwrap();
+    assert!(
+        out.summary.final_position_error < 0.05,
+        "{}",
+        out.summary.final_position_error
+    );
+}
