@@ -42,7 +42,7 @@
 //! This layer checks the shape of the file (field names, types, list lengths, rotor
 //! numbers); the numbers themselves (NaN, infinities, ranges, derivatives the chosen
 //! degrees cannot impose) are checked by the planner, whose [`planner::PlanError`] names
-//! the field the same way. A list may be as long as a [`FlatState`] holds (x, y: value and
+//! the field the same way. A list may be as long as a [`planner::FlatState`] holds (x, y: value and
 //! 4 derivatives; z, yaw: value and 2 derivatives); under 3/7 the entries beyond what the
 //! degrees carry must be 0, which the planner checks
 //! ([`planner::PlanError::TooManyDerivatives`]).

@@ -162,12 +162,12 @@ pub struct LimitsFile {
     /// Bound on `|phi*|` (32), rad.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub roll_max: Option<f64>,
-    /// Rotor numbers (1 to 4) whose upper thrust bound is left out ([`Limits::skip_upper`]).
+    /// Rotor numbers (1 to 4) whose upper thrust bound is left out ([`planner::Limits::skip_upper`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ignore_upper: Option<Vec<i64>>,
 }
 
-/// A mission file as written: the serde form of [`Mission`].
+/// A mission file as written: the serde form of [`planner::Mission`].
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct MissionFile {
