@@ -233,6 +233,17 @@ fn routes_are_continuous_free_legs_minimal_fixed_legs_kept() {
         let rows: Vec<_> = route_samples(legs, 0.25).unwrap().collect();
         assert_eq!(rows.last().unwrap().t, route_duration(legs));
         assert!(rows.windows(2).all(|w| w[0].t < w[1].t));
+        for row in &rows {
+            for (i, &u) in row.thrust.iter().enumerate() {
+                let (lo, hi) = m.limits.thrust_bounds(i);
+                assert!(
+                    u >= lo - 1e-9 && u <= hi + 1e-9,
+                    "route {k}, t = {}: thrust {} = {u}",
+                    row.t,
+                    i + 1
+                );
+            }
+        }
     }
     assert!(routes >= 20, "only {routes} routes planned");
 }
