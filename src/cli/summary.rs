@@ -167,7 +167,7 @@ impl PlanSummary {
         }
         if self.segments.len() > 1 {
             let _ = writeln!(s);
-            let _ = writeln!(s, "leg  t0 (s)      duration (s)            binding");
+            let _ = writeln!(s, "leg  t0 (s)      duration (s)              binding");
             for (i, g) in self.segments.iter().enumerate() {
                 let b = &g.binding;
                 let what = match b.rotor {
@@ -176,11 +176,11 @@ impl PlanSummary {
                 };
                 let _ = writeln!(
                     s,
-                    "{:<3}  {:<11.6}  {:<12.6} {:<9}  {what} at t = {:.4} s: {:.6} against {:.6}",
+                    "{:<3}  {:<11.6}  {:<12.6} {:<11}  {what} at t = {:.4} s: {:.6} against {:.6}",
                     i + 1,
                     g.t0,
                     g.duration,
-                    if g.fixed { "(fixed)" } else { "(minimal)" },
+                    if g.fixed { "(fixed)" } else { "(optimised)" },
                     b.time,
                     b.value,
                     b.bound
