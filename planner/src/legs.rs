@@ -28,8 +28,8 @@ use core::fmt;
 
 use crate::trajectory::{Sample, SampleTimes};
 use crate::{
-    evaluate_at, plan, AngleConstraints, Binding, Constraint, FlatState, Mission, Model, Plan,
-    PlanError, RotorExtrema, Side, TauPoly, Violation, MAX_COEFFS,
+    evaluate_at, plan, AngleConstraints, AngleExtrema, Binding, Constraint, FlatState, Mission,
+    Model, Plan, PlanError, RotorExtrema, Side, TauPoly, Violation, MAX_COEFFS,
 };
 
 /// A fixed leg may exceed a bound by this much (normalised thrust, or rad) before it counts
@@ -224,7 +224,7 @@ impl fmt::Display for LegFailure {
                 violation: v,
             } => write!(
                 f,
-                "duration = {duration} s violates the {}: {} {} against {} at t = {} s into the leg (give a longer duration, or none to optimise it)",
+                "duration = {duration} s violates the {}: {} {} the bound {} at t = {} s into the leg (give a longer duration, or none to optimise it)",
                 v.constraint,
                 v.value,
                 if v.value > v.bound { "above" } else { "below" },
@@ -247,8 +247,64 @@ impl fmt::Display for RouteError {
                 from,
                 to,
                 failure,
-            } => write!(f, "leg {leg} ({from} -> {to}): {failure}"),
+            } => {
+                write!(f, "leg {leg} ({from} -> {to}): ")?;
+                match failure {
+                    LegFailure::Plan(e) => leg_plan_error(f, e, *from, *to),
+                    _ => write!(f, "{failure}"),
+                }
+            }
         }
+    }
+}
+
+/// The field of a leg's boundary state as the mission file names it: the leg's `start.x` is
+/// `waypoints[0].x` when the leg starts at waypoint 1.
+struct StopField(&'static str, Stop, Stop);
+
+impl fmt::Display for StopField {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let StopField(field, from, to) = *self;
+        let (stop, rest) = match field.split_once('.') {
+            Some(("start", rest)) => (from, rest),
+            Some(("goal", rest)) => (to, rest),
+            _ => return f.write_str(field),
+        };
+        match stop {
+            Stop::Start => write!(f, "start.{rest}"),
+            Stop::Waypoint(n) => write!(f, "waypoints[{}].{rest}", n - 1),
+            Stop::Goal => write!(f, "goal.{rest}"),
+        }
+    }
+}
+
+/// A leg's planner error, its boundary-state fields named as in the mission file.
+fn leg_plan_error(f: &mut fmt::Formatter<'_>, e: &PlanError, from: Stop, to: Stop) -> fmt::Result {
+    match *e {
+        PlanError::InvalidInput {
+            field,
+            index,
+            value,
+            requirement,
+        } => {
+            write!(f, "invalid {}", StopField(field, from, to))?;
+            if let Some(i) = index {
+                write!(f, "[{i}]")?;
+            }
+            write!(f, " = {value}: must be {requirement}")
+        }
+        PlanError::TooManyDerivatives {
+            field,
+            order,
+            max_order,
+            degrees,
+        } => write!(
+            f,
+            "{} gives derivative {order}, but degrees {} carry at most derivative {max_order} for it",
+            StopField(field, from, to),
+            degrees.name()
+        ),
+        _ => write!(f, "{e}"),
     }
 }
 
@@ -279,27 +335,35 @@ impl Route<'_> {
         (from, to)
     }
 
-    fn state(&self, stop: Stop) -> FlatState {
+    fn waypoint(&self, n: usize) -> Option<&Waypoint> {
+        n.checked_sub(1).and_then(|k| self.waypoints.get(k))
+    }
+
+    fn state(&self, stop: Stop) -> Option<FlatState> {
         match stop {
-            Stop::Start => self.mission.start,
-            Stop::Waypoint(n) => self.waypoints[n - 1].state,
-            Stop::Goal => self.mission.goal,
+            Stop::Start => Some(self.mission.start),
+            Stop::Waypoint(n) => self.waypoint(n).map(|w| w.state),
+            Stop::Goal => Some(self.mission.goal),
         }
     }
 
-    /// Leg `i`'s (0-based) own mission and its fixed duration, if any.
-    pub fn leg(&self, i: usize) -> (Mission, Option<f64>) {
+    /// Leg `i`'s (0-based) own mission and its fixed duration, if any; `None` past the
+    /// last leg.
+    pub fn leg(&self, i: usize) -> Option<(Mission, Option<f64>)> {
+        if i >= self.legs() {
+            return None;
+        }
         let (from, to) = self.stops(i);
         let mission = Mission {
-            start: self.state(from),
-            goal: self.state(to),
+            start: self.state(from)?,
+            goal: self.state(to)?,
             ..*self.mission
         };
         let duration = match to {
-            Stop::Waypoint(n) => self.waypoints[n - 1].duration,
+            Stop::Waypoint(n) => self.waypoint(n)?.duration,
             _ => self.goal_duration,
         };
-        (mission, duration)
+        Some((mission, duration))
     }
 }
 
@@ -321,7 +385,9 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
             to,
             failure,
         };
-        let (mission, duration) = route.leg(i);
+        let Some((mission, duration)) = route.leg(i) else {
+            break; // i < n = route.legs(): not reached
+        };
         let leg = match duration {
             None => Leg {
                 t0,
@@ -330,8 +396,19 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
                 violation: None,
             },
             Some(d) => {
-                let plan =
+                let mut plan =
                     evaluate_at(&mission, d).map_err(|e| fail(LegFailure::Plan(rename_tf(e))))?;
+                // evaluate_at works in s = 1 / t_f: keep the duration given to the last bit.
+                plan.tf = d;
+                if !finite(&plan) {
+                    return Err(fail(LegFailure::Plan(PlanError::InvalidInput {
+                        field: "duration",
+                        index: None,
+                        value: d,
+                        requirement:
+                            "long enough that the trajectory's coefficients in t are finite",
+                    })));
+                }
                 let violation = worst_violation(&plan).map_err(|e| fail(LegFailure::Plan(e)))?;
                 if let (Some(v), FixedLegs::Enforce) = (violation, fixed) {
                     return Err(fail(LegFailure::Violated {
@@ -353,6 +430,16 @@ pub fn plan_route(route: &Route, fixed: FixedLegs, out: &mut [Leg]) -> Result<us
     Ok(n)
 }
 
+/// Whether the plan's coefficients in t and its energy are finite (a duration near 0
+/// overflows them, and extrema computed from overflowed numbers mean nothing).
+fn finite(plan: &Plan) -> bool {
+    let p = plan.time_polys();
+    [p.x, p.y, p.z, p.yaw]
+        .iter()
+        .all(|q| q.coefficients().iter().all(|c| c.is_finite()))
+        && plan.energy.is_finite()
+}
+
 /// [`evaluate_at`] calls the duration `tf`; in a route it is the waypoint's `duration`.
 fn rename_tf(e: PlanError) -> PlanError {
     match e {
@@ -372,7 +459,7 @@ fn rename_tf(e: PlanError) -> PlanError {
 }
 
 /// The most violated bound of `plan` (thrusts (29)/(47), and pitch/roll (32) when bounded),
-/// beyond [`BOUND_TOLERANCE`].
+/// beyond [`BOUND_TOLERANCE`]; a NaN extremum counts as violated (`excess` infinite).
 pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
     let m = &plan.mission;
     let mut worst: Option<Violation> = None;
@@ -384,6 +471,12 @@ pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
             | Constraint::Pitch { side: Side::Upper }
             | Constraint::Roll { side: Side::Upper } => value - bound,
             _ => bound - value,
+        };
+        // A NaN extremum (a duration so short that the thrusts overflow) violates.
+        let excess = if excess.is_nan() {
+            f64::INFINITY
+        } else {
+            excess
         };
         if excess > BOUND_TOLERANCE && !matches!(worst, Some(w) if w.excess >= excess) {
             worst = Some(Violation {
@@ -413,33 +506,16 @@ pub fn worst_violation(plan: &Plan) -> Result<Option<Violation>, PlanError> {
     }
     if m.limits.pitch_max.is_some() || m.limits.roll_max.is_some() {
         let [pitch, roll] = AngleConstraints::new(m)?.extrema_at(plan.tf);
-        if let Some(b) = m.limits.pitch_max {
-            consider(
-                Constraint::Pitch { side: Side::Upper },
-                pitch.t_max,
-                pitch.max,
-                b,
-            );
-            consider(
-                Constraint::Pitch { side: Side::Lower },
-                pitch.t_min,
-                pitch.min,
-                -b,
-            );
-        }
-        if let Some(b) = m.limits.roll_max {
-            consider(
-                Constraint::Roll { side: Side::Upper },
-                roll.t_max,
-                roll.max,
-                b,
-            );
-            consider(
-                Constraint::Roll { side: Side::Lower },
-                roll.t_min,
-                roll.min,
-                -b,
-            );
+        type Angle = fn(Side) -> Constraint;
+        let pairs: [(Option<f64>, AngleExtrema, Angle); 2] = [
+            (m.limits.pitch_max, pitch, |side| Constraint::Pitch { side }),
+            (m.limits.roll_max, roll, |side| Constraint::Roll { side }),
+        ];
+        for (bound, e, angle) in pairs {
+            if let Some(b) = bound {
+                consider(angle(Side::Upper), e.t_max, e.max, b);
+                consider(angle(Side::Lower), e.t_min, e.min, -b);
+            }
         }
     }
     Ok(worst)

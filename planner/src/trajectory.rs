@@ -13,8 +13,7 @@
 //! assert_eq!(last.t, plan.tf); // the end is always sampled
 //! ```
 
-use crate::plan::{Plan, TauPoly, MAX_COEFFS};
-use crate::{FlatSample, PlanError};
+use crate::{nominal_thrusts, FlatSample, Plan, PlanError, TauPoly, MAX_COEFFS};
 
 /// A flat output's reference polynomial in **t** (seconds from the segment's start):
 /// `F(t) = sum_j c[j] t^j`, lowest power first. `c[j] = c_tau[j] / t_f^j` of the
@@ -52,23 +51,13 @@ impl TimePoly {
             .fold(0.0, |acc, &c| acc * t + c)
     }
 
-    /// Value and time derivatives `0..=4` at `t`.
+    /// Value and time derivatives `0..=4` at `t`: [`TauPoly::derivatives`] with `t_f = 1`.
     pub fn derivatives(&self, t: f64) -> [f64; 5] {
-        let mut out = [0.0; 5];
-        let mut c = self.c;
-        let mut len = self.len.min(MAX_COEFFS);
-        for o in out.iter_mut() {
-            *o = c[..len].iter().rev().fold(0.0, |acc, &cj| acc * t + cj);
-            if len == 0 {
-                break;
-            }
-            for j in 1..len {
-                c[j - 1] = c[j] * j as f64;
-            }
-            len -= 1;
-            c[len] = 0.0;
+        TauPoly {
+            c: self.c,
+            len: self.len.min(MAX_COEFFS),
         }
-        out
+        .derivatives(t, 1.0)
     }
 }
 
@@ -112,7 +101,7 @@ impl Sample {
     /// The sample of `plan` at its own time `local` (clamped to `[0, t_f]`), labelled `t`.
     pub fn of(plan: &Plan, local: f64, t: f64) -> Self {
         let f: FlatSample = plan.flat(local);
-        let thrust = crate::thrust::nominal_thrusts(&plan.mission.vehicle, plan.mission.model, &f);
+        let thrust = nominal_thrusts(&plan.mission.vehicle, plan.mission.model, &f);
         let (pitch, roll) = plan.angles(local);
         Sample {
             t,
@@ -130,7 +119,8 @@ impl Sample {
 /// The times `0, dt, 2 dt, ...` below `end`, then `end` itself: the sampling grid.
 ///
 /// A grid time within `dt * 1e-6` of `end` is left out (the end comes next), so no two
-/// rows are closer than that. `t_i = i dt` is computed, not accumulated.
+/// rows are closer than that, but for `t = 0`, always the first (a step much longer than
+/// `end` gives the two rows `0` and `end`). `t_i = i dt` is computed, not accumulated.
 #[derive(Clone, Copy, Debug)]
 pub struct SampleTimes {
     dt: f64,
@@ -170,7 +160,13 @@ impl SampleTimes {
     /// About how many times the grid holds (`t = 0` to `end` inclusive; exact but for
     /// rounding at the end), as f64: it may be huge.
     pub fn count(end: f64, dt: f64) -> f64 {
-        libm::ceil(end / dt - 1e-6).max(0.0) + 1.0
+        let below = libm::ceil(end / dt - 1e-6).max(0.0);
+        // t = 0 is always a row; with end > 0 it is not the end.
+        if end > 0.0 {
+            below.max(1.0) + 1.0
+        } else {
+            1.0
+        }
     }
 }
 
@@ -181,7 +177,8 @@ impl Iterator for SampleTimes {
             return None;
         }
         let t = self.i as f64 * self.dt;
-        if t < self.end - self.dt * 1e-6 {
+        let first = self.i == 0 && self.end > 0.0;
+        if first || t < self.end - self.dt * 1e-6 {
             self.i += 1;
             return Some(t);
         }
