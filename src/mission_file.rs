@@ -243,6 +243,8 @@ pub enum Format {
     Toml,
     /// One JSON object (a line of a `--jsonl` batch).
     Json,
+    /// An in-memory value of another serde data format (a Python dict, see [`decode`]).
+    Value,
 }
 
 impl Format {
@@ -250,6 +252,7 @@ impl Format {
         match self {
             Format::Toml => "TOML",
             Format::Json => "JSON",
+            Format::Value => "mission",
         }
     }
 }
@@ -422,6 +425,32 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     })?;
     de.end().map_err(|e| json_error(String::new(), e))?;
     Ok(file)
+}
+
+/// Decode a mission from any serde deserializer, e.g. a Python dict (the Python package
+/// decodes through this, so its dicts follow the file schema exactly). Errors name the path
+/// of the failing field as for TOML and JSON, without a line.
+pub fn decode<'de, D>(de: D) -> Result<MissionFile, MissionFileError>
+where
+    D: serde::Deserializer<'de>,
+    D::Error: fmt::Display,
+{
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = path_string(e.path());
+        // Inside an unnamed place (a key that is not a string) the path means nothing.
+        let path = if path.contains('?') {
+            String::new()
+        } else {
+            path
+        };
+        MissionFileError::Decode {
+            format: Format::Value,
+            path,
+            line: None,
+            column: None,
+            message: e.into_inner().to_string(),
+        }
+    })
 }
 
 fn json_error(path: String, e: serde_json::Error) -> MissionFileError {

@@ -567,3 +567,34 @@ proptest! {
         prop_assert_eq!(parse_json(&json).unwrap(), m);
     }
 }
+
+// ---- in-memory values (the Python package's dicts) ----
+
+#[test]
+fn decode_reads_a_value_like_the_json_text() {
+    let text = r#"{"degrees": "3/7", "goal": {"x": [20], "y": [30.0], "z": [4.0]}, "limits": {"margin": 0.2}}"#;
+    let value: serde_json::Value = serde_json::from_str(text).unwrap();
+    let decoded = quadplan::mission_file::decode(value).unwrap();
+    assert_eq!(decoded.to_mission(), parse_json(text));
+}
+
+#[test]
+fn decode_names_the_path_without_a_line() {
+    let value = serde_json::json!({"goal": {"x": "a"}});
+    match quadplan::mission_file::decode(value).unwrap_err() {
+        MissionFileError::Decode {
+            format,
+            path,
+            line,
+            column,
+            ..
+        } => {
+            assert_eq!(format, Format::Value);
+            assert_eq!(path, "goal.x");
+            assert_eq!((line, column), (None, None));
+        }
+        e => panic!("{e:?}"),
+    }
+    let e = quadplan::mission_file::decode(serde_json::json!(5)).unwrap_err();
+    assert!(e.to_string().starts_with("malformed mission: "), "{e}");
+}

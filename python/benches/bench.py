@@ -1,0 +1,86 @@
+"""Speed of the Python package (figures for the README's "Python" section).
+
+    python python/benches/bench.py            # about a minute on 2 cores
+    python python/benches/bench.py --quick    # smaller sizes, fewer repeats
+
+1. plan_many throughput on 10^5 random mixed missions (quadplan.testing.random_missions,
+   5 % bad), given as dicts and as Mission objects, on every core and on one thread;
+2. the per-call overhead of quadplan.plan for one mission (Table I, 5/9) above the Rust
+   planner's own time for it (measured in the same extension, in a Rust loop);
+3. Plan.sample on 10^6 points.
+
+Medians of repeated runs; nothing here is asserted.
+"""
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+
+import quadplan
+from quadplan import _quadplan
+from quadplan.testing import random_missions
+
+
+def median_time(f, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args(argv)
+    n = 20_000 if args.quick else 100_000
+    repeats = 3 if args.quick else 7
+    cores = os.cpu_count()
+    print(f"quadplan {quadplan.__version__}, {cores} cores")
+
+    # 1. plan_many
+    dicts = random_missions(n, seed=1, bad=0.05)
+    objects = [quadplan.Mission(m) for m in random_missions(n, seed=1, bad=0.0)]
+    results = quadplan.plan_many(dicts)
+    ok = sum(isinstance(r, quadplan.Plan) for r in results)
+    print(f"\nplan_many on {n} random missions ({ok} plans, {n - ok} errors):")
+    for label, batch in (("dicts", dicts), ("Mission objects", objects)):
+        for threads in (None, 1):
+            t = median_time(lambda: quadplan.plan_many(batch, threads=threads), repeats)
+            name = "every core" if threads is None else "1 thread"
+            print(f"  {label:16s} {name:11s} {n / t:>10,.0f} missions/s  ({t * 1e6 / n:.2f} us each)")
+    t_decode = median_time(lambda: [quadplan.Mission(m) for m in dicts[:20000]], repeats)
+    print(f"  decoding a dict into a Mission: {t_decode / 20000 * 1e6:.2f} us")
+
+    # 2. per-call overhead
+    m = quadplan.Mission.table_i("5/9")
+    d = {"goal": {"x": [20.0], "y": [30.0], "z": [4.0]}}
+    calls = 20_000 if args.quick else 100_000
+    rust = statistics.median(_quadplan._time_planner(m, calls) for _ in range(repeats))
+    plan = quadplan.plan
+
+    def loop(arg):
+        for _ in range(calls):
+            plan(arg)
+
+    t_obj = median_time(lambda: loop(m), repeats) / calls
+    t_dict = median_time(lambda: loop(d), repeats) / calls
+    print(f"\nper call, Table I 5/9 ({calls} calls, median of {repeats}):")
+    print(f"  Rust planner::plan           {rust * 1e6:6.2f} us")
+    print(f"  quadplan.plan(Mission)       {t_obj * 1e6:6.2f} us  (overhead {(t_obj - rust) * 1e6:.2f} us)")
+    print(f"  quadplan.plan(dict)          {t_dict * 1e6:6.2f} us  (overhead {(t_dict - rust) * 1e6:.2f} us)")
+
+    # 3. sample
+    p = quadplan.plan(m)
+    points = 100_000 if args.quick else 1_000_000
+    t = np.linspace(0.0, p.tf, points)
+    ts = median_time(lambda: p.sample(t), repeats)
+    print(f"\nPlan.sample on {points} points: {ts * 1e3:.1f} ms ({ts / points * 1e9:.0f} ns a point, 25 columns)")
+
+
+if __name__ == "__main__":
+    main()
