@@ -294,7 +294,7 @@ fn unknown_fields_are_named_with_their_table() {
     let e = toml_err("[goal]\nvx = [1]\n");
     assert_eq!(
         e,
-        "goal.vx (line 2, column 1): unknown field `vx`, expected one of `x`, `y`, `z`, `yaw`"
+        "goal.vx (line 2, column 1): unknown field `vx`, expected one of `x`, `y`, `z`, `yaw`, `duration`"
     );
     let e = toml_err(&format!("{GOAL}[limits]\nrho = 0.1\n"));
     assert!(
@@ -597,4 +597,21 @@ fn decode_names_the_path_without_a_line() {
     }
     let e = quadplan::mission_file::decode(serde_json::json!(5)).unwrap_err();
     assert!(e.to_string().starts_with("malformed mission: "), "{e}");
+}
+
+#[test]
+fn route_to_file_round_trips_waypoints_and_durations() {
+    let text = "[[waypoints]]\nx = [5.0, 1.0]\ny = [5.0]\nz = [5.0]\nduration = 4.0\n\
+                [[waypoints]]\nx = [8.0]\nz = [5.0]\n[goal]\nx = [10.0]\nz = [5.0]\nduration = 3.5\n";
+    let route = quadplan::mission_file::parse_route_toml(text).unwrap();
+    assert_eq!(route.waypoints.len(), 2);
+    let file = quadplan::mission_file::route_to_file(&route);
+    assert_eq!(file.to_route(), Ok(route.clone()));
+    let toml_text = toml::to_string(&file).unwrap();
+    assert_eq!(
+        quadplan::mission_file::parse_route_toml(&toml_text),
+        Ok(route.clone())
+    );
+    let json = serde_json::to_string(&file).unwrap();
+    assert_eq!(quadplan::mission_file::parse_route_json(&json), Ok(route));
 }

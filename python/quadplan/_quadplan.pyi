@@ -26,9 +26,12 @@ class Error(Exception):
     """A stable code for the cause: 'malformed', 'too_many_entries', 'wrong_length',
     'rotor_number', 'invalid_input', 'too_many_derivatives' (InputError); 'hover_impossible',
     'boundary_violation', 'boundary_angle_violation', 'no_feasible_time', 'no_motion',
-    'collective_thrust_not_positive', 'unsupported', 'not_converged' (NoPlanError)."""
+    'collective_thrust_not_positive', 'unsupported', 'not_converged', 'fixed_leg_violated'
+    (NoPlanError); 'not_allowed' (InputError: a field the mission cannot take there)."""
     value: Optional[float]
     """The offending value, if the message names one."""
+    leg: Optional[int]
+    """For a mission with waypoints: the leg (1-based) that failed."""
 
 class InputError(Error, ValueError):
     """A malformed mission or a value the planner refuses as input."""
@@ -55,6 +58,9 @@ class Mission:
     @staticmethod
     def table_i(degrees: str = "5/9") -> "Mission":
         """The paper's Table I mission: (0, 0, 0) -> (20, 30, 4) at rest, margin 0.1."""
+    @property
+    def legs(self) -> int:
+        """The number of legs: waypoints + 1."""
     def to_dict(self) -> Dict[str, Any]:
         """Every field written out; ``Mission.from_dict(m.to_dict()) == m``."""
     def to_toml(self) -> str:

@@ -2,9 +2,10 @@
 
 use std::sync::Mutex;
 
-use planner::{Mission, Plan};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
+use quadplan::mission_file::MissionRoute;
+use quadplan::trajectory::Trajectory;
 
 use crate::errors::Failure;
 use crate::mission::mission_of;
@@ -14,9 +15,11 @@ use crate::plan::PyPlan;
 /// for the whole batch).
 #[allow(clippy::large_enum_variant)]
 enum Slot {
-    Mission(Mission),
-    Planned(Plan),
+    Mission(MissionRoute),
+    Planned(Trajectory),
     Failed(Failure),
+    /// While a mission is being planned.
+    Taken,
 }
 
 /// Missions a worker takes at a time: small enough to balance slow and fast missions, large
@@ -34,9 +37,12 @@ fn plan_slots(slots: &mut [Slot], threads: usize) {
         };
         let Some(chunk) = next else { break };
         for slot in chunk {
-            if let Slot::Mission(m) = slot {
-                *slot = match planner::plan(m) {
-                    Ok(p) => Slot::Planned(p),
+            if !matches!(slot, Slot::Mission(_)) {
+                continue;
+            }
+            if let Slot::Mission(route) = std::mem::replace(slot, Slot::Taken) {
+                *slot = match Trajectory::plan(route) {
+                    Ok(t) => Slot::Planned(t),
                     Err(e) => Slot::Failed(e.into()),
                 };
             }
@@ -95,7 +101,7 @@ pub fn plan_many<'py>(
             Slot::Planned(p) => out.append(Bound::new(py, PyPlan { inner: p })?)?,
             Slot::Failed(f) => out.append(f.to_object(py)?)?,
             // plan_slots answers every mission.
-            Slot::Mission(_) => out.append(py.None())?,
+            Slot::Mission(_) | Slot::Taken => out.append(py.None())?,
         }
     }
     Ok(out)

@@ -2,12 +2,12 @@
 //! `NoPlanError(Error, RuntimeError)`, and [`Failure`]: a mission that failed, as plain Rust
 //! data (it crosses the worker threads of `plan_many` without the GIL).
 
-use planner::{End, PlanError};
+use planner::{End, LegFailure, PlanError, RouteError, Stop};
 use pyo3::exceptions::{PyException, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyTuple, PyType};
-use quadplan::cli::{plan_error_exit_code, EXIT_BAD_INPUT};
+use quadplan::cli::{plan_error_exit_code, route_error, EXIT_BAD_INPUT};
 use quadplan::mission_file::MissionFileError;
 
 /// Which exception class a failure raises.
@@ -34,6 +34,8 @@ pub struct Failure {
     pub reason: &'static str,
     /// The offending value, if the message names one.
     pub value: Option<f64>,
+    /// The leg (1-based) of a mission with waypoints, if the failure is one leg's.
+    pub leg: Option<usize>,
 }
 
 impl Failure {
@@ -46,6 +48,7 @@ impl Failure {
             index: None,
             reason,
             value: None,
+            leg: None,
         }
     }
 
@@ -60,6 +63,7 @@ impl Failure {
         e.setattr("index", self.index)?;
         e.setattr("reason", self.reason)?;
         e.setattr("value", self.value)?;
+        e.setattr("leg", self.leg)?;
         Ok(e)
     }
 
@@ -132,7 +136,53 @@ impl From<PlanError> for Failure {
             index,
             reason,
             value,
+            leg: None,
         }
+    }
+}
+
+impl From<RouteError> for Failure {
+    /// As `quadplan plan` reports it: a one-leg mission keeps the planner's message, a leg of
+    /// a route is named (`leg 2 (waypoint 1 -> goal): ...`).
+    fn from(e: RouteError) -> Self {
+        let (message, code) = route_error(&e);
+        let kind = if code == EXIT_BAD_INPUT {
+            Kind::Input
+        } else {
+            Kind::NoPlan
+        };
+        let mut f = match e {
+            RouteError::Leg {
+                failure: LegFailure::Plan(p),
+                ..
+            } => Failure::from(p),
+            RouteError::Leg {
+                to,
+                failure: LegFailure::Violated { duration, .. },
+                ..
+            } => Failure {
+                kind,
+                message: String::new(),
+                field: Some(match to {
+                    Stop::Waypoint(n) => format!("waypoints[{}].duration", n - 1),
+                    _ => "goal.duration".to_string(),
+                }),
+                index: None,
+                reason: "fixed_leg_violated",
+                value: Some(duration),
+                leg: None,
+            },
+            RouteError::TooFewSlots { .. } => Failure::input(None, "internal", String::new()),
+        };
+        if let RouteError::Leg { leg, from, to, .. } = e {
+            // A mission without waypoints has one leg: nothing to name.
+            if !matches!((from, to), (Stop::Start, Stop::Goal)) {
+                f.leg = Some(leg);
+            }
+        }
+        f.kind = kind;
+        f.message = message;
+        f
     }
 }
 
@@ -148,6 +198,9 @@ impl From<MissionFileError> for Failure {
             MissionFileError::WrongLength { field, len, .. } => {
                 (Some(field.to_string()), "wrong_length", Some(*len as f64))
             }
+            MissionFileError::NotAllowed { field, .. } => {
+                (Some(field.clone()), "not_allowed", None)
+            }
             MissionFileError::RotorNumber { value } => (
                 Some("limits.ignore_upper".to_string()),
                 "rotor_number",
@@ -161,6 +214,7 @@ impl From<MissionFileError> for Failure {
             index: None,
             reason,
             value,
+            leg: None,
         }
     }
 }
@@ -178,6 +232,7 @@ Attributes (None where they do not apply):
     reason: a stable code for the cause ('invalid_input', 'malformed', 'hover_impossible',
         'no_feasible_time', ...).
     value: the offending value, if the message names one.
+    leg: for a mission with waypoints, the leg (1-based) that failed.
 
 str(error) is the one-line message of `quadplan plan`, naming the field, the value and the
 bound.";
@@ -204,7 +259,7 @@ fn make_class<'py>(
     dict.set_item("__module__", "quadplan")?;
     dict.set_item("__doc__", doc)?;
     if attributes {
-        for a in ["field", "index", "reason", "value"] {
+        for a in ["field", "index", "reason", "value", "leg"] {
             dict.set_item(a, py.None())?;
         }
     }

@@ -1,11 +1,13 @@
 //! `quadplan.Mission`, and the decoding of a mission dict through the root crate's mission
-//! file schema (`quadplan::mission_file`): a dict is exactly the JSON form of a TOML file.
+//! file schema (`quadplan::mission_file`): a dict is exactly the JSON form of a TOML file,
+//! waypoints included (a `MissionRoute`).
 
 use std::path::PathBuf;
 
 use planner::{Degrees, Mission};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
+use quadplan::mission_file::MissionRoute;
 use quadplan::mission_file::{self, MissionFile};
 use serde::Deserialize;
 
@@ -20,25 +22,27 @@ use crate::pyde::PyDe;
 ///     m = quadplan.Mission(goal={"x": [20], "y": [30], "z": [4]}, degrees="3/7")
 ///
 /// Every field is optional but `goal`; what is left out takes the paper's value (its vehicle,
-/// degrees 5/9, the hover model (6), minimal time, margin 0.1, horizon 1000 s). A Mission is
-/// immutable, compares by value and pickles.
+/// degrees 5/9, the hover model (6), minimal time, margin 0.1, horizon 1000 s). `waypoints`
+/// (a list of states, each with an optional `duration` of the leg ending there) make a
+/// multi-leg mission; `goal.duration` fixes the last leg. A Mission is immutable, compares
+/// by value and pickles.
 #[pyclass(module = "quadplan", name = "Mission", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyMission {
-    /// The decoded mission.
-    pub inner: Mission,
+    /// The decoded mission and its waypoints.
+    pub inner: MissionRoute,
 }
 
 /// The mission `obj` describes: a `Mission`, or a dict (any mapping) in the file schema.
-pub fn mission_of(obj: &Bound<'_, PyAny>) -> Result<Mission, Failure> {
+pub fn mission_of(obj: &Bound<'_, PyAny>) -> Result<MissionRoute, Failure> {
     if let Ok(m) = obj.cast::<PyMission>() {
-        return Ok(m.get().inner);
+        return Ok(m.get().inner.clone());
     }
     decode(obj)
 }
 
 /// Decode a dict through the file schema, then fill in the defaults.
-fn decode(obj: &Bound<'_, PyAny>) -> Result<Mission, Failure> {
+fn decode(obj: &Bound<'_, PyAny>) -> Result<MissionRoute, Failure> {
     if !obj.is_instance_of::<PyDict>() && obj.cast::<pyo3::types::PyMapping>().is_err() {
         let type_name = obj
             .get_type()
@@ -56,7 +60,7 @@ fn decode(obj: &Bound<'_, PyAny>) -> Result<Mission, Failure> {
         Ok(f) => f,
         Err(_) => mission_file::decode(PyDe(obj))?,
     };
-    Ok(file.to_mission()?)
+    Ok(file.to_route()?)
 }
 
 fn raise<T>(py: Python<'_>, r: Result<T, Failure>) -> PyResult<T> {
@@ -65,8 +69,19 @@ fn raise<T>(py: Python<'_>, r: Result<T, Failure>) -> PyResult<T> {
 
 impl PyMission {
     /// The dict form of `m` (every field written out).
-    pub fn dict_of<'py>(py: Python<'py>, m: &Mission) -> PyResult<Bound<'py, PyAny>> {
-        Ok(pythonize::pythonize(py, &mission_file::to_file(m))?)
+    pub fn dict_of<'py>(py: Python<'py>, m: &MissionRoute) -> PyResult<Bound<'py, PyAny>> {
+        Ok(pythonize::pythonize(py, &mission_file::route_to_file(m))?)
+    }
+
+    /// A one-leg mission.
+    pub fn one_leg(mission: Mission) -> Self {
+        PyMission {
+            inner: MissionRoute {
+                mission,
+                waypoints: Vec::new(),
+                goal_duration: None,
+            },
+        }
     }
 }
 
@@ -116,7 +131,10 @@ impl PyMission {
     /// Parse the text of a TOML mission file.
     #[staticmethod]
     fn from_toml(py: Python<'_>, text: &str) -> PyResult<Self> {
-        let inner = raise(py, mission_file::parse_toml(text).map_err(Failure::from))?;
+        let inner = raise(
+            py,
+            mission_file::parse_route_toml(text).map_err(Failure::from),
+        )?;
         Ok(PyMission { inner })
     }
 
@@ -125,7 +143,10 @@ impl PyMission {
     /// Parse one JSON mission (a line of a `quadplan plan --jsonl` batch).
     #[staticmethod]
     fn from_json(py: Python<'_>, text: &str) -> PyResult<Self> {
-        let inner = raise(py, mission_file::parse_json(text).map_err(Failure::from))?;
+        let inner = raise(
+            py,
+            mission_file::parse_route_json(text).map_err(Failure::from),
+        )?;
         Ok(PyMission { inner })
     }
 
@@ -148,9 +169,13 @@ impl PyMission {
                 .to_pyerr(py))
             }
         };
-        Ok(PyMission {
-            inner: Mission::table_i(d),
-        })
+        Ok(PyMission::one_leg(Mission::table_i(d)))
+    }
+
+    /// The number of legs: waypoints + 1.
+    #[getter]
+    fn legs(&self) -> usize {
+        self.inner.legs()
     }
 
     /// to_dict() -> dict
@@ -165,7 +190,7 @@ impl PyMission {
     ///
     /// The mission as the text of a TOML mission file.
     fn to_toml(&self) -> PyResult<String> {
-        toml::to_string(&mission_file::to_file(&self.inner))
+        toml::to_string(&mission_file::route_to_file(&self.inner))
             .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
     }
 
@@ -174,7 +199,7 @@ impl PyMission {
     /// The mission as one line of JSON (as `quadplan plan --jsonl` reads it). Raises
     /// ValueError for a mission holding NaN or infinities, which JSON cannot write.
     fn to_json(&self) -> PyResult<String> {
-        let v = serde_json::to_value(mission_file::to_file(&self.inner))
+        let v = serde_json::to_value(mission_file::route_to_file(&self.inner))
             .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
         if has_null_number(&v) {
             return Err(pyo3::exceptions::PyValueError::new_err(
@@ -218,9 +243,9 @@ pub fn load_mission(py: Python<'_>, path: PathBuf) -> PyResult<PyMission> {
     let text = std::fs::read_to_string(&path)?;
     let json = path.extension().is_some_and(|e| e == "json");
     let parsed = if json {
-        mission_file::parse_json(&text)
+        mission_file::parse_route_json(&text)
     } else {
-        mission_file::parse_toml(&text)
+        mission_file::parse_route_toml(&text)
     };
     match parsed {
         Ok(inner) => Ok(PyMission { inner }),

@@ -89,18 +89,17 @@ def test_plan_to_dict_keys_and_arrays(table_i_plan):
 
 
 def cli():
-    """The `quadplan` binary: $QUADPLAN_BIN, or one built in the repository's target/."""
+    """The `quadplan` binary: $QUADPLAN_BIN, or the newest built in the repository's target/
+    (CI: the one `cargo test --workspace` built just before)."""
     env = os.environ.get("QUADPLAN_BIN")
     if env:
         return env
-    for profile in ("release", "debug"):
-        p = REPO / "target" / profile / "quadplan"
-        if p.exists():
-            return str(p)
-    return None
+    built = [REPO / "target" / p / "quadplan" for p in ("release", "debug")]
+    built = [p for p in built if p.exists()]
+    return str(max(built, key=lambda p: p.stat().st_mtime)) if built else None
 
 
-@pytest.mark.parametrize("name", ["table_i_5_9.toml", "table_i_3_7.toml", "moving_start.toml", "fault_replan.toml"])
+@pytest.mark.parametrize("name", ["table_i_5_9.toml", "table_i_3_7.toml", "moving_start.toml", "fault_replan.toml", "v_a_waypoints.toml"])
 def test_plan_to_dict_is_the_cli_json(name):
     binary = cli()
     if binary is None:

@@ -21,7 +21,7 @@ use std::io::{self, Write};
 use clap::{Parser, Subcommand};
 use planner::PlanError;
 
-pub use plan::PlanArgs;
+pub use plan::{route_error, PlanArgs};
 pub use summary::{BindingSummary, PlanSummary};
 
 /// Exit code when the planner finds no plan for a well-formed mission.
