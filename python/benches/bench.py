@@ -9,7 +9,8 @@
    planner's own time for it (measured in the same extension, in a Rust loop);
 3. Plan.sample on 10^6 points.
 
-Medians of repeated runs; nothing here is asserted.
+Medians of repeated runs, wall and CPU time (on a machine shared with other jobs the CPU
+time per mission is the steadier figure); nothing here is asserted.
 """
 
 import argparse
@@ -25,12 +26,18 @@ from quadplan.testing import random_missions
 
 
 def median_time(f, repeats):
-    times = []
+    return median_times(f, repeats)[0]
+
+
+def median_times(f, repeats):
+    """Median wall time and median CPU time (all threads of the process) of f()."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         f()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def main(argv=None):
@@ -40,21 +47,26 @@ def main(argv=None):
     n = 20_000 if args.quick else 100_000
     repeats = 3 if args.quick else 7
     cores = os.cpu_count()
-    print(f"quadplan {quadplan.__version__}, {cores} cores")
+    print(f"quadplan {quadplan.__version__}, {cores} cores, load average {os.getloadavg()[0]:.1f}")
 
     # 1. plan_many
-    dicts = random_missions(n, seed=1, bad=0.05)
-    objects = [quadplan.Mission(m) for m in random_missions(n, seed=1, bad=0.0)]
-    results = quadplan.plan_many(dicts)
-    ok = sum(isinstance(r, quadplan.Plan) for r in results)
-    print(f"\nplan_many on {n} random missions ({ok} plans, {n - ok} errors):")
-    for label, batch in (("dicts", dicts), ("Mission objects", objects)):
-        for threads in (None, 1):
-            t = median_time(lambda: quadplan.plan_many(batch, threads=threads), repeats)
-            name = "every core" if threads is None else "1 thread"
-            print(f"  {label:16s} {name:11s} {n / t:>10,.0f} missions/s  ({t * 1e6 / n:.2f} us each)")
-    t_decode = median_time(lambda: [quadplan.Mission(m) for m in dicts[:20000]], repeats)
-    print(f"  decoding a dict into a Mission: {t_decode / 20000 * 1e6:.2f} us")
+    for mix, title in ((False, "hover model, minimal time"), (True, "mixed models and objectives")):
+        dicts = random_missions(n, seed=1, bad=0.05, mix=mix)
+        objects = [quadplan.Mission(m) for m in random_missions(n, seed=1, bad=0.0, mix=mix)]
+        results = quadplan.plan_many(dicts)
+        ok = sum(isinstance(r, quadplan.Plan) for r in results)
+        print(f"\nplan_many on {n} random missions, {title} ({ok} plans, {n - ok} errors):")
+        for label, batch in (("dicts", dicts), ("Mission objects", objects)):
+            for threads in (None, 1):
+                t, c = median_times(lambda: quadplan.plan_many(batch, threads=threads), repeats)
+                name = "every core" if threads is None else "1 thread"
+                print(
+                    f"  {label:16s} {name:11s} {n / t:>10,.0f} missions/s  "
+                    f"({t * 1e6 / n:5.2f} us wall, {c * 1e6 / n:5.2f} us CPU each)"
+                )
+    good = random_missions(20000, seed=1, mix=True)
+    t_decode = median_time(lambda: [quadplan.Mission(m) for m in good], repeats)
+    print(f"  decoding a dict into a Mission: {t_decode / len(good) * 1e6:.2f} us")
 
     # 2. per-call overhead
     m = quadplan.Mission.table_i("5/9")

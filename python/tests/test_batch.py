@@ -108,3 +108,12 @@ def test_gil_is_released():
     # Planning 40 000 missions takes some 0.1 s: hundreds of ticks without the GIL, at most
     # one or two with it.
     assert len(ticks) > 5
+
+
+def test_an_iterable_that_raises_stops_the_call():
+    def missions():
+        yield {"goal": {"x": [1.0]}}
+        raise KeyError("broken source")
+
+    with pytest.raises(KeyError):
+        quadplan.plan_many(missions())
