@@ -72,26 +72,32 @@ def main(argv=None):
     m = quadplan.Mission.table_i("5/9")
     d = {"goal": {"x": [20.0], "y": [30.0], "z": [4.0]}}
     calls = 20_000 if args.quick else 100_000
-    rust = statistics.median(_quadplan._time_planner(m, calls) for _ in range(repeats))
     plan = quadplan.plan
 
     def loop(arg):
         for _ in range(calls):
             plan(arg)
 
-    t_obj = median_time(lambda: loop(m), repeats) / calls
-    t_dict = median_time(lambda: loop(d), repeats) / calls
-    print(f"\nper call, Table I 5/9 ({calls} calls, median of {repeats}):")
-    print(f"  Rust planner::plan           {rust * 1e6:6.2f} us")
-    print(f"  quadplan.plan(Mission)       {t_obj * 1e6:6.2f} us  (overhead {(t_obj - rust) * 1e6:.2f} us)")
-    print(f"  quadplan.plan(dict)          {t_dict * 1e6:6.2f} us  (overhead {(t_dict - rust) * 1e6:.2f} us)")
+    rust_wall, rust_cpu = median_times(lambda: _quadplan._time_planner(m, calls), repeats)
+    obj_wall, obj_cpu = median_times(lambda: loop(m), repeats)
+    dict_wall, dict_cpu = median_times(lambda: loop(d), repeats)
+    print(f"\nper call, Table I 5/9 ({calls} calls, median of {repeats}; wall / CPU):")
+    print(f"  Rust planner::plan      {rust_wall / calls * 1e6:6.2f} / {rust_cpu / calls * 1e6:6.2f} us")
+    for label, wall, cpu in (("Mission", obj_wall, obj_cpu), ("dict", dict_wall, dict_cpu)):
+        print(
+            f"  quadplan.plan({label + ')':8s} {wall / calls * 1e6:6.2f} / {cpu / calls * 1e6:6.2f} us"
+            f"  (overhead {(wall - rust_wall) / calls * 1e6:.2f} / {(cpu - rust_cpu) / calls * 1e6:.2f} us)"
+        )
 
     # 3. sample
     p = quadplan.plan(m)
     points = 100_000 if args.quick else 1_000_000
     t = np.linspace(0.0, p.tf, points)
-    ts = median_time(lambda: p.sample(t), repeats)
-    print(f"\nPlan.sample on {points} points: {ts * 1e3:.1f} ms ({ts / points * 1e9:.0f} ns a point, 25 columns)")
+    ts, cs = median_times(lambda: p.sample(t), repeats)
+    print(
+        f"\nPlan.sample on {points} points: {ts * 1e3:.1f} ms wall, {cs * 1e3:.1f} ms CPU "
+        f"({ts / points * 1e9:.0f} ns a point, 25 columns, every core)"
+    )
 
 
 if __name__ == "__main__":

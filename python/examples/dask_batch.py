@@ -20,12 +20,12 @@ from quadplan.testing import random_missions
 
 
 def plan_chunk(seed, n, bad, threads):
-    """Plan `n` random missions from `seed`; counts, timings and the longest plan."""
-    t0 = time.perf_counter()
+    """Plan `n` random missions from `seed`; counts, CPU times and the longest plan."""
+    t0 = time.process_time()
     missions = random_missions(n, seed=seed, bad=bad)
-    t1 = time.perf_counter()
+    t1 = time.process_time()
     results = quadplan.plan_many(missions, threads=threads)
-    t2 = time.perf_counter()
+    t2 = time.process_time()
     plans = [r for r in results if isinstance(r, quadplan.Plan)]
     return {
         "missions": n,
@@ -74,8 +74,8 @@ def main(argv=None):
     )
     print(f"  wall time {wall:.2f} s: {total / wall:,.0f} missions/s end to end")
     print(
-        f"  in the tasks: making the dicts {make_cpu:.2f} s, plan_many {plan_cpu:.2f} s "
-        f"({total / plan_cpu * args.workers:,.0f} missions/s over {args.workers} workers)"
+        f"  CPU time in the tasks: making the dicts {make_cpu:.2f} s, plan_many {plan_cpu:.2f} s "
+        f"({plan_cpu / total * 1e6:.2f} us a mission)"
     )
     print(f"  longest plan: {longest!r}")
     return {"missions": total, "plans": plans, "wall": wall, "longest": longest}
