@@ -26,7 +26,7 @@ def figure(plan):
         (line,) = ax.plot(t, s[f"thrust{i + 1}"], label=f"rotor {i + 1}")
         ax.axhline(plan.thrust_upper[i], color=line.get_color(), ls="--", lw=0.8)
         ax.plot(plan.t_thrust_max[i], plan.thrust_max[i], "o", color=line.get_color(), ms=4)
-    ax.axhline(plan.thrust_lower[0], color="k", ls="--", lw=0.8)
+    ax.axhline(plan.thrust_lower[0], color="k", ls="--", lw=0.8, label="bounds (47), dashed")
     b = plan.binding
     ax.set_title(f"thrusts, t_f = {plan.tf:.4f} s (binding: rotor {b['rotor']} {b['side']})")
     ax.set_xlabel("t (s)")
