@@ -1,4 +1,5 @@
-//! Text to schema: TOML and JSON decoding with the path, line and column of an error.
+//! Text (or an in-memory value) to schema: TOML and JSON decoding with the path, line and
+//! column of an error.
 
 use serde::de::DeserializeOwned;
 
@@ -49,6 +50,32 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     })?;
     de.end().map_err(|e| json_error(String::new(), e))?;
     Ok(file)
+}
+
+/// Decode a mission from any serde deserializer, e.g. a Python dict (the Python package
+/// decodes through this, so its dicts follow the file schema exactly). Errors name the path
+/// of the failing field as for TOML and JSON, without a line.
+pub fn decode<'de, D>(de: D) -> Result<MissionFile, MissionFileError>
+where
+    D: serde::Deserializer<'de>,
+    D::Error: core::fmt::Display,
+{
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = path_string(e.path());
+        // Inside an unnamed place (a key that is not a string) the path means nothing.
+        let path = if path.contains('?') {
+            String::new()
+        } else {
+            path
+        };
+        MissionFileError::Decode {
+            format: Format::Value,
+            path,
+            line: None,
+            column: None,
+            message: e.into_inner().to_string(),
+        }
+    })
 }
 
 fn json_error(path: String, e: serde_json::Error) -> MissionFileError {

@@ -12,6 +12,9 @@ pub enum Format {
     Toml,
     /// One JSON object (a line of a `--jsonl` batch).
     Json,
+    /// An in-memory value of another serde data format (a Python dict, see
+    /// [`super::decode`]).
+    Value,
 }
 
 impl Format {
@@ -19,6 +22,7 @@ impl Format {
         match self {
             Format::Toml => "TOML",
             Format::Json => "JSON",
+            Format::Value => "mission",
         }
     }
 }
