@@ -2,7 +2,7 @@
 //! `cargo run --release --example table1 -- [--json] [--seed N] [--grid-step S] [--time-per-cell S]`.
 
 use clap::Parser;
-use quadplan::baselines::Table1Args;
+use quadplan::cli::table1::Table1Args;
 
 #[derive(Parser)]
 #[command(about = "Reproduce Table I of Chamseddine et al. (2012) on this machine")]
@@ -12,5 +12,5 @@ struct Cli {
 }
 
 fn main() {
-    std::process::exit(quadplan::baselines::cmd::run(&Cli::parse().args));
+    std::process::exit(quadplan::cli::table1::run(&Cli::parse().args));
 }

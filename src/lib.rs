@@ -3,7 +3,6 @@
 
 pub mod baselines;
 pub mod cli;
-pub mod energy_report;
 pub mod mission_file;
 mod plot;
 pub mod report;

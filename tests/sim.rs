@@ -400,14 +400,14 @@ fn bad_scenarios_name_the_field() {
 #[test]
 fn csv_and_figures_are_written() {
     let dir = std::env::temp_dir().join(format!("quadplan-sim-test-{}", std::process::id()));
-    let args = quadplan::sim::cmd::SimulateArgs {
+    let args = quadplan::cli::simulate::SimulateArgs {
         scenario: Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/v-e-fault-replan.toml"),
         out: dir.clone(),
         json: true,
         integrator: None,
         quiet: true,
     };
-    assert_eq!(quadplan::sim::cmd::run(&args), 0);
+    assert_eq!(quadplan::cli::simulate::run(&args), 0);
     let csv = std::fs::read_to_string(dir.join("log.csv")).unwrap();
     assert!(csv.starts_with(quadplan::sim::CSV_HEADER));
     assert!(csv.lines().count() > 1000);
@@ -427,17 +427,17 @@ fn csv_and_figures_are_written() {
     assert!(summary["replan"]["tf"].as_f64().unwrap() > 4.0);
     std::fs::remove_dir_all(&dir).ok();
     // A missing file is one error line and exit code 1.
-    let bad = quadplan::sim::cmd::SimulateArgs {
+    let bad = quadplan::cli::simulate::SimulateArgs {
         scenario: "does/not/exist.toml".into(),
         ..args
     };
-    assert_eq!(quadplan::sim::cmd::run(&bad), 1);
+    assert_eq!(quadplan::cli::simulate::run(&bad), 1);
 }
 
 #[test]
 fn report_section_gives_the_replanned_tf_beside_the_papers() {
     let dir = std::env::temp_dir().join(format!("quadplan-sim-report-{}", std::process::id()));
-    let (title, body) = quadplan::sim::cmd::report_section_in(&dir);
+    let (title, body) = quadplan::cli::simulate::report_section_in(&dir);
     assert!(title.contains("V-E"));
     assert!(
         body.contains("replanned t_f = ") && body.contains("paper: 10.06 s"),

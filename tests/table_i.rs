@@ -342,7 +342,7 @@ fn numeric_roots_agree_with_the_generated_planner() {
 #[test]
 fn command_arguments() {
     use clap::Parser;
-    use quadplan::baselines::Table1Args;
+    use quadplan::cli::table1::Table1Args;
     #[derive(Parser)]
     struct Cli {
         #[command(flatten)]
@@ -360,12 +360,12 @@ fn command_arguments() {
         grid_step: -1.0,
         ..Table1Args::default()
     };
-    assert_eq!(quadplan::baselines::cmd::run(&bad), 2);
+    assert_eq!(quadplan::cli::table1::run(&bad), 2);
     let bad = Table1Args {
         time_per_cell: f64::INFINITY,
         ..Table1Args::default()
     };
-    assert_eq!(quadplan::baselines::cmd::run(&bad), 2);
+    assert_eq!(quadplan::cli::table1::run(&bad), 2);
 }
 
 #[test]

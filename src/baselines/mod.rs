@@ -22,7 +22,6 @@
 
 pub mod approaches;
 pub mod bounds;
-pub mod cmd;
 pub mod flat;
 pub mod grid;
 pub mod hermite;
@@ -36,6 +35,5 @@ pub mod table1_report;
 pub mod validate;
 
 pub use approaches::{Baseline, Extrema, Model5Sampled, Model6NumericRoots, Model6Sampled};
-pub use cmd::{report_section, table1_section, Table1Args};
 pub use grid::PAPER_STEP;
 pub use solver::Solution;

@@ -13,7 +13,10 @@
 //! input, bad command line).
 
 mod plan;
+pub mod report;
+pub mod simulate;
 mod summary;
+pub mod table1;
 
 use std::ffi::OsString;
 use std::io::{self, Write};
@@ -49,10 +52,10 @@ pub enum Command {
     Report,
     /// Fly a scenario in closed loop: nonlinear model (1) or linear model (6), flatness-based
     /// controller (14)-(15), rotor faults (41), replanning (47); CSV log and SVG figures.
-    Simulate(crate::sim::cmd::SimulateArgs),
+    Simulate(simulate::SimulateArgs),
     /// Reproduce the paper's Table I: computing time of the planning approaches (§VI), 100 runs
     /// per cell, medians of repeated batches, beside the paper's.
-    Table1(crate::baselines::cmd::Table1Args),
+    Table1(table1::Table1Args),
 }
 
 /// Entry point of the binary; returns the process exit code.
@@ -77,13 +80,13 @@ where
     match cli.command {
         None | Some(Command::Report) => report(),
         Some(Command::Plan(args)) => plan::run(&args),
-        Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
-        Some(Command::Table1(args)) => crate::baselines::cmd::run(&args),
+        Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Table1(args)) => table1::run(&args),
     }
 }
 
 fn report() -> i32 {
-    let text = crate::report::paper_report();
+    let text = report::paper_report();
     let mut out = io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Ok(()) => 0,

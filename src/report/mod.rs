@@ -1,9 +1,10 @@
 //! The paper report: what `quadplan` (and `cargo run --release`) prints, the paper's
 //! numbers beside ours, section by section.
 //!
-//! A section is a title and a body of text. Every part of the project that reproduces a
-//! part of the paper contributes one by adding its builder to [`SECTIONS`]; most bodies
-//! are a [`comparison_table`] of [`Row`]s (case, paper, ours, difference) and a paragraph.
+//! A section is a title and a body of text; most bodies are a [`comparison_table`] of
+//! [`Row`]s (case, paper, ours, difference) and a paragraph. This module formats sections and
+//! computes the planner's own (§V-B..V-D, §V-C); the command line (`cli::report`) assembles
+//! the whole report from these and the simulation's and Table I's sections.
 //!
 //! ```
 //! use quadplan::report::{comparison_table, render, Row, Section};
@@ -13,10 +14,12 @@
 //! assert!(text.contains("+0.0053"));
 //! ```
 
+mod energy;
 mod planning;
 
 use std::fmt::Write as _;
 
+pub use energy::{report_section as energy_report_section, section as energy_section};
 pub use planning::planning_section;
 
 /// One part of the report.
@@ -36,45 +39,6 @@ impl Section {
             body: body.into(),
         }
     }
-}
-
-/// A function that computes a section of the report.
-pub type SectionBuilder = fn() -> Section;
-
-/// The sections of the report, in order.
-///
-/// LEAD: later sections are appended here, e.g. `crate::baselines::table1_section`
-/// (Table I computing times), the energy section (§V-C), `crate::sim::report_section`
-/// (§V-E simulation, replanning).
-pub const SECTIONS: &[SectionBuilder] = &[
-    planning_section,
-    crate::energy_report::section,
-    crate::baselines::table1_section,
-    simulation_section,
-];
-
-/// §V-E: the closed-loop fault scenario with accommodation and replanning (figures written
-/// to a folder the section names).
-fn simulation_section() -> Section {
-    let (title, body) = crate::sim::cmd::report_section();
-    Section::new(title, body)
-}
-
-/// Every section of [`SECTIONS`], computed.
-pub fn sections() -> Vec<Section> {
-    SECTIONS.iter().map(|build| build()).collect()
-}
-
-/// The whole report: a header, then every section.
-pub fn paper_report() -> String {
-    let mut s = String::new();
-    s.push_str(
-        "quadplan: Chamseddine et al., \"Flatness-Based Trajectory Planning/Replanning for a\n\
-         Quadrotor UAV\", IEEE TAES 48(4), 2012 -- the paper's numbers beside ours.\n\
-         Default vehicle: m = 2 kg, l = 0.2 m, J = (1.25, 1.25, 2.5), C = 1, Tmax = 8 N, g = 9.8.\n\n",
-    );
-    s.push_str(&render(&sections()));
-    s
 }
 
 /// Sections as text: each title underlined, its body, a blank line.

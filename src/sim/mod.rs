@@ -33,7 +33,6 @@
 //! ```
 
 mod actuators;
-pub mod cmd;
 mod controller;
 mod figures;
 mod flat_state;

@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use super::{write_csv, write_figures, Event, Scenario, ScenarioOutcome};
+use crate::sim::{write_csv, write_figures, Event, Scenario, ScenarioOutcome};
 
 /// Arguments of `quadplan simulate`.
 #[derive(clap::Args, Debug, Clone)]
@@ -19,7 +19,7 @@ pub struct SimulateArgs {
     pub json: bool,
     /// Override the scenario's integrator.
     #[arg(long, value_enum)]
-    pub integrator: Option<super::Integrator>,
+    pub integrator: Option<crate::sim::Integrator>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,

@@ -1,11 +1,11 @@
 //! `quadplan table1`: measures Table I of the paper on this machine (see
-//! [`super::table1`]) and prints it, or its JSON; and its section of the default report.
+//! [`crate::baselines::table1`]) and prints it, or its JSON; and its section of the default report.
 
 use std::time::Duration;
 
-use super::grid::PAPER_STEP;
-use super::table1::{Config, RUNS, SEED};
-use super::table1_report::Table1;
+use crate::baselines::grid::PAPER_STEP;
+use crate::baselines::table1::{Config, RUNS, SEED};
+use crate::baselines::table1_report::Table1;
 
 /// Default measuring time per cell, s (8 cells: a few seconds in all).
 pub const DEFAULT_TIME_PER_CELL: f64 = 0.4;
@@ -107,7 +107,7 @@ pub fn report_section() -> (String, String) {
     }
 }
 
-/// [`report_section`] as a section of the default report ([`crate::report::SECTIONS`]).
+/// [`report_section`] as a section of the default report ([`super::report::SECTIONS`]).
 pub fn table1_section() -> crate::report::Section {
     let (title, body) = report_section();
     crate::report::Section::new(title, body)

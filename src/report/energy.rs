@@ -1,6 +1,6 @@
 //! The report's §V-C section: minimal-energy planning (39), paper against this planner.
 
-use crate::report::{comparison_table, paragraph, Row, Section};
+use super::{comparison_table, paragraph, Row, Section};
 use planner::{
     plan, plan_min_time, unconstrained_energy_optimum, Degrees, EnergyIndex, Mission, Objective,
     PlanError,
