@@ -24,7 +24,7 @@ use core::fmt;
 
 use crate::build::weights;
 use crate::error::{Constraint, PlanError};
-use crate::feasible_set::{self, FullKernel};
+use crate::feasible_set::{self, At, FullKernel};
 use crate::generated::{code, D37, D59};
 use crate::plan::Plan;
 use crate::search::Walk;
@@ -63,15 +63,15 @@ impl EnergyKernel for D37 {
     }
 }
 
+/// `J(t_f)` of `m` by the generated primitive (37).
+pub(crate) fn energy_of<K: EnergyKernel>(m: &Mission, tf: f64) -> f64 {
+    K::energy_at(&energy_coeffs::<K>(m), tf)
+}
+
 /// The Laurent coefficients of `J` (of the move relative to the start).
 pub(crate) fn energy_coeffs<K: EnergyKernel>(m: &Mission) -> [f64; NE] {
     let (start, goal) = m.relative_ends();
     K::energy_coeffs(&start, &goal, &weights(m))
-}
-
-/// `J(t_f)` of `m` by the generated code.
-pub(crate) fn energy_of<K: EnergyKernel>(m: &Mission, tf: f64) -> f64 {
-    K::energy_at(&energy_coeffs::<K>(m), tf)
 }
 
 /// A mission's energy index (34) as a function of `t_f` (hover model), from the generated
@@ -263,20 +263,17 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             if bound[k] >= best.0 {
                 break;
             }
+            let mut at = At::new();
             let found = if up[k] {
-                feasible_set::search_up::<K, NT, NA>(&f, pts[k], pts[k + 1])
+                feasible_set::search_up::<K, NT, NA>(&f, pts[k], pts[k + 1], &mut at)
             } else {
-                feasible_set::search_down::<K, NT, NA>(&f, pts[k + 1], pts[k])
+                feasible_set::search_down::<K, NT, NA>(&f, pts[k + 1], pts[k], &mut at)
             };
             match found {
-                Walk::Found(s, at) => {
+                Walk::Found(s) => {
                     let v = objective::<K>(&e, alpha, s);
                     if v < best.0 {
-                        let ev = match at.eval {
-                            Some(ev) => ev,
-                            None => feasible_set::eval::<K, NT, NA>(&f, s),
-                        };
-                        best = (v, s, ev);
+                        best = (v, s, at.take_eval::<K>(&f));
                     }
                 }
                 Walk::Empty => {}
@@ -284,13 +281,7 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             }
         }
     }
-    Ok(feasible_set::assemble_with::<K, NT, NA>(
-        m,
-        &f,
-        best.1,
-        &best.2,
-        Some(&e),
-    ))
+    Ok(feasible_set::assemble_with::<K, NT, NA>(m, best.1, &best.2))
 }
 
 /// A constraint that a plan violates, and by how much.
@@ -385,10 +376,10 @@ fn unconstrained<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     }
     let f = feasible_set::prepare::<K, NT, NA>(m);
     let ev = feasible_set::eval::<K, NT, NA>(&f, best.1);
-    let plan = feasible_set::assemble_with::<K, NT, NA>(m, &f, best.1, &ev, Some(&e));
+    let plan = feasible_set::assemble_with::<K, NT, NA>(m, best.1, &ev);
     let b = &plan.binding;
     let violation = {
-        let w = feasible_set::worst(&f, &ev);
+        let w = &ev.worst;
         (w.violation > 0.0).then_some(Violation {
             constraint: b.constraint,
             time: b.time,

@@ -84,39 +84,22 @@ const NONE: Extremum = Extremum {
     at_max: 0.0,
 };
 
-/// The exact extrema at one `s`: thrusts, and the angles that are bounded.
+/// The exact extrema at one `s`: thrusts, and the angles that are bounded; and the
+/// constraint closest to binding.
 pub(crate) struct Eval {
     pub thrust: [Extremum; 4],
     pub angle: [Extremum; 2],
+    /// The most violated constraint, or the one with the smallest slack.
+    pub worst: Worst,
 }
 
 pub(crate) fn eval<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Eval {
-    eval_with::<K, NT, NA>(f, s, min_time::all_extrema::<K, NT>(&f.p, s))
-}
-
-/// [`eval`] with the thrust extrema at `s` known.
-fn eval_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    s: f64,
-    thrust: [Extremum; 4],
-) -> Eval {
-    let angle = if f.angles_bounded() {
-        let t = K::angle_at(&f.a, s);
-        let e = |k: usize| {
-            if f.amax[k].is_finite() {
-                K::angle_extrema(&t[k])
-            } else {
-                NONE
-            }
-        };
-        [e(0), e(1)]
-    } else {
-        [NONE; 2]
-    };
-    Eval { thrust, angle }
+    let family = Family::<K, NT, NA>::of(f);
+    let mut at = family.at(s);
+    family.evaluate(&mut at)
 }
 
 /// The constraint with the largest violation (or smallest slack), its violation, abscissa
@@ -129,11 +112,15 @@ pub(crate) struct Worst {
     pub bound: f64,
 }
 
-pub(crate) fn worst<const NT: usize, const NA: usize>(f: &Feasible<NT, NA>, e: &Eval) -> Worst {
-    let (constraint, violation, tau) = min_time::worst(f.p.lower, &f.p.upper, &e.thrust);
+fn worst<const NT: usize, const NA: usize>(
+    f: &Feasible<NT, NA>,
+    thrust: &[Extremum; 4],
+    angle: &[Extremum; 2],
+) -> Worst {
+    let (constraint, violation, tau) = min_time::worst(f.p.lower, &f.p.upper, thrust);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {
-            let x = &e.thrust[rotor as usize];
+            let x = &thrust[rotor as usize];
             match side {
                 Side::Lower => (x.min, f.p.lower),
                 Side::Upper => (x.max, f.p.upper[rotor as usize]),
@@ -148,12 +135,11 @@ pub(crate) fn worst<const NT: usize, const NA: usize>(f: &Feasible<NT, NA>, e: &
         value,
         bound,
     };
-    for k in 0..2 {
+    for (k, x) in angle.iter().enumerate() {
         let b = f.amax[k];
         if !b.is_finite() {
             continue;
         }
-        let x = &e.angle[k];
         let mk = |side| {
             if k == 0 {
                 Constraint::Pitch { side }
@@ -227,7 +213,7 @@ fn angle_witness<const NA: usize>(
 /// `idx` 0..4 is a rotor's thrust, 4 and 5 are pitch and roll; `upper` the side.
 #[derive(Clone, Copy)]
 pub(crate) struct Witness {
-    idx: usize,
+    idx: u8,
     upper: bool,
     tau: f64,
 }
@@ -241,7 +227,7 @@ const NO_WITNESS: Witness = Witness {
 impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
     /// `(sign, B)`: the witness fails against the tightened bound where `sign * v > B`.
     fn tight(&self, w: &Witness) -> (f64, f64) {
-        match (w.idx, w.upper) {
+        match (w.idx as usize, w.upper) {
             (i @ 0..=3, true) => (1.0, self.p.upper[i] - TIGHTEN),
             (0..=3, false) => (-1.0, -(self.p.lower + TIGHTEN)),
             (k, true) => (1.0, self.amax[k - 4] - TIGHTEN),
@@ -252,10 +238,11 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
     /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`.
     fn quartic(&self, w: &Witness) -> [f64; NS] {
         let (sign, b) = self.tight(w);
-        if w.idx < 4 {
-            thrust_witness(&self.p.c, w.idx, w.tau, sign * b, sign)
+        let idx = w.idx as usize;
+        if idx < 4 {
+            thrust_witness(&self.p.c, idx, w.tau, sign * b, sign)
         } else {
-            angle_witness(&self.a, w.idx - 4, w.tau, b, sign)
+            angle_witness(&self.a, idx - 4, w.tau, b, sign)
         }
     }
 }
@@ -291,6 +278,22 @@ fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
     (x, v)
 }
 
+/// `((tau, max), (tau, min))` of `c` on [0, 1], from a 9-point grid refined by Newton.
+fn grid_extremes<const N: usize>(c: &[f64; N]) -> ((f64, f64), (f64, f64)) {
+    let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
+    for k in 0..=8 {
+        let x = k as f64 / 8.0;
+        let v = eval2(c, x).0;
+        if v > hi.1 {
+            hi = (x, v);
+        }
+        if v < lo.1 {
+            lo = (x, v);
+        }
+    }
+    (refine(c, hi.0, true), refine(c, lo.0, false))
+}
+
 /// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
 pub(crate) struct Family<'a, K, const NT: usize, const NA: usize> {
     f: &'a Feasible<NT, NA>,
@@ -313,6 +316,26 @@ pub(crate) struct At<const NT: usize, const NA: usize> {
     pub eval: Option<Eval>,
 }
 
+impl<const NT: usize, const NA: usize> At<NT, NA> {
+    /// Nothing evaluated yet.
+    pub(crate) fn new() -> Self {
+        At {
+            s: 0.0,
+            t: None,
+            a: None,
+            eval: None,
+        }
+    }
+
+    /// The exact extrema at the walk's answer (computed there if the walk did not).
+    pub(crate) fn take_eval<K: FullKernel<NT, NA>>(&mut self, f: &Feasible<NT, NA>) -> Eval {
+        match self.eval.take() {
+            Some(e) => e,
+            None => eval::<K, NT, NA>(f, self.s),
+        }
+    }
+}
+
 impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, NA> {
     fn thrusts<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NT]; 4] {
         at.t.get_or_insert_with(|| K::thrust_at(&self.f.p.c, at.s))
@@ -320,42 +343,10 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, 
     fn angles<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NA]; 2] {
         at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
     }
-}
 
-impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
-    for Family<'_, K, NT, NA>
-{
-    type Witness = Witness;
-    type At = At<NT, NA>;
-
-    fn at(&self, s: f64) -> At<NT, NA> {
-        At {
-            s,
-            t: None,
-            a: None,
-            eval: None,
-        }
-    }
-
-    fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
-        let (tau, v) = if w.idx < 4 {
-            refine(&self.thrusts(at)[w.idx], w.tau, w.upper)
-        } else {
-            refine(&self.angles(at)[w.idx - 4], w.tau, w.upper)
-        };
-        let w = Witness { tau, ..*w };
-        let (sign, b) = self.f.tight(&w);
-        (sign * v - b > REFUTE).then_some(w)
-    }
-
-    fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
-        match nearest_root(&self.f.quartic(w), s, end) {
-            Some(r) => Step::To(r),
-            None => Step::Never,
-        }
-    }
-
-    fn check(&self, at: &mut At<NT, NA>, _s: f64, out: &mut Carry<Witness>) -> bool {
+    /// The exact extrema of every constraint at `at.s`.
+    #[inline]
+    fn evaluate(&self, at: &mut At<NT, NA>) -> Eval {
         let t = self.thrusts(at);
         let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
         let f = self.f;
@@ -372,13 +363,62 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
         } else {
             [NONE; 2]
         };
-        let e = Eval { thrust, angle };
-        let feasible = worst(f, &e).violation <= 0.0;
+        let worst = worst(f, &thrust, &angle);
+        Eval {
+            thrust,
+            angle,
+            worst,
+        }
+    }
+}
+
+impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
+    for Family<'_, K, NT, NA>
+{
+    type Witness = Witness;
+    type At = At<NT, NA>;
+
+    #[inline]
+    fn at(&self, s: f64) -> At<NT, NA> {
+        At {
+            s,
+            t: None,
+            a: None,
+            eval: None,
+        }
+    }
+
+    #[inline]
+    fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
+        let idx = w.idx as usize;
+        let (tau, v) = if idx < 4 {
+            refine(&self.thrusts(at)[idx], w.tau, w.upper)
+        } else {
+            refine(&self.angles(at)[idx - 4], w.tau, w.upper)
+        };
+        let w = Witness { tau, ..*w };
+        let (sign, b) = self.f.tight(&w);
+        (sign * v - b > REFUTE).then_some(w)
+    }
+
+    fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
+        match nearest_root(&self.f.quartic(w), s, end) {
+            Some(r) => Step::To(r),
+            None => Step::Never,
+        }
+    }
+
+    #[inline]
+    fn check(&self, at: &mut At<NT, NA>, _s: f64, out: &mut Carry<Witness>) -> bool {
+        let f = self.f;
+        let e = self.evaluate(at);
+        let feasible = e.worst.violation <= 0.0;
         if !feasible {
             // Witnesses of the constraints violated against the true bounds, aimed at the
             // tightened ones: each quartic is then clearly positive at `s`.
             let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| {
                 if violated {
+                    let idx = idx as u8;
                     out.push(Witness { idx, upper, tau });
                 }
             };
@@ -438,29 +478,14 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             if top <= base {
                 continue;
             }
-            let (hi, lo) = if !angle && NT <= 4 {
+            let (hi, lo) = if angle {
+                grid_extremes(&core::array::from_fn::<f64, NA, _>(|j| coef(j, top)))
+            } else if NT <= 4 {
                 // A cubic: its closed-form extrema are cheaper than a grid.
-                let lead: [f64; NT] = core::array::from_fn(|j| coef(j, top));
-                let e = K::extrema(&lead);
+                let e = K::extrema(&core::array::from_fn(|j| coef(j, top)));
                 ((e.at_max, e.max), (e.at_min, e.min))
             } else {
-                // At most 8 coefficients in tau (the 5/9 angles); the rest stay 0.
-                let mut lead = [0.0; 8];
-                for (j, l) in lead.iter_mut().enumerate().take(nj) {
-                    *l = coef(j, top);
-                }
-                let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
-                for k in 0..=8 {
-                    let x = k as f64 / 8.0;
-                    let v = eval2(&lead, x).0;
-                    if v > hi.1 {
-                        hi = (x, v);
-                    }
-                    if v < lo.1 {
-                        lo = (x, v);
-                    }
-                }
-                (refine(&lead, hi.0, true), refine(&lead, lo.0, false))
+                grid_extremes(&core::array::from_fn::<f64, NT, _>(|j| coef(j, top)))
             };
             let upper_finite = angle || f.p.upper[idx].is_finite();
             for (ok, upper, (tau, val)) in [
@@ -470,7 +495,11 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                 if !ok {
                     continue;
                 }
-                let w = Witness { idx, upper, tau };
+                let w = Witness {
+                    idx: idx as u8,
+                    upper,
+                    tau,
+                };
                 let q = f.quartic(&w);
                 // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
                 let lead = libm::fabs(val);
@@ -520,40 +549,33 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     }
 }
 
-/// The largest feasible `s` in `[lo, hi]`, walking down from `hi`.
+/// The largest feasible `s` in `[lo, hi]`, walking down from `hi` (`at`: the extrema there).
 pub(crate) fn search_down<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     hi: f64,
     lo: f64,
-) -> Walk<At<NT, NA>> {
-    search::walk(
-        &Family::<K, NT, NA>::of(f),
-        hi,
-        lo,
-        Carry::empty(NO_WITNESS),
-    )
+    at: &mut At<NT, NA>,
+) -> Walk {
+    let family = Family::<K, NT, NA>::of(f);
+    search::walk(&family, hi, lo, Carry::empty(NO_WITNESS), at)
 }
 
-/// The smallest feasible `s` in `[lo, hi]`, walking up from `lo`.
+/// The smallest feasible `s` in `[lo, hi]`, walking up from `lo` (`at`: the extrema there).
 pub(crate) fn search_up<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     lo: f64,
     hi: f64,
-) -> Walk<At<NT, NA>> {
-    search::walk(
-        &Family::<K, NT, NA>::of(f),
-        lo,
-        hi,
-        Carry::empty(NO_WITNESS),
-    )
+    at: &mut At<NT, NA>,
+) -> Walk {
+    let family = Family::<K, NT, NA>::of(f);
+    search::walk(&family, lo, hi, Carry::empty(NO_WITNESS), at)
 }
 
 fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
 ) -> PlanError {
-    let e = eval::<K, NT, NA>(f, 1.0 / m.horizon);
-    let w = worst(f, &e);
+    let w = eval::<K, NT, NA>(f, 1.0 / m.horizon).worst;
     PlanError::NoFeasibleTime {
         horizon: m.horizon,
         constraint: w.constraint,
@@ -563,15 +585,14 @@ fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 
 /// The largest feasible `s` (the minimal time) under every constraint, and the exact
 /// extrema there.
+#[inline]
 pub(crate) fn largest_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
 ) -> Result<(f64, Eval), PlanError> {
-    match search::largest(&Family::<K, NT, NA>::of(f), 1.0 / m.horizon) {
-        Largest::Found(s, at) => match at.eval {
-            Some(e) => Ok((s, e)),
-            None => Ok((s, eval::<K, NT, NA>(f, s))),
-        },
+    let mut at = At::new();
+    match search::largest(&Family::<K, NT, NA>::of(f), 1.0 / m.horizon, &mut at) {
+        Largest::Found(s) => Ok((s, at.take_eval::<K>(f))),
         Largest::NoMotion => Err(PlanError::NoMotion),
         Largest::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
         Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
@@ -585,39 +606,35 @@ pub(crate) fn min_time<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     angles::check_boundary(m)?;
     let f = prepare::<K, NT, NA>(m);
     let (s, e) = largest_feasible::<K, NT, NA>(m, &f)?;
-    Ok(assemble_with::<K, NT, NA>(m, &f, s, &e, None))
+    Ok(assemble_with::<K, NT, NA>(m, s, &e))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
-/// and the energy index `J(t_f)` of (34) by the generated primitive (37).
+/// and the energy index `J(t_f)` of (34) by the generated primitive (37) (as
+/// [`crate::EnergyIndex::at`]).
 pub(crate) fn assemble<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Plan {
-    assemble_with::<K, NT, NA>(m, f, s, &eval::<K, NT, NA>(f, s), None)
+    assemble_with::<K, NT, NA>(m, s, &eval::<K, NT, NA>(f, s))
 }
 
-/// [`assemble`] with the extrema at `s` (and the energy coefficients, if at hand) known.
+/// [`assemble`] with the extrema at `s` known.
 pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
-    f: &Feasible<NT, NA>,
     s: f64,
     e: &Eval,
-    energy: Option<&[f64; crate::energy::NE]>,
 ) -> Plan {
     let tf = 1.0 / s;
-    let w = worst(f, e);
+    let w = &e.worst;
     let binding = Binding {
         constraint: w.constraint,
         time: w.tau * tf,
         value: w.value,
         bound: w.bound,
     };
-    let energy = match energy {
-        Some(c) => K::energy_at(c, tf),
-        None => crate::energy::energy_of::<K>(m, tf),
-    };
+    let energy = crate::energy::energy_of::<K>(m, tf);
     let flat = build::flat_coeffs::<K, NT>(m, tf);
     build::plan_from(m, tf, &flat, &e.thrust, binding, energy)
 }

@@ -71,10 +71,6 @@ impl<W: Copy> Carry<W> {
             self.n += 1;
         }
     }
-    /// The witnesses, in order.
-    pub fn as_slice(&self) -> &[W] {
-        &self.w[..self.n]
-    }
 }
 
 /// A family of constraints over `s`: what the walk needs of it.
@@ -96,7 +92,7 @@ pub(crate) trait Constraints {
     /// Where the witness polynomial of `w` takes the walk from `s` towards `end`.
     fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64) -> Step;
     /// The exact check at `s`: `true` if every constraint holds (against the true bounds);
-    /// otherwise the violated constraints' witnesses are pushed to `out`.
+    /// otherwise the violated constraints' witnesses are pushed to `out` (empty on entry).
     fn check(&self, at: &mut Self::At, s: f64, out: &mut Carry<Self::Witness>) -> bool;
     /// The asymptotic start: `s_0` with `(s_0, inf)` certified infeasible, and the witnesses
     /// that still fail at `s_0`.
@@ -116,9 +112,9 @@ pub(crate) enum Start<W> {
 }
 
 /// Outcome of the search for the largest feasible `s` (the minimal time).
-pub(crate) enum Largest<A> {
-    /// The largest feasible `s` in `[s_min, inf)`, and everything evaluated there.
-    Found(f64, A),
+pub(crate) enum Largest {
+    /// The largest feasible `s` in `[s_min, inf)` (everything evaluated there is in `at`).
+    Found(f64),
     /// No constraint depends on `s`.
     NoMotion,
     /// Certified: no feasible `s >= s_min`.
@@ -129,15 +125,16 @@ pub(crate) enum Largest<A> {
 
 /// The largest feasible `s >= s_min`: the walk down from the asymptotic start, which
 /// certifies everything above its answer infeasible.
-pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64) -> Largest<C::At> {
+#[inline]
+pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64, at: &mut C::At) -> Largest {
     match c.start() {
         Start::NoMotion => Largest::NoMotion,
         Start::Infeasible => Largest::Infeasible,
         Start::Unresolved => Largest::Budget(f64::INFINITY),
         // Below the horizon's end already (the walk would turn upwards).
         Start::At(s0, _) if !(s0 >= s_min) => Largest::Infeasible,
-        Start::At(s0, carry) => match walk(c, s0, s_min, carry) {
-            Walk::Found(s, at) => Largest::Found(s, at),
+        Start::At(s0, carry) => match walk(c, s0, s_min, carry, at) {
+            Walk::Found(s) => Largest::Found(s),
             Walk::Empty => Largest::Infeasible,
             Walk::Budget(s) => Largest::Budget(s),
         },
@@ -145,22 +142,25 @@ pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64) -> Largest<C::At> {
 }
 
 /// Outcome of a walk.
-pub(crate) enum Walk<A> {
-    /// The first feasible `s` on the way, and everything evaluated there.
-    Found(f64, A),
+pub(crate) enum Walk {
+    /// The first feasible `s` on the way (everything evaluated there is in the walk's `at`).
+    Found(f64),
     /// Certified: no feasible `s` between the start and the end.
     Empty,
     /// Budget exhausted at this `s`.
     Budget(f64),
 }
 
-/// The certified walk from `from` towards `end` (either direction; see the module).
+/// The certified walk from `from` towards `end` (either direction; see the module). `at`
+/// holds the family evaluated at the last `s` visited (at the answer, when one is found).
+#[inline]
 pub(crate) fn walk<C: Constraints>(
     c: &C,
     from: f64,
     end: f64,
     mut carry: Carry<C::Witness>,
-) -> Walk<C::At> {
+    at: &mut C::At,
+) -> Walk {
     let down = end < from;
     let mut s = from;
     for _ in 0..MAX_ITER {
@@ -174,59 +174,63 @@ pub(crate) fn walk<C: Constraints>(
                 next = r;
             }
         };
-        let mut at = c.at(s);
-        if let Some(step) = c.singular(&mut at, s, end) {
+        *at = c.at(s);
+        if let Some(step) = c.singular(at, s, end) {
             match step {
                 Step::To(r) => take(r),
                 Step::Never => return Walk::Empty,
                 Step::Stay => {}
             }
         } else {
-            let mut kept = Carry { n: 0, ..carry };
-            for w in carry.as_slice() {
-                if let Some(w) = c.refine(&mut at, w) {
-                    match c.step(&mut at, &w, s, end) {
+            // The carried witnesses that still refute s, compacted in place.
+            let mut kept = 0;
+            for k in 0..carry.n {
+                if let Some(w) = c.refine(at, &carry.w[k]) {
+                    match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            kept.push(w);
+                            carry.w[kept] = w;
+                            kept += 1;
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
             }
+            carry.n = kept;
             #[cfg(feature = "trace")]
-            if kept.n > 0 {
+            if kept > 0 {
                 extern crate std;
                 std::eprintln!(
-                    "s = {s:.15e} tf = {:.12} refuted by {} carried witness(es)",
-                    1.0 / s,
-                    kept.n
+                    "s = {s:.15e} tf = {:.12} refuted by {kept} carried witness(es)",
+                    1.0 / s
                 );
             }
-            if kept.n == 0 {
-                let mut violated = Carry { n: 0, ..carry };
-                let feasible = c.check(&mut at, s, &mut violated);
+            if kept == 0 {
+                let feasible = c.check(at, s, &mut carry);
                 #[cfg(feature = "trace")]
                 {
                     extern crate std;
                     std::eprintln!("s = {s:.15e} tf = {:.12} feasible: {feasible}", 1.0 / s);
                 }
                 if feasible {
-                    return Walk::Found(s, at);
+                    return Walk::Found(s);
                 }
-                for w in violated.as_slice() {
-                    match c.step(&mut at, w, s, end) {
+                // The violated constraints' witnesses that certify a step.
+                for k in 0..carry.n {
+                    let w = carry.w[k];
+                    match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            kept.push(*w);
+                            carry.w[kept] = w;
+                            kept += 1;
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
+                carry.n = kept;
             }
-            carry = kept;
         }
         if next == s {
             // Violated against the true bounds but not beyond rounding against the tightened
@@ -282,16 +286,15 @@ fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
 /// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
 /// `s`), or `None` if `q > 0` all the way to `end`.
 ///
-/// `q` is taken on `[s, end]` as `Q(sigma) = q(b + sigma (t - b))`, based at the end point
-/// `b` of smaller magnitude (a walk down to 0 only scales `q`, no shift cancels). A candidate
-/// counts where `Q` is at most the rounding of the shift and its evaluation,
-/// `64 eps sum_p |q_p| (|b| + |t - b| sigma)^p`; the root found is polished by two guarded
-/// Newton steps, so a root next to `s` is resolved to its own (tiny) distance, and the
-/// answer is never `s` itself.
+/// Downwards (`0 <= end < s`) `q` is only scaled, `Q(sigma) = q(s sigma)` (no shift cancels;
+/// a root below `end` ends the walk as `None` would); upwards it is shifted to `s` and scaled,
+/// `Q(sigma) = q(s + sigma (end - s))`. A candidate counts where `Q` is at most the rounding
+/// of the shift and its evaluation, `64 eps sum_p |q_p| (|b| + |h| sigma)^p` (`b` the base,
+/// `h` the scale). A root next to `s` (which the closed form may round onto it) is polished by
+/// two guarded Newton steps to its own tiny distance, and the answer is never `s` itself.
 pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
-    let from_end = libm::fabs(end) < libm::fabs(s);
-    let (b, t) = if from_end { (end, s) } else { (s, end) };
-    let h = t - b;
+    let down = end < s && end >= 0.0;
+    let (b, h) = if down { (0.0, s) } else { (s, end - s) };
     // Taylor shift to b, then scale.
     let mut c = *q;
     if b != 0.0 {
@@ -307,27 +310,32 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
         a[p] = c[p] * f;
         f *= h;
     }
-    // Distance in sigma from the current point (sigma = 1 when based at `end`, else 0).
-    let dist = |r: f64| if from_end { 1.0 - r } else { r };
+    // Distance in sigma from the current point (sigma = 1 downwards, else 0).
+    let dist = |r: f64| if down { 1.0 - r } else { r };
     let (ab, ah) = (libm::fabs(b), libm::fabs(h));
     let mut best = f64::INFINITY;
     let mut root = 0.0;
     for r in unit_roots_quartic(&a) {
         // A root that rounding put at (or clamped to) the current point is kept: it gives
         // the minimal step below.
-        if (0.0..=1.0).contains(&r) && dist(r) < best && horner(&a, r) <= rounding(q, ab + ah * r) {
-            best = dist(r);
-            root = r;
+        if (0.0..=1.0).contains(&r) && dist(r) < best {
+            let v = horner(&a, r);
+            if v <= 0.0 || v <= rounding(q, ab + ah * r) {
+                best = dist(r);
+                root = r;
+            }
         }
     }
     if best > 1.0 {
         return None;
     }
-    let root = newton_toward(&a, newton_toward(&a, root));
+    if best < 1e-8 {
+        root = newton_toward(&a, newton_toward(&a, root));
+    }
     // Never stay on the current point.
     let d = dist(root);
     let d = if d < 1e-15 { 1e-15 } else { d };
-    let root = if from_end { 1.0 - d } else { d };
+    let root = if down { 1.0 - d } else { d };
     Some(b + root * h)
 }
 
@@ -408,8 +416,9 @@ mod walk_tests {
                 frac: 1.0,
             },
             0.01,
+            &mut (),
         );
-        assert!(matches!(found, Largest::Found(s, ()) if s == 0.25));
+        assert!(matches!(found, Largest::Found(s) if s == 0.25));
         // Steps of 1% of the distance do not arrive within the budget.
         let slow = largest(
             &Toy {
@@ -417,6 +426,7 @@ mod walk_tests {
                 frac: 0.01,
             },
             0.01,
+            &mut (),
         );
         assert!(matches!(slow, Largest::Budget(s) if s > 0.25));
         // The horizon's end above s_star: certified infeasible.
@@ -426,6 +436,7 @@ mod walk_tests {
                 frac: 1.0,
             },
             0.5,
+            &mut (),
         );
         assert!(matches!(none, Largest::Infeasible));
     }

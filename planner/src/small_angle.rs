@@ -530,6 +530,22 @@ macro_rules! small_angle_pair {
                 pub ext: Option<[Extremum; 4]>,
             }
 
+            impl AtS {
+                /// Nothing evaluated yet.
+                fn empty() -> Self {
+                    let a = At {
+                        d: [0.0; ND],
+                        p: [[0.0; NP]; 4],
+                        n: [[0.0; NN]; 4],
+                    };
+                    AtS {
+                        a,
+                        cached: None,
+                        ext: None,
+                    }
+                }
+            }
+
             impl Family<'_> {
                 fn bound(&self, w: &Witness) -> (f64, f64) {
                     if w.upper {
@@ -679,9 +695,10 @@ macro_rules! small_angle_pair {
             pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
                 let p = prepare(m);
                 let s_min = 1.0 / m.horizon;
-                match largest(&Family(&p), s_min) {
-                    Largest::Found(s, at) => match at.ext {
-                        Some(ext) => Ok(assemble_at(m, &p, s, &at.a, &ext)),
+                let mut last = AtS::empty();
+                match largest(&Family(&p), s_min, &mut last) {
+                    Largest::Found(s) => match last.ext {
+                        Some(ext) => Ok(assemble_at(m, &p, s, &last.a, &ext)),
                         None => assemble(m, &p, s),
                     },
                     Largest::NoMotion => Err(PlanError::NoMotion),
