@@ -25,8 +25,8 @@ use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::min_time::{self, Prepared};
 use crate::plan::{Binding, Plan};
 use crate::search::{
-    self, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk, MAX_W, REFUTE,
-    TIGHTEN,
+    self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
+    MAX_W, REFUTE, TIGHTEN,
 };
 use crate::Mission;
 use core::marker::PhantomData;
@@ -448,8 +448,8 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     /// quartic is solved. The others that still fail at the start are carried into the walk.
     fn start(&self) -> Start<Witness> {
         let f = self.f;
-        // (witness, quartic, estimate, top, |lead value|)
-        let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize, 0.0); MAX_W];
+        // (witness, quartic, estimate, top)
+        let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
         let mut n = 0;
         let mut moving = false;
         for idx in 0..6 {
@@ -514,7 +514,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                 } else {
                     0.0
                 };
-                cands[n] = (w, q, est, top, lead);
+                cands[n] = (w, q, est, top);
                 n += 1;
             }
         }
@@ -529,15 +529,22 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                 best = k;
             }
         }
-        let (_, q, _, top, lead) = cands[best];
-        // Cauchy bound on the positive roots (leading coefficient q[top] ~ |lead| > 0).
-        let lc = if q[top] > 0.0 { q[top] } else { lead };
-        let mut b: f64 = 0.0;
-        for &qp in q.iter().take(top) {
-            b = b.max(libm::fabs(qp / lc));
-        }
-        let Some(s0) = nearest_root(&q, 1.0 + b, 0.0) else {
-            return Start::Infeasible;
+        let (_, q, _, top) = cands[best];
+        let s0 = match asymptotic_root(&q, top) {
+            Some(s0) => s0,
+            None => {
+                // Cauchy's bound on the roots (the leading coefficient was not positive or
+                // the certificate failed to rounding): the largest root below it.
+                let lc = libm::fabs(q[top]);
+                let mut b: f64 = 0.0;
+                for &qp in q.iter().take(top) {
+                    b = b.max(libm::fabs(qp / lc));
+                }
+                match nearest_root(&q, 1.0 + b, 0.0) {
+                    Some(s0) => s0,
+                    None => return Start::Infeasible,
+                }
+            }
         };
         let mut carry = Carry::empty(NO_WITNESS);
         for (k, c) in cands.iter().enumerate().take(n) {

@@ -339,6 +339,64 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     Some(b + root * h)
 }
 
+/// `q(x + t) = sum_k c_k t^k` has no negative coefficient and `c_0 > 0`: then `q > 0` on
+/// `[x, inf)` (Descartes' rule of signs).
+fn positive_beyond(q: &[f64; NS], x: f64) -> bool {
+    let mut c = *q;
+    for i in 0..NS - 1 {
+        for j in (i..NS - 1).rev() {
+            c[j] += x * c[j + 1];
+        }
+    }
+    c[0] > 0.0 && c.iter().all(|&v| v >= 0.0)
+}
+
+/// For a witness `q` with positive leading coefficient `q[top]`: an `s_0` with `q > 0` on
+/// `(s_0, inf)`, certified, as the largest root of `q` (`None`: no such root was found,
+/// `q` may have none).
+///
+/// The positive roots lie below Kioustelidis' bound `B = 2 max_{q_k < 0} |q_k / q_top|^(1 /
+/// (top - k))`; halving `x` from `B` while `q`'s Taylor coefficients at `x / 2` stay positive
+/// brings the search to a scale `x` within a factor 2 of the largest root, where the closed
+/// form is well conditioned. (One solve on the whole `[0, B]` lost roots far below `B`: a
+/// tiny move with moving ends has `q_4` tiny and `B` huge, issue 13.)
+pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
+    let lc = q[top];
+    if !(lc > 0.0) {
+        return None;
+    }
+    let mut l: f64 = 0.0;
+    for (k, &qk) in q.iter().enumerate().take(top) {
+        if qk < 0.0 {
+            let r = -qk / lc;
+            let r = match top - k {
+                1 => r,
+                2 => libm::sqrt(r),
+                3 => libm::cbrt(r),
+                _ => libm::sqrt(libm::sqrt(r)),
+            };
+            l = l.max(r);
+        }
+    }
+    if l == 0.0 {
+        // No negative coefficient: q > 0 for every s > 0.
+        return Some(0.0);
+    }
+    let mut x = 2.0 * l;
+    if !(x.is_finite() && positive_beyond(q, x)) {
+        return None;
+    }
+    for _ in 0..1100 {
+        let half = 0.5 * x;
+        if !(half > 0.0 && positive_beyond(q, half)) {
+            break;
+        }
+        x = half;
+    }
+    // q > 0 on [x, inf): the largest root lies below x.
+    Some(nearest_root(q, x, 0.0).unwrap_or(0.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -354,6 +412,22 @@ mod tests {
         let r = nearest_root(&q, 0.05, 0.2).unwrap();
         assert!((r - 0.1).abs() < 1e-14, "{r}");
         assert!(nearest_root(&q, 0.05, 0.08).is_none());
+    }
+
+    /// A tiny move with moving ends (verifier mission 26): `q_4` tiny, the largest root 0.78
+    /// far below the root bound 3.5e4 (one solve there returned 0.066).
+    #[test]
+    fn asymptotic_root_far_below_its_bound() {
+        let q = [
+            -0.1797882621132016,
+            0.27865190241556614,
+            -28.938005309329526,
+            36.80536666427759,
+            9.37030212415829e-8,
+        ];
+        let r = asymptotic_root(&q, 4).unwrap();
+        assert!(horner(&q, r).abs() < 1e-12, "{r}: {}", horner(&q, r));
+        assert!(horner(&q, r * (1.0 + 1e-9)) > 0.0 && r > 0.7, "{r}");
     }
 
     /// The witness of issue 13 item 1: three candidates clamped onto the current point,
