@@ -13,31 +13,34 @@ fn violation(p: &Plan) -> f64 {
     common::dense_violation(p, 20000).max(missions::dense_angle_violation(p, 20000))
 }
 
-/// The largest miss of a boundary derivative (order >= 1) at the start and the goal,
-/// relative to its scale.
+/// The largest miss of a boundary value or derivative at the start and the goal, relative
+/// to its natural scale (the sum of the magnitudes of the terms that make it up).
 fn boundary_miss(p: &Plan) -> f64 {
     let m = &p.mission;
     let mut worst: f64 = 0.0;
     for (t, state) in [(0.0, &m.start), (p.tf, &m.goal)] {
         let f = p.flat(t);
-        let axes: [(&[f64], &[f64; 5]); 4] = [
-            (&state.x, &f.x),
-            (&state.y, &f.y),
-            (&state.z, &f.z),
-            (&state.yaw, &f.yaw),
+        let axes: [(&[f64], &[f64; 5], &planner::TauPoly); 4] = [
+            (&state.x, &f.x, &p.x),
+            (&state.y, &f.y, &p.y),
+            (&state.z, &f.z, &p.z),
+            (&state.yaw, &f.yaw, &p.yaw),
         ];
-        for (want, got) in axes {
+        for (want, got, poly) in axes {
             let kept = if want.len() == 5 {
                 m.degrees.k_xy()
             } else {
                 m.degrees.k_z()
             };
             for r in 0..=kept {
-                let scale = if r == 0 {
-                    1.0 + want[0].abs()
-                } else {
-                    1.0 + want[r].abs()
-                };
+                // sum_j |c_j| j! / (j - r)! tau^(j - r) / tf^r at tau = t / tf.
+                let tau = t / p.tf;
+                let mut scale = 1.0 + want[r].abs();
+                for j in r..poly.len {
+                    let fall: f64 = (j - r + 1..=j).map(|v| v as f64).product();
+                    scale +=
+                        poly.c[j].abs() * fall * tau.powi((j - r) as i32) / p.tf.powi(r as i32);
+                }
                 worst = worst.max((got[r] - want[r]).abs() / scale);
             }
         }

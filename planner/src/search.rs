@@ -292,7 +292,7 @@ fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
 /// of the shift and its evaluation, `64 eps sum_p |q_p| (|b| + |h| sigma)^p` (`b` the base,
 /// `h` the scale). A root next to `s` (which the closed form may round onto it) is polished by
 /// two guarded Newton steps to its own tiny distance, and the answer is never `s` itself.
-pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
+fn nearest_root_at_scale(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     let down = end < s && end >= 0.0;
     let (b, h) = if down { (0.0, s) } else { (s, end - s) };
     // Taylor shift to b, then scale.
@@ -337,6 +337,66 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     let d = if d < 1e-15 { 1e-15 } else { d };
     let root = if down { 1.0 - d } else { d };
     Some(b + root * h)
+}
+
+/// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
+/// `s`), or `None` if `q > 0` all the way to `end` (see [`nearest_root_at_scale`]).
+///
+/// Downwards, a root far below `s` (or none) is re-examined: the closed form on `[0, s]`
+/// loses roots where the scaled coefficients are unbalanced (huge `s`, tiny high-order
+/// terms). `x` is halved from `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`;
+/// then the solve is repeated on `[0, x]`, at the root's own scale.
+pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
+    let r = nearest_root_at_scale(q, s, end);
+    let down = end < s && end >= 0.0;
+    let deep = match r {
+        Some(r) => r < 0.0625 * s,
+        None => true,
+    };
+    if !down || !deep {
+        return r;
+    }
+    let mut x = s;
+    for _ in 0..1100 {
+        let half = 0.5 * x;
+        if !(half > end && no_root_between(q, half, s)) {
+            break;
+        }
+        x = half;
+    }
+    if x == s {
+        // The closed form's answer stands (no certificate below s).
+        return r;
+    }
+    if 0.5 * x <= end && no_root_between(q, end, s) {
+        return None;
+    }
+    nearest_root_at_scale(q, x, end)
+}
+
+/// `q` has no root in `(a, b)` (`0 <= a < b`, `q(a), q(b) > 0`), by Descartes' rule on
+/// `(1 + u)^4 q((a + b u) / (1 + u))`: all its coefficients positive.
+fn no_root_between(q: &[f64; NS], a: f64, b: f64) -> bool {
+    // sum_k q_k (a + b u)^k (1 + u)^(4 - k), coefficients in u.
+    let mut out = [0.0; NS];
+    for (k, &qk) in q.iter().enumerate() {
+        let mut p = [0.0; NS];
+        p[0] = qk;
+        let mut len = 1;
+        for f in 0..NS - 1 {
+            let (c0, c1) = if f < k { (a, b) } else { (1.0, 1.0) };
+            for j in (0..=len).rev() {
+                let hi = if j > 0 { p[j - 1] * c1 } else { 0.0 };
+                let lo = if j < len { p[j] * c0 } else { 0.0 };
+                p[j] = lo + hi;
+            }
+            len += 1;
+        }
+        for (o, v) in out.iter_mut().zip(p) {
+            *o += v;
+        }
+    }
+    out.iter().all(|&v| v > 0.0)
 }
 
 /// `q(x + t) = sum_k c_k t^k` has no negative coefficient and `c_0 > 0`: then `q > 0` on
@@ -394,7 +454,7 @@ pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
         x = half;
     }
     // q > 0 on [x, inf): the largest root lies below x.
-    Some(nearest_root(q, x, 0.0).unwrap_or(0.0))
+    Some(nearest_root_at_scale(q, x, 0.0).unwrap_or(0.0))
 }
 
 #[cfg(test)]
@@ -428,6 +488,18 @@ mod tests {
         let r = asymptotic_root(&q, 4).unwrap();
         assert!(horner(&q, r).abs() < 1e-12, "{r}: {}", horner(&q, r));
         assert!(horner(&q, r * (1.0 + 1e-9)) > 0.0 && r > 0.7, "{r}");
+    }
+
+    /// A root at 1e-2 far below the current point 1e5 (the energy mission with goal
+    /// y' = 1e6 m/s): found at its own scale, and the stretch above it is root-free.
+    #[test]
+    fn deep_roots_below_the_current_point_are_found() {
+        // q(s) = (s - 0.01)(s + 3) (1 + 1e-12 s^2): positive above 0.01.
+        let q = [-0.03, 2.99, 1.0 - 0.03e-12, 2.99e-12, 1e-12];
+        let r = nearest_root(&q, 1.0e5, 1e-3).unwrap();
+        assert!((r - 0.01).abs() < 1e-15, "{r}");
+        assert!(no_root_between(&q, 0.011, 1e5) && !no_root_between(&q, 0.009, 1e5));
+        assert!(nearest_root(&q, 1.0e5, 0.02).map_or(true, |r| r < 0.02));
     }
 
     /// The witness of issue 13 item 1: three candidates clamped onto the current point,
