@@ -1,8 +1,8 @@
 //! From a mission to a [`Plan`]: prepare the constraints, run the search, assemble.
 
 use crate::kernel::Kernel;
-use crate::min_time::Prepared;
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
+use crate::thrust_bounds::Prepared;
 use crate::{Degrees, Mission};
 
 /// `[1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]`.

@@ -1,20 +1,17 @@
-//! The feasible set of `s = 1/t_f` under every constraint of (32)/(47): thrusts and, when
-//! bounded, pitch and roll; and certified searches inside it.
+//! The feasible set of `s = 1/t_f` under every constraint of (32)/(47) (hover model): the
+//! thrusts and, when bounded, pitch and roll, as one family for the certified search
+//! ([`crate::search`]), and the minimal-time plan.
 //!
 //! Every constraint has the form `g(tau, s) = sum_{j,p} a[j][p] tau^j s^p <= 0` with `p <= 4`
 //! (thrusts: `T_i - (1 - delta_i - rho)` and `rho - T_i`; angles: `s^2 theta* - theta_bar s^2`
 //! and the mirrors, see `angles`). At a given `s` the exact extrema over `tau` tell whether `s`
 //! is feasible; when it is not, each violated constraint has a witness `tau*` (where its
 //! extremum is) and the quartic `q(s') = g(tau*, s')` is positive at `s`, so every `s'` between
-//! `s` and the nearest root of `q` (in the direction searched) is infeasible as well. The
-//! searches step from root to root and so never step over a feasible `s`:
+//! `s` and the nearest root of `q` (in the direction searched) is infeasible as well.
 //!
-//! * [`search_down`]: the largest feasible `s` in `[lo, hi]`, walking down from `hi`;
-//! * [`search_up`]: the smallest feasible `s` in `[lo, hi]`, walking up from `lo`.
-//!
-//! As in `min_time`, the steps aim at bounds tightened by `TIGHTEN` and a point counts as
-//! feasible against the true bounds, so a returned `s` holds them exactly in floating point.
-//! Residual risk, as there: a feasible stretch narrower than the rounding of one quartic root.
+//! * [`largest_feasible`]: the minimal time, from the asymptotic start;
+//! * [`search_down`] / [`search_up`]: the largest / smallest feasible `s` in `[lo, hi]` (the
+//!   energy objectives' pieces).
 
 use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
@@ -22,12 +19,12 @@ use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
-use crate::min_time::{self, Prepared};
 use crate::plan::{Binding, Plan};
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
 };
+use crate::thrust_bounds::{self, Prepared};
 use crate::Mission;
 use core::marker::PhantomData;
 
@@ -117,7 +114,7 @@ fn worst<const NT: usize, const NA: usize>(
     thrust: &[Extremum; 4],
     angle: &[Extremum; 2],
 ) -> Worst {
-    let (constraint, violation, tau) = min_time::worst(f.p.lower, &f.p.upper, thrust);
+    let (constraint, violation, tau) = thrust_bounds::worst(f.p.lower, &f.p.upper, thrust);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {
             let x = &thrust[rotor as usize];

@@ -32,12 +32,12 @@ mod error;
 mod feasible_set;
 mod generated;
 mod kernel;
-mod min_time;
 mod mission;
 mod plan;
 mod search;
 mod small_angle;
 mod thrust;
+mod thrust_bounds;
 mod validate;
 mod vehicle;
 
@@ -77,7 +77,7 @@ fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
 /// `limits.pitch_max` / `limits.roll_max` are set, `|theta*| <= pitch_max` and
 /// `|phi*| <= roll_max` (30)-(32) as well (`binding` then may be an angle).
 ///
-/// The minimum is global over `(0, horizon]`: see the module `min_time` for the certified
+/// The minimum is global over `(0, horizon]`: see the module `search` for the certified
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
@@ -141,8 +141,8 @@ pub struct ThrustConstraints {
 
 #[allow(clippy::large_enum_variant)]
 enum Prepared {
-    D59(min_time::Prepared<6>),
-    D37(min_time::Prepared<4>),
+    D59(thrust_bounds::Prepared<6>),
+    D37(thrust_bounds::Prepared<4>),
     SmallAngle(small_angle::Prepared),
 }
 
@@ -166,8 +166,8 @@ impl ThrustConstraints {
     pub fn extrema_at(&self, tf: f64) -> [RotorExtrema; 4] {
         let s = 1.0 / tf;
         let e = match &self.inner {
-            Prepared::D59(p) => min_time::all_extrema::<generated::D59, 6>(p, s),
-            Prepared::D37(p) => min_time::all_extrema::<generated::D37, 4>(p, s),
+            Prepared::D59(p) => thrust_bounds::all_extrema::<generated::D59, 6>(p, s),
+            Prepared::D37(p) => thrust_bounds::all_extrema::<generated::D37, 4>(p, s),
             Prepared::SmallAngle(p) => small_angle::extrema_at(p, s),
         };
         build::rotor_extrema(&e, tf)

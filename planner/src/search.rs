@@ -382,15 +382,13 @@ fn no_root_between(q: &[f64; NS], a: f64, b: f64) -> bool {
     for (k, &qk) in q.iter().enumerate() {
         let mut p = [0.0; NS];
         p[0] = qk;
-        let mut len = 1;
-        for f in 0..NS - 1 {
+        for (len, f) in (1..).zip(0..NS - 1) {
             let (c0, c1) = if f < k { (a, b) } else { (1.0, 1.0) };
             for j in (0..=len).rev() {
                 let hi = if j > 0 { p[j - 1] * c1 } else { 0.0 };
                 let lo = if j < len { p[j] * c0 } else { 0.0 };
                 p[j] = lo + hi;
             }
-            len += 1;
         }
         for (o, v) in out.iter_mut().zip(p) {
             *o += v;
@@ -499,7 +497,7 @@ mod tests {
         let r = nearest_root(&q, 1.0e5, 1e-3).unwrap();
         assert!((r - 0.01).abs() < 1e-15, "{r}");
         assert!(no_root_between(&q, 0.011, 1e5) && !no_root_between(&q, 0.009, 1e5));
-        assert!(nearest_root(&q, 1.0e5, 0.02).map_or(true, |r| r < 0.02));
+        assert!(nearest_root(&q, 1.0e5, 0.02).is_none_or(|r| r < 0.02));
     }
 
     /// The witness of issue 13 item 1: three candidates clamped onto the current point,

@@ -9,7 +9,7 @@
 //!
 //! # The sweep over `s` (global)
 //!
-//! As in [`crate::min_time`], `s` walks down from a certified start and never steps over a
+//! As in [`crate::search`], `s` walks down from a certified start and never steps over a
 //! feasible value. Feasibility at `s` means: `D(tau, s) >= D_MIN` on `[0, 1]` (the precondition
 //! of (5); it follows from the thrust bounds anyway, since `sum_i T_i = 4 D / u1max`) and
 //! every thrust bound. At an infeasible `s_k`:
@@ -30,7 +30,7 @@
 //! the one with the smallest (Fujiwara) root bound gives `s_0`, and per rotor and side the
 //! grid witness failing most at `s_0` certifies the first step as it is.
 //!
-//! As in [`crate::min_time`], the witnesses of one step are carried: refined at the next
+//! As in [`crate::search`], the witnesses of one step are carried: refined at the next
 //! `s` by two guarded Newton steps on `N_i` and, while they still fail (by more than
 //! `1e-13`), they certify that step by themselves. Only a step they cannot refute pays for
 //! the exact extrema of every rotor, the only place feasibility is declared; the plan
@@ -46,9 +46,9 @@
 
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
-use crate::min_time::worst;
 use crate::plan::{Binding, Plan};
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE, TIGHTEN};
+use crate::thrust_bounds::worst;
 use crate::{Degrees, Mission};
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
