@@ -9,7 +9,7 @@
 //!
 //! In `tau`, `theta*` has degree `2 k_xy - 1`: 5 under 3/7 (extrema from the closed-form
 //! quartic roots of its derivative) and 7 under 5/9 (extrema from the degree-6 derivative,
-//! isolated through the derivative ladder of `templates/ladder.rs`).
+//! isolated through the derivative ladder of the runtime, `planner::poly::ladder`).
 
 use codegen::{q, Graph, NodeId, Poly};
 use proc_macro2::TokenStream;

@@ -4,8 +4,9 @@
 //! polynomials (17)/(18) are expanded exactly (rationals) in every boundary value and in
 //! `s = 1/t_f`, the normalised thrusts (23) under the hover inputs (28) are collected by the
 //! powers of `tau` and `s`, and the coefficients are lowered through `codegen`'s expression
-//! graph (shared subexpressions, Horner form) to Rust functions without loops. The closed-form
-//! root formulas (templates in `src/templates/`) are parsed and emitted beside them.
+//! graph (shared subexpressions, Horner form) to Rust functions without loops. They call the
+//! hand-written root finders and extrema of the runtime (`planner::poly`: `roots`, `extrema`,
+//! `ladder`); the generator emits only what it derives.
 //!
 //! `cargo run -p planner-gen -- --out DIR` writes the same file for reading.
 
@@ -18,13 +19,6 @@ pub mod small_angle;
 
 use proc_macro2::TokenStream;
 use quote::quote;
-
-/// The closed-form root templates (quadratic to quartic on [0, 1]).
-pub const ROOTS_TEMPLATE: &str = include_str!("templates/roots.rs");
-/// Polynomial extrema on [0, 1] from those roots.
-pub const EXTREMA_TEMPLATE: &str = include_str!("templates/extrema.rs");
-/// Real roots of polynomials of degree 5 to 8 on [0, 1] by the derivative ladder.
-pub const LADDER_TEMPLATE: &str = include_str!("templates/ladder.rs");
 
 /// Name of the generated file in `OUT_DIR`.
 pub const FILE_NAME: &str = "generated.rs";
@@ -49,16 +43,8 @@ impl std::fmt::Display for GenError {
 
 impl std::error::Error for GenError {}
 
-fn template(src: &str) -> Result<TokenStream, GenError> {
-    let file: syn::File = syn::parse_str(src).map_err(GenError::Parse)?;
-    Ok(quote! { #file })
-}
-
 /// The whole generated file, formatted, with its header.
 pub fn generate() -> Result<String, GenError> {
-    let roots = template(ROOTS_TEMPLATE)?;
-    let extrema = template(EXTREMA_TEMPLATE)?;
-    let ladder = template(LADDER_TEMPLATE)?;
     let sy = model::Syms::new();
     let pairs: Vec<TokenStream> = model::Pair::ALL
         .iter()
@@ -68,21 +54,8 @@ pub fn generate() -> Result<String, GenError> {
     let angles = angles::emit(&sy);
     let small_angle = small_angle::emit_all(&sy);
     let tokens = quote! {
-        /// Closed-form real roots of polynomials of degree <= 4 on [0, 1].
-        pub mod roots {
-            #roots
-        }
-        /// Extrema of polynomials on [0, 1].
-        pub mod extrema {
-            use super::roots::*;
-            #extrema
-        }
-        /// Real roots of polynomials of degree 5 to 8 on [0, 1]: the derivative ladder.
-        pub mod ladder {
-            use super::extrema::Extremum;
-            use super::roots::*;
-            #ladder
-        }
+        // The runtime's hand-written root finders and extrema (planner::poly).
+        pub use crate::poly::{extrema, ladder, roots};
         #(#pairs)*
         #energy
         #angles
@@ -108,10 +81,3 @@ pub fn write_to(dir: &std::path::Path) -> Result<std::path::PathBuf, GenError> {
     }
     Ok(path)
 }
-
-#[cfg(test)]
-mod ladder_test;
-#[cfg(test)]
-mod templates_test;
-#[cfg(test)]
-mod test_util;

@@ -15,14 +15,28 @@ fn generated_file_parses_and_has_no_loops() {
         codegen::has_no_loops(&file),
         "generated code contains a loop"
     );
-    for f in [
-        "thrust_coeffs",
-        "thrust_at",
-        "flat_coeffs",
-        "extrema",
-        "unit_roots_quartic",
-    ] {
+    for f in ["thrust_coeffs", "thrust_at", "flat_coeffs", "extrema"] {
         assert!(text.contains(&format!("pub fn {f}")), "{f} missing");
+    }
+    assert!(text.contains("pub use crate::poly::{extrema, ladder, roots};"));
+}
+
+/// The hand-written root finders the generated code calls (`planner::poly`) are
+/// straight-line too: the whole constraint evaluation runs in bounded time.
+#[test]
+fn runtime_root_finders_have_no_loops() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../planner/src/poly");
+    for name in ["roots.rs", "extrema.rs", "ladder.rs"] {
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        let file: syn::File = syn::parse_str(&text).unwrap();
+        assert!(
+            codegen::has_no_loops(&file),
+            "planner/src/poly/{name} contains a loop"
+        );
+        assert!(
+            text.contains("pub fn unit_roots") || name == "extrema.rs",
+            "{name}"
+        );
     }
 }
 

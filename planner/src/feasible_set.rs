@@ -17,7 +17,7 @@ use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
 use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
-use crate::generated::Extremum;
+use crate::poly::extrema::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::search::{

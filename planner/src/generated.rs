@@ -9,8 +9,8 @@ pub(crate) mod code {
     include!(concat!(env!("OUT_DIR"), "/generated.rs"));
 }
 
-pub use code::extrema::Extremum;
-pub use code::roots::unit_roots_quartic;
+pub use crate::poly::extrema::Extremum;
+pub use crate::poly::roots::unit_roots_quartic;
 pub(crate) use code::{bern8, extrema::extrema_cubic, sa37, sa59, GAUSS_LEGENDRE};
 
 /// Degrees 5/9: thrust quintics in tau.

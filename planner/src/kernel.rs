@@ -1,6 +1,6 @@
 //! The interface between the solver and the generated constraint code of one degree pair.
 
-use crate::generated::Extremum;
+use crate::poly::extrema::Extremum;
 use crate::FlatState;
 
 /// Powers of `s = 1/t_f` in the thrust coefficients: `0..=4` for both degree pairs.

@@ -25,6 +25,9 @@
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
+#[cfg(test)]
+extern crate std;
+
 mod angles;
 mod build;
 mod energy;
@@ -34,6 +37,7 @@ mod generated;
 mod kernel;
 mod mission;
 mod plan;
+mod poly;
 mod search;
 mod small_angle;
 mod thrust;

@@ -4,7 +4,7 @@
 //! [`crate::search`], with these constraints as part of the family in `feasible_set`.
 
 use crate::error::{Constraint, Side};
-use crate::generated::Extremum;
+use crate::poly::extrema::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs};
 
 /// A mission's prepared constraints for one degree pair.

@@ -1,11 +1,11 @@
-// Closed-form real roots of polynomials of degree <= 4 on the unit interval, straight-line.
-//
-// Every function here takes coefficients lowest power first and returns *candidates*:
-// points of [0, 1] that include (to rounding) every real root of the polynomial in [0, 1].
-// A complex pair contributes its real part, so a near-double real root that rounding turned
-// complex is never lost; a candidate that is no root is harmless to a caller that evaluates a
-// function there. Each candidate is polished by guarded Newton steps on the original
-// polynomial. No loops, no allocation, no panics.
+//! Closed-form real roots of polynomials of degree <= 4 on the unit interval, straight-line.
+//!
+//! Every function here takes coefficients lowest power first and returns *candidates*:
+//! points of [0, 1] that include (to rounding) every real root of the polynomial in [0, 1].
+//! A complex pair contributes its real part, so a near-double real root that rounding turned
+//! complex is never lost; a candidate that is no root is harmless to a caller that evaluates a
+//! function there. Each candidate is polished by guarded Newton steps on the original
+//! polynomial. No loops, no allocation, no panics.
 
 /// Relative size under which a leading coefficient is treated as zero: the lower-degree
 /// formula then gives starting points for the roots in [0, 1] (the root the leading term
@@ -174,7 +174,10 @@ fn polish4(a: &[f64; 5], (x, f): (f64, f64)) -> (f64, f64) {
 /// Degrades to the cubic, quadratic and linear cases when leading coefficients vanish
 /// (relative to the largest); an identically zero polynomial gives all candidates 0.
 pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
-    let m = max_abs(max_abs(max_abs(max_abs(libm::fabs(a[0]), a[1]), a[2]), a[3]), a[4]);
+    let m = max_abs(
+        max_abs(max_abs(max_abs(libm::fabs(a[0]), a[1]), a[2]), a[3]),
+        a[4],
+    );
     let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
     let n = [a[0] * inv, a[1] * inv, a[2] * inv, a[3] * inv, a[4] * inv];
     let raw = if libm::fabs(n[4]) >= EPS_LEAD {
@@ -267,10 +270,18 @@ fn polish_unit2(n: &[f64; 3], x: f64) -> f64 {
     let d = 2.0 * n[2] * x + n[1];
     let y = if d != 0.0 { x - f / d } else { x };
     let fy = (n[2] * y + n[1]) * y + n[0];
-    let x = if y.is_finite() && libm::fabs(fy) < libm::fabs(f) { y } else { x };
+    let x = if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
+        y
+    } else {
+        x
+    };
     let f = (n[2] * x + n[1]) * x + n[0];
     let d = 2.0 * n[2] * x + n[1];
     let y = if d != 0.0 { x - f / d } else { x };
     let fy = (n[2] * y + n[1]) * y + n[0];
-    clamp01(if y.is_finite() && libm::fabs(fy) < libm::fabs(f) { y } else { x })
+    clamp01(if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
+        y
+    } else {
+        x
+    })
 }

@@ -1,6 +1,8 @@
-// The extrema of a polynomial over [0, 1], straight-line: the endpoints and the candidates
-// for the real roots of its derivative (closed form, see `roots`). Used for every rotor's
-// normalised thrust T_i(tau) at one t_f, (25)-(26).
+//! The extrema of a polynomial over [0, 1], straight-line: the endpoints and the candidates
+//! for the real roots of its derivative (closed form, see `roots`). Used for every rotor's
+//! normalised thrust T_i(tau) at one t_f, (25)-(26).
+
+use super::roots::*;
 
 /// A polynomial's smallest and largest value on [0, 1] and where they occur.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,7 +54,12 @@ pub fn extrema_quintic(p: &[f64; 6]) -> Extremum {
     let [c0, c1, c2, c3] = unit_roots_quartic(&d);
     let v0 = p[0];
     let v1 = horner5(p, 1.0);
-    let (w0, w1, w2, w3) = (horner5(p, c0), horner5(p, c1), horner5(p, c2), horner5(p, c3));
+    let (w0, w1, w2, w3) = (
+        horner5(p, c0),
+        horner5(p, c1),
+        horner5(p, c2),
+        horner5(p, c3),
+    );
     let hi = upd_max((v0, 0.0), v1, 1.0);
     let hi = upd_max(hi, w0, c0);
     let hi = upd_max(hi, w1, c1);

@@ -1,19 +1,22 @@
-// The derivative ladder: the real roots on [0, 1] of polynomials of degree 5 to 8,
-// straight-line (no loops, no allocation, no panics).
-//
-// The roots of p' split [0, 1] into pieces on which p is monotone, so each piece holds at
-// most one root of p, and one exactly when p changes sign over it. The ladder starts from the
-// closed-form roots of a quartic (`roots::unit_roots_quartic`) and climbs one degree at a
-// time: the quartic's roots bracket the monotone pieces of the quintic, whose roots bracket
-// those of the sextic, and so on. On a piece with a sign change the root is found by a
-// regula-falsi start and a fixed number of safeguarded Newton steps (a step that leaves the
-// current bracket is replaced by bisection; the bracket shrinks at every step). A piece
-// without a sign change returns the end with the smaller |p|, which is the root when p
-// touches zero there (a double root), and otherwise a harmless extra candidate.
-//
-// Results are candidates in the sense of `roots`: every real root in [0, 1] is among them
-// (to rounding), sorted ascending. Used for the extrema of the 5/9 pitch and roll septics
-// (31) and for the stationary points of the energy objectives (39)/(40).
+//! The derivative ladder: the real roots on [0, 1] of polynomials of degree 5 to 8,
+//! straight-line (no loops, no allocation, no panics).
+//!
+//! The roots of p' split [0, 1] into pieces on which p is monotone, so each piece holds at
+//! most one root of p, and one exactly when p changes sign over it. The ladder starts from the
+//! closed-form roots of a quartic (`roots::unit_roots_quartic`) and climbs one degree at a
+//! time: the quartic's roots bracket the monotone pieces of the quintic, whose roots bracket
+//! those of the sextic, and so on. On a piece with a sign change the root is found by a
+//! regula-falsi start and a fixed number of safeguarded Newton steps (a step that leaves the
+//! current bracket is replaced by bisection; the bracket shrinks at every step). A piece
+//! without a sign change returns the end with the smaller |p|, which is the root when p
+//! touches zero there (a double root), and otherwise a harmless extra candidate.
+//!
+//! Results are candidates in the sense of `roots`: every real root in [0, 1] is among them
+//! (to rounding), sorted ascending. Used for the extrema of the 5/9 pitch and roll septics
+//! (31) and for the stationary points of the energy objectives (39)/(40).
+
+use super::extrema::Extremum;
+use super::roots::*;
 
 #[inline(always)]
 fn lad_mm(a: f64, b: f64) -> (f64, f64) {
@@ -45,8 +48,7 @@ fn lad_ev6(p: &[f64; 6], x: f64) -> (f64, f64) {
 
 #[inline(always)]
 fn lad_ev7(p: &[f64; 7], x: f64) -> (f64, f64) {
-    let d = ((((6.0 * p[6] * x + 5.0 * p[5]) * x + 4.0 * p[4]) * x + 3.0 * p[3]) * x
-        + 2.0 * p[2])
+    let d = ((((6.0 * p[6] * x + 5.0 * p[5]) * x + 4.0 * p[4]) * x + 3.0 * p[3]) * x + 2.0 * p[2])
         * x
         + p[1];
     let f = (((((p[6] * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1]) * x + p[0];
@@ -61,8 +63,7 @@ fn lad_ev8(p: &[f64; 8], x: f64) -> (f64, f64) {
         + 2.0 * p[2])
         * x
         + p[1];
-    let f = ((((((p[7] * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1])
-        * x
+    let f = ((((((p[7] * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1]) * x
         + p[0];
     (f, d)
 }
@@ -77,8 +78,7 @@ fn lad_ev9(p: &[f64; 9], x: f64) -> (f64, f64) {
         + 2.0 * p[2])
         * x
         + p[1];
-    let f = (((((((p[8] * x + p[7]) * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x
-        + p[2])
+    let f = (((((((p[8] * x + p[7]) * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2])
         * x
         + p[1])
         * x
@@ -96,10 +96,18 @@ fn lad_step(fd: (f64, f64), lo: f64, hi: f64, x: f64, lo_neg: bool) -> (f64, f64
     if f == 0.0 {
         return (x, x, x, true);
     }
-    let (lo, hi) = if (f < 0.0) == lo_neg { (x, hi) } else { (lo, x) };
+    let (lo, hi) = if (f < 0.0) == lo_neg {
+        (x, hi)
+    } else {
+        (lo, x)
+    };
     let n = x - f / d;
     // Closed bracket: a converged step (n == x, now an end) is kept.
-    let n = if n >= lo && n <= hi { n } else { 0.5 * (lo + hi) };
+    let n = if n >= lo && n <= hi {
+        n
+    } else {
+        0.5 * (lo + hi)
+    };
     (lo, hi, n, libm::fabs(n - x) <= 1e-15)
 }
 

@@ -1,9 +1,9 @@
-//! The derivative ladder (templates/ladder.rs) against dense sign changes and bisection.
+//! The derivative ladder (ladder.rs) against dense sign changes and bisection.
 #![allow(dead_code)]
-include!("templates/roots.rs");
-include!("templates/extrema.rs");
-include!("templates/ladder.rs");
-use crate::test_util::{eval, from_roots, ref_roots, Lcg};
+use super::ladder::*;
+use super::test_util::{eval, from_roots, ref_roots, Lcg};
+use std::eprintln;
+use std::vec::Vec;
 
 fn random_poly(r: &mut Lcg, n: usize, case: usize) -> Vec<f64> {
     if case.is_multiple_of(2) {

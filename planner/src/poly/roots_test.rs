@@ -1,7 +1,9 @@
 #![allow(dead_code)]
-include!("templates/roots.rs");
-include!("templates/extrema.rs");
-use crate::test_util::{eval, from_roots, ref_roots, Lcg};
+use super::extrema::*;
+use super::roots::*;
+use super::test_util::{eval, from_roots, ref_roots, Lcg};
+use std::eprintln;
+use std::vec::Vec;
 
 #[test]
 fn quartic_candidates_cover_roots() {

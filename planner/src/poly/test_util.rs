@@ -1,5 +1,7 @@
-//! Helpers shared by the root-finder tests (templates and ladder).
+//! Helpers shared by the root-finder tests (closed forms and ladder).
 #![allow(dead_code)]
+use std::vec;
+use std::vec::Vec;
 
 pub fn eval(a: &[f64], x: f64) -> f64 {
     a.iter().rev().fold(0.0, |acc, c| acc * x + c)
