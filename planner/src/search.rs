@@ -71,10 +71,6 @@ impl<W: Copy> Carry<W> {
             self.n += 1;
         }
     }
-    /// The witnesses, in order.
-    pub fn as_slice(&self) -> &[W] {
-        &self.w[..self.n]
-    }
 }
 
 /// A family of constraints over `s`: what the walk needs of it.
@@ -96,7 +92,7 @@ pub(crate) trait Constraints {
     /// Where the witness polynomial of `w` takes the walk from `s` towards `end`.
     fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64) -> Step;
     /// The exact check at `s`: `true` if every constraint holds (against the true bounds);
-    /// otherwise the violated constraints' witnesses are pushed to `out`.
+    /// otherwise the violated constraints' witnesses are pushed to `out` (empty on entry).
     fn check(&self, at: &mut Self::At, s: f64, out: &mut Carry<Self::Witness>) -> bool;
     /// The asymptotic start: `s_0` with `(s_0, inf)` certified infeasible, and the witnesses
     /// that still fail at `s_0`.
@@ -116,9 +112,9 @@ pub(crate) enum Start<W> {
 }
 
 /// Outcome of the search for the largest feasible `s` (the minimal time).
-pub(crate) enum Largest<A> {
-    /// The largest feasible `s` in `[s_min, inf)`, and everything evaluated there.
-    Found(f64, A),
+pub(crate) enum Largest {
+    /// The largest feasible `s` in `[s_min, inf)` (everything evaluated there is in `at`).
+    Found(f64),
     /// No constraint depends on `s`.
     NoMotion,
     /// Certified: no feasible `s >= s_min`.
@@ -129,15 +125,16 @@ pub(crate) enum Largest<A> {
 
 /// The largest feasible `s >= s_min`: the walk down from the asymptotic start, which
 /// certifies everything above its answer infeasible.
-pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64) -> Largest<C::At> {
+#[inline]
+pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64, at: &mut C::At) -> Largest {
     match c.start() {
         Start::NoMotion => Largest::NoMotion,
         Start::Infeasible => Largest::Infeasible,
         Start::Unresolved => Largest::Budget(f64::INFINITY),
         // Below the horizon's end already (the walk would turn upwards).
         Start::At(s0, _) if !(s0 >= s_min) => Largest::Infeasible,
-        Start::At(s0, carry) => match walk(c, s0, s_min, carry) {
-            Walk::Found(s, at) => Largest::Found(s, at),
+        Start::At(s0, carry) => match walk(c, s0, s_min, carry, at) {
+            Walk::Found(s) => Largest::Found(s),
             Walk::Empty => Largest::Infeasible,
             Walk::Budget(s) => Largest::Budget(s),
         },
@@ -145,22 +142,25 @@ pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64) -> Largest<C::At> {
 }
 
 /// Outcome of a walk.
-pub(crate) enum Walk<A> {
-    /// The first feasible `s` on the way, and everything evaluated there.
-    Found(f64, A),
+pub(crate) enum Walk {
+    /// The first feasible `s` on the way (everything evaluated there is in the walk's `at`).
+    Found(f64),
     /// Certified: no feasible `s` between the start and the end.
     Empty,
     /// Budget exhausted at this `s`.
     Budget(f64),
 }
 
-/// The certified walk from `from` towards `end` (either direction; see the module).
+/// The certified walk from `from` towards `end` (either direction; see the module). `at`
+/// holds the family evaluated at the last `s` visited (at the answer, when one is found).
+#[inline]
 pub(crate) fn walk<C: Constraints>(
     c: &C,
     from: f64,
     end: f64,
     mut carry: Carry<C::Witness>,
-) -> Walk<C::At> {
+    at: &mut C::At,
+) -> Walk {
     let down = end < from;
     let mut s = from;
     for _ in 0..MAX_ITER {
@@ -174,59 +174,63 @@ pub(crate) fn walk<C: Constraints>(
                 next = r;
             }
         };
-        let mut at = c.at(s);
-        if let Some(step) = c.singular(&mut at, s, end) {
+        *at = c.at(s);
+        if let Some(step) = c.singular(at, s, end) {
             match step {
                 Step::To(r) => take(r),
                 Step::Never => return Walk::Empty,
                 Step::Stay => {}
             }
         } else {
-            let mut kept = Carry { n: 0, ..carry };
-            for w in carry.as_slice() {
-                if let Some(w) = c.refine(&mut at, w) {
-                    match c.step(&mut at, &w, s, end) {
+            // The carried witnesses that still refute s, compacted in place.
+            let mut kept = 0;
+            for k in 0..carry.n {
+                if let Some(w) = c.refine(at, &carry.w[k]) {
+                    match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            kept.push(w);
+                            carry.w[kept] = w;
+                            kept += 1;
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
             }
+            carry.n = kept;
             #[cfg(feature = "trace")]
-            if kept.n > 0 {
+            if kept > 0 {
                 extern crate std;
                 std::eprintln!(
-                    "s = {s:.15e} tf = {:.12} refuted by {} carried witness(es)",
-                    1.0 / s,
-                    kept.n
+                    "s = {s:.15e} tf = {:.12} refuted by {kept} carried witness(es)",
+                    1.0 / s
                 );
             }
-            if kept.n == 0 {
-                let mut violated = Carry { n: 0, ..carry };
-                let feasible = c.check(&mut at, s, &mut violated);
+            if kept == 0 {
+                let feasible = c.check(at, s, &mut carry);
                 #[cfg(feature = "trace")]
                 {
                     extern crate std;
                     std::eprintln!("s = {s:.15e} tf = {:.12} feasible: {feasible}", 1.0 / s);
                 }
                 if feasible {
-                    return Walk::Found(s, at);
+                    return Walk::Found(s);
                 }
-                for w in violated.as_slice() {
-                    match c.step(&mut at, w, s, end) {
+                // The violated constraints' witnesses that certify a step.
+                for k in 0..carry.n {
+                    let w = carry.w[k];
+                    match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            kept.push(*w);
+                            carry.w[kept] = w;
+                            kept += 1;
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
+                carry.n = kept;
             }
-            carry = kept;
         }
         if next == s {
             // Violated against the true bounds but not beyond rounding against the tightened
@@ -282,16 +286,15 @@ fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
 /// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
 /// `s`), or `None` if `q > 0` all the way to `end`.
 ///
-/// `q` is taken on `[s, end]` as `Q(sigma) = q(b + sigma (t - b))`, based at the end point
-/// `b` of smaller magnitude (a walk down to 0 only scales `q`, no shift cancels). A candidate
-/// counts where `Q` is at most the rounding of the shift and its evaluation,
-/// `64 eps sum_p |q_p| (|b| + |t - b| sigma)^p`; the root found is polished by two guarded
-/// Newton steps, so a root next to `s` is resolved to its own (tiny) distance, and the
-/// answer is never `s` itself.
-pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
-    let from_end = libm::fabs(end) < libm::fabs(s);
-    let (b, t) = if from_end { (end, s) } else { (s, end) };
-    let h = t - b;
+/// Downwards (`0 <= end < s`) `q` is only scaled, `Q(sigma) = q(s sigma)` (no shift cancels;
+/// a root below `end` ends the walk as `None` would); upwards it is shifted to `s` and scaled,
+/// `Q(sigma) = q(s + sigma (end - s))`. A candidate counts where `Q` is at most the rounding
+/// of the shift and its evaluation, `64 eps sum_p |q_p| (|b| + |h| sigma)^p` (`b` the base,
+/// `h` the scale). A root next to `s` (which the closed form may round onto it) is polished by
+/// two guarded Newton steps to its own tiny distance, and the answer is never `s` itself.
+fn nearest_root_at_scale(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
+    let down = end < s && end >= 0.0;
+    let (b, h) = if down { (0.0, s) } else { (s, end - s) };
     // Taylor shift to b, then scale.
     let mut c = *q;
     if b != 0.0 {
@@ -307,28 +310,149 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
         a[p] = c[p] * f;
         f *= h;
     }
-    // Distance in sigma from the current point (sigma = 1 when based at `end`, else 0).
-    let dist = |r: f64| if from_end { 1.0 - r } else { r };
+    // Distance in sigma from the current point (sigma = 1 downwards, else 0).
+    let dist = |r: f64| if down { 1.0 - r } else { r };
     let (ab, ah) = (libm::fabs(b), libm::fabs(h));
     let mut best = f64::INFINITY;
     let mut root = 0.0;
     for r in unit_roots_quartic(&a) {
         // A root that rounding put at (or clamped to) the current point is kept: it gives
         // the minimal step below.
-        if (0.0..=1.0).contains(&r) && dist(r) < best && horner(&a, r) <= rounding(q, ab + ah * r) {
-            best = dist(r);
-            root = r;
+        if (0.0..=1.0).contains(&r) && dist(r) < best {
+            let v = horner(&a, r);
+            if v <= 0.0 || v <= rounding(q, ab + ah * r) {
+                best = dist(r);
+                root = r;
+            }
         }
     }
     if best > 1.0 {
         return None;
     }
-    let root = newton_toward(&a, newton_toward(&a, root));
+    if best < 1e-8 {
+        root = newton_toward(&a, newton_toward(&a, root));
+    }
     // Never stay on the current point.
     let d = dist(root);
     let d = if d < 1e-15 { 1e-15 } else { d };
-    let root = if from_end { 1.0 - d } else { d };
+    let root = if down { 1.0 - d } else { d };
     Some(b + root * h)
+}
+
+/// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
+/// `s`), or `None` if `q > 0` all the way to `end` (see [`nearest_root_at_scale`]).
+///
+/// Downwards, a root far below `s` (or none) is re-examined: the closed form on `[0, s]`
+/// loses roots where the scaled coefficients are unbalanced (huge `s`, tiny high-order
+/// terms). `x` is halved from `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`;
+/// then the solve is repeated on `[0, x]`, at the root's own scale.
+pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
+    let r = nearest_root_at_scale(q, s, end);
+    let down = end < s && end >= 0.0;
+    let deep = match r {
+        Some(r) => r < 0.0625 * s,
+        None => true,
+    };
+    if !down || !deep {
+        return r;
+    }
+    let mut x = s;
+    for _ in 0..1100 {
+        let half = 0.5 * x;
+        if !(half > end && no_root_between(q, half, s)) {
+            break;
+        }
+        x = half;
+    }
+    if x == s {
+        // The closed form's answer stands (no certificate below s).
+        return r;
+    }
+    if 0.5 * x <= end && no_root_between(q, end, s) {
+        return None;
+    }
+    nearest_root_at_scale(q, x, end)
+}
+
+/// `q` has no root in `(a, b)` (`0 <= a < b`, `q(a), q(b) > 0`), by Descartes' rule on
+/// `(1 + u)^4 q((a + b u) / (1 + u))`: all its coefficients positive.
+fn no_root_between(q: &[f64; NS], a: f64, b: f64) -> bool {
+    // sum_k q_k (a + b u)^k (1 + u)^(4 - k), coefficients in u.
+    let mut out = [0.0; NS];
+    for (k, &qk) in q.iter().enumerate() {
+        let mut p = [0.0; NS];
+        p[0] = qk;
+        for (len, f) in (1..).zip(0..NS - 1) {
+            let (c0, c1) = if f < k { (a, b) } else { (1.0, 1.0) };
+            for j in (0..=len).rev() {
+                let hi = if j > 0 { p[j - 1] * c1 } else { 0.0 };
+                let lo = if j < len { p[j] * c0 } else { 0.0 };
+                p[j] = lo + hi;
+            }
+        }
+        for (o, v) in out.iter_mut().zip(p) {
+            *o += v;
+        }
+    }
+    out.iter().all(|&v| v > 0.0)
+}
+
+/// `q(x + t) = sum_k c_k t^k` has no negative coefficient and `c_0 > 0`: then `q > 0` on
+/// `[x, inf)` (Descartes' rule of signs).
+fn positive_beyond(q: &[f64; NS], x: f64) -> bool {
+    let mut c = *q;
+    for i in 0..NS - 1 {
+        for j in (i..NS - 1).rev() {
+            c[j] += x * c[j + 1];
+        }
+    }
+    c[0] > 0.0 && c.iter().all(|&v| v >= 0.0)
+}
+
+/// For a witness `q` with positive leading coefficient `q[top]`: an `s_0` with `q > 0` on
+/// `(s_0, inf)`, certified, as the largest root of `q` (`None`: no such root was found,
+/// `q` may have none).
+///
+/// The positive roots lie below Kioustelidis' bound `B = 2 max_{q_k < 0} |q_k / q_top|^(1 /
+/// (top - k))`; halving `x` from `B` while `q`'s Taylor coefficients at `x / 2` stay positive
+/// brings the search to a scale `x` within a factor 2 of the largest root, where the closed
+/// form is well conditioned. (One solve on the whole `[0, B]` lost roots far below `B`: a
+/// tiny move with moving ends has `q_4` tiny and `B` huge, issue 13.)
+pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
+    let lc = q[top];
+    if !(lc > 0.0) {
+        return None;
+    }
+    let mut l: f64 = 0.0;
+    for (k, &qk) in q.iter().enumerate().take(top) {
+        if qk < 0.0 {
+            let r = -qk / lc;
+            let r = match top - k {
+                1 => r,
+                2 => libm::sqrt(r),
+                3 => libm::cbrt(r),
+                _ => libm::sqrt(libm::sqrt(r)),
+            };
+            l = l.max(r);
+        }
+    }
+    if l == 0.0 {
+        // No negative coefficient: q > 0 for every s > 0.
+        return Some(0.0);
+    }
+    let mut x = 2.0 * l;
+    if !(x.is_finite() && positive_beyond(q, x)) {
+        return None;
+    }
+    for _ in 0..1100 {
+        let half = 0.5 * x;
+        if !(half > 0.0 && positive_beyond(q, half)) {
+            break;
+        }
+        x = half;
+    }
+    // q > 0 on [x, inf): the largest root lies below x.
+    Some(nearest_root_at_scale(q, x, 0.0).unwrap_or(0.0))
 }
 
 #[cfg(test)]
@@ -346,6 +470,34 @@ mod tests {
         let r = nearest_root(&q, 0.05, 0.2).unwrap();
         assert!((r - 0.1).abs() < 1e-14, "{r}");
         assert!(nearest_root(&q, 0.05, 0.08).is_none());
+    }
+
+    /// A tiny move with moving ends (verifier mission 26): `q_4` tiny, the largest root 0.78
+    /// far below the root bound 3.5e4 (one solve there returned 0.066).
+    #[test]
+    fn asymptotic_root_far_below_its_bound() {
+        let q = [
+            -0.1797882621132016,
+            0.27865190241556614,
+            -28.938005309329526,
+            36.80536666427759,
+            9.37030212415829e-8,
+        ];
+        let r = asymptotic_root(&q, 4).unwrap();
+        assert!(horner(&q, r).abs() < 1e-12, "{r}: {}", horner(&q, r));
+        assert!(horner(&q, r * (1.0 + 1e-9)) > 0.0 && r > 0.7, "{r}");
+    }
+
+    /// A root at 1e-2 far below the current point 1e5 (the energy mission with goal
+    /// y' = 1e6 m/s): found at its own scale, and the stretch above it is root-free.
+    #[test]
+    fn deep_roots_below_the_current_point_are_found() {
+        // q(s) = (s - 0.01)(s + 3) (1 + 1e-12 s^2): positive above 0.01.
+        let q = [-0.03, 2.99, 1.0 - 0.03e-12, 2.99e-12, 1e-12];
+        let r = nearest_root(&q, 1.0e5, 1e-3).unwrap();
+        assert!((r - 0.01).abs() < 1e-15, "{r}");
+        assert!(no_root_between(&q, 0.011, 1e5) && !no_root_between(&q, 0.009, 1e5));
+        assert!(nearest_root(&q, 1.0e5, 0.02).is_none_or(|r| r < 0.02));
     }
 
     /// The witness of issue 13 item 1: three candidates clamped onto the current point,
@@ -408,8 +560,9 @@ mod walk_tests {
                 frac: 1.0,
             },
             0.01,
+            &mut (),
         );
-        assert!(matches!(found, Largest::Found(s, ()) if s == 0.25));
+        assert!(matches!(found, Largest::Found(s) if s == 0.25));
         // Steps of 1% of the distance do not arrive within the budget.
         let slow = largest(
             &Toy {
@@ -417,6 +570,7 @@ mod walk_tests {
                 frac: 0.01,
             },
             0.01,
+            &mut (),
         );
         assert!(matches!(slow, Largest::Budget(s) if s > 0.25));
         // The horizon's end above s_star: certified infeasible.
@@ -426,6 +580,7 @@ mod walk_tests {
                 frac: 1.0,
             },
             0.5,
+            &mut (),
         );
         assert!(matches!(none, Largest::Infeasible));
     }
