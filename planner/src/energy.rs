@@ -160,14 +160,17 @@ fn no_root_on_unit(d: &[f64; NE]) -> bool {
     let mut row = [0.0; NE];
     row[0] = 1.0;
     for i in 0..NE {
-        if i > 0 {
-            for j in (1..=i).rev() {
+        // Loops over the whole row with a guard: bounds LLVM can prove (no panic path).
+        for j in (1..NE).rev() {
+            if j <= i {
                 row[j] += row[j - 1];
             }
         }
         let mut b = 0.0;
-        for j in 0..=i {
-            b += row[j] * a[j];
+        for j in 0..NE {
+            if j <= i {
+                b += row[j] * a[j];
+            }
         }
         pos &= b > 1e-12;
         neg &= b < -1e-12;
@@ -212,10 +215,16 @@ fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], 
     if no_root_on_unit(&d) {
         return (out, 0);
     }
+    // At most 8 candidates; the previous one is carried, not indexed (no panic path).
+    let mut last = f64::NEG_INFINITY;
     for r in code::ladder::unit_roots_octic(&d) {
-        if r > 0.0 && r < 1.0 && (n == 0 || lo + r * h > out[n - 1]) {
-            out[n] = lo + r * h;
-            n += 1;
+        let x = lo + r * h;
+        if r > 0.0 && r < 1.0 && (n == 0 || x > last) {
+            if let Some(slot) = out.get_mut(n) {
+                *slot = x;
+                last = x;
+                n += 1;
+            }
         }
     }
     (out, n)
@@ -236,9 +245,14 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     if top > lo {
         let (c, n) = stationary_points(&e, alpha, lo, top);
         // Pieces [pts[k], pts[k+1]] with their lower bound and search direction.
+        let n = n.min(c.len());
         let mut pts = [0.0; 10];
         pts[0] = lo;
-        pts[1..=n].copy_from_slice(&c[..n]);
+        for (i, &ci) in c.iter().enumerate() {
+            if i < n {
+                pts[i + 1] = ci;
+            }
+        }
         pts[n + 1] = top;
         let pieces = n + 1;
         let mut bound = [0.0; 9];
@@ -253,12 +267,19 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             bound[k] = if up[k] { fa } else { fb };
         }
         for _ in 0..pieces {
-            let mut k = usize::MAX;
+            let mut next: Option<usize> = None;
             for i in 0..pieces {
-                if !done[i] && (k == usize::MAX || bound[i] < bound[k]) {
-                    k = i;
+                let better = match next {
+                    None => true,
+                    Some(k) => bound[i] < bound[k],
+                };
+                if !done[i] && better {
+                    next = Some(i);
                 }
             }
+            let Some(k) = next else {
+                break;
+            };
             done[k] = true;
             if bound[k] >= best.0 {
                 break;

@@ -17,9 +17,9 @@ use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
 use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
-use crate::poly::extrema::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
+use crate::poly::extrema::Extremum;
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
@@ -117,10 +117,11 @@ fn worst<const NT: usize, const NA: usize>(
     let (constraint, violation, tau) = thrust_bounds::worst(f.p.lower, &f.p.upper, thrust);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {
-            let x = &thrust[rotor as usize];
+            let r = usize::from(rotor & 3);
+            let x = &thrust[r];
             match side {
                 Side::Lower => (x.min, f.p.lower),
-                Side::Upper => (x.max, f.p.upper[rotor as usize]),
+                Side::Upper => (x.max, f.p.upper[r]),
             }
         }
         _ => (0.0, 0.0),
@@ -174,6 +175,7 @@ fn thrust_witness<const NT: usize>(
     bound: f64,
     sign: f64,
 ) -> [f64; NS] {
+    let i = i & 3;
     let mut q = [0.0; NS];
     for (p, qp) in q.iter_mut().enumerate() {
         let mut acc = 0.0;
@@ -186,7 +188,7 @@ fn thrust_witness<const NT: usize>(
     q
 }
 
-/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`).
+/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll).
 fn angle_witness<const NA: usize>(
     a: &AngleCoeffs<NA>,
     k: usize,
@@ -194,6 +196,7 @@ fn angle_witness<const NA: usize>(
     bound: f64,
     sign: f64,
 ) -> [f64; NS] {
+    let k = k & 1;
     let mut q = [0.0; NS];
     for (p, qp) in q.iter_mut().enumerate() {
         let mut acc = 0.0;
@@ -227,8 +230,8 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
         match (w.idx as usize, w.upper) {
             (i @ 0..=3, true) => (1.0, self.p.upper[i] - TIGHTEN),
             (0..=3, false) => (-1.0, -(self.p.lower + TIGHTEN)),
-            (k, true) => (1.0, self.amax[k - 4] - TIGHTEN),
-            (k, false) => (-1.0, self.amax[k - 4] - TIGHTEN),
+            (k, true) => (1.0, self.amax[(k - 4) & 1] - TIGHTEN),
+            (k, false) => (-1.0, self.amax[(k - 4) & 1] - TIGHTEN),
         }
     }
 
@@ -389,9 +392,9 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
         let (tau, v) = if idx < 4 {
-            refine(&self.thrusts(at)[idx], w.tau, w.upper)
+            refine(&self.thrusts(at)[idx & 3], w.tau, w.upper)
         } else {
-            refine(&self.angles(at)[idx - 4], w.tau, w.upper)
+            refine(&self.angles(at)[(idx - 4) & 1], w.tau, w.upper)
         };
         let w = Witness { tau, ..*w };
         let (sign, b) = self.f.tight(&w);
@@ -451,15 +454,17 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
         let mut moving = false;
         for idx in 0..6 {
             let angle = idx >= 4;
-            if angle && !f.amax[idx - 4].is_finite() {
+            if angle && !f.amax[(idx - 4) & 1].is_finite() {
                 continue;
             }
+            // `get`: j runs to NA or NT by the kind of constraint (no panic path).
             let coef = |j: usize, p: usize| {
-                if angle {
-                    f.a[idx - 4][j][p]
+                let row = if angle {
+                    f.a[(idx - 4) & 1].get(j)
                 } else {
-                    f.p.c[idx][j][p]
-                }
+                    f.p.c[idx & 3].get(j)
+                };
+                row.and_then(|r| r.get(p)).copied().unwrap_or(0.0)
             };
             let nj = if angle { NA } else { NT };
             let base = if angle { 2 } else { 0 };
@@ -511,8 +516,10 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                 } else {
                     0.0
                 };
-                cands[n] = (w, q, est, top);
-                n += 1;
+                if let Some(c) = cands.get_mut(n) {
+                    *c = (w, q, est, top);
+                    n += 1;
+                }
             }
         }
         if !moving || n == 0 {
@@ -521,7 +528,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             return Start::NoMotion;
         }
         let mut best = 0;
-        for k in 1..n {
+        for k in 1..n.min(MAX_W) {
             if cands[k].2 < cands[best].2 {
                 best = k;
             }
@@ -532,7 +539,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             None => {
                 // Cauchy's bound on the roots (the leading coefficient was not positive or
                 // the certificate failed to rounding): the largest root below it.
-                let lc = libm::fabs(q[top]);
+                let lc = libm::fabs(q.get(top).copied().unwrap_or(f64::NAN));
                 let mut b: f64 = 0.0;
                 for &qp in q.iter().take(top) {
                     b = b.max(libm::fabs(qp / lc));

@@ -120,7 +120,9 @@ impl Default for Limits {
 impl Limits {
     /// The admissible interval `[lower, upper]` of rotor `i`'s normalised thrust (47).
     pub fn thrust_bounds(&self, rotor: usize) -> (f64, f64) {
-        (self.margin, 1.0 - self.loss[rotor] - self.margin)
+        // A rotor beyond 0..4 has no bounds (NaN), never a panic.
+        let loss = self.loss.get(rotor).copied().unwrap_or(f64::NAN);
+        (self.margin, 1.0 - loss - self.margin)
     }
 }
 

@@ -183,13 +183,19 @@ pub(crate) fn walk<C: Constraints>(
             }
         } else {
             // The carried witnesses that still refute s, compacted in place.
+            // (Bounds LLVM can prove: k < MAX_W, kept <= k; no panic path.)
             let mut kept = 0;
-            for k in 0..carry.n {
+            for k in 0..MAX_W {
+                if k >= carry.n {
+                    break;
+                }
                 if let Some(w) = c.refine(at, &carry.w[k]) {
                     match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            carry.w[kept] = w;
+                            if let Some(slot) = carry.w.get_mut(kept) {
+                                *slot = w;
+                            }
                             kept += 1;
                         }
                         Step::Never => return Walk::Empty,
@@ -217,12 +223,17 @@ pub(crate) fn walk<C: Constraints>(
                     return Walk::Found(s);
                 }
                 // The violated constraints' witnesses that certify a step.
-                for k in 0..carry.n {
+                for k in 0..MAX_W {
+                    if k >= carry.n {
+                        break;
+                    }
                     let w = carry.w[k];
                     match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            carry.w[kept] = w;
+                            if let Some(slot) = carry.w.get_mut(kept) {
+                                *slot = w;
+                            }
                             kept += 1;
                         }
                         Step::Never => return Walk::Empty,
@@ -419,7 +430,7 @@ fn positive_beyond(q: &[f64; NS], x: f64) -> bool {
 /// form is well conditioned. (One solve on the whole `[0, B]` lost roots far below `B`: a
 /// tiny move with moving ends has `q_4` tiny and `B` huge, issue 13.)
 pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
-    let lc = q[top];
+    let lc = *q.get(top)?;
     if !(lc > 0.0) {
         return None;
     }

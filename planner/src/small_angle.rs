@@ -389,7 +389,7 @@ macro_rules! small_angle_pair {
                     if !(l < f64::INFINITY) {
                         return None;
                     }
-                    let q = &grid[g0][first];
+                    let q = grid.get(g0).and_then(|row| row.get(first))?;
                     match bound_from_log(q, l) {
                         Some(b) => break (largest_root_below(q, b), first),
                         None => best[first].0 = f64::INFINITY,
@@ -414,13 +414,16 @@ macro_rules! small_angle_pair {
                             top = (q / d3, g);
                         }
                     }
-                    if top.0 > 0.0 {
-                        carry[n] = Witness {
+                    // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
+                    if let (true, Some(c), Some(qn)) =
+                        (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n))
+                    {
+                        *c = Witness {
                             rotor: (k - 1) / 2,
                             upper: k % 2 == 0,
                             tau: start_tau(top.1),
                         };
-                        qs[n] = grid[top.1][k];
+                        *qn = grid[top.1][k];
                         n += 1;
                     }
                 }
@@ -456,7 +459,7 @@ macro_rules! small_angle_pair {
             /// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
             /// `D > 0`); returns the point and `T_i` there.
             fn refine(a: &At, w: &Witness) -> (f64, f64) {
-                let (pi, ni) = (&a.p[w.rotor], &a.n[w.rotor]);
+                let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
                 let sign = if w.upper { 1.0 } else { -1.0 };
                 let mut x = w.tau;
                 let mut v = $code::t_at(pi, &a.d, x);
@@ -549,7 +552,7 @@ macro_rules! small_angle_pair {
             impl Family<'_> {
                 fn bound(&self, w: &Witness) -> (f64, f64) {
                     if w.upper {
-                        (self.0.upper[w.rotor] - TIGHTEN, 1.0)
+                        (self.0.upper[w.rotor & 3] - TIGHTEN, 1.0)
                     } else {
                         (self.0.lower + TIGHTEN, -1.0)
                     }
@@ -598,7 +601,7 @@ macro_rules! small_angle_pair {
                         }
                     };
                     let (b, sign) = self.bound(w);
-                    let r = largest_root_below(&thrust_witness(&pw[w.rotor], &d3, b, sign), s);
+                    let r = largest_root_below(&thrust_witness(&pw[w.rotor & 3], &d3, b, sign), s);
                     if r < s {
                         Step::To(r)
                     } else {
@@ -660,10 +663,11 @@ macro_rules! small_angle_pair {
                 let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, &ext);
                 let (value, bound) = match constraint {
                     Constraint::Thrust { rotor, side } => {
-                        let e = &ext[rotor as usize];
+                        let r = usize::from(rotor & 3);
+                        let e = &ext[r];
                         match side {
                             Side::Lower => (e.min, p.lower),
-                            Side::Upper => (e.max, p.upper[rotor as usize]),
+                            Side::Upper => (e.max, p.upper[r]),
                         }
                     }
                     _ => (slack_neg, 0.0),

@@ -4,8 +4,8 @@
 //! [`crate::search`], with these constraints as part of the family in `feasible_set`.
 
 use crate::error::{Constraint, Side};
-use crate::poly::extrema::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs};
+use crate::poly::extrema::Extremum;
 
 /// A mission's prepared constraints for one degree pair.
 pub(crate) struct Prepared<const NT: usize> {
