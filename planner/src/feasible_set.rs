@@ -20,11 +20,16 @@ use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
 use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
-use crate::generated::{unit_roots_quartic, Extremum};
+use crate::generated::Extremum;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
-use crate::min_time::{self, Prepared, Sweep, MAX_ITER, TIGHTEN};
+use crate::min_time::{self, Prepared};
 use crate::plan::{Binding, Plan};
+use crate::search::{
+    self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
+    MAX_W, REFUTE, TIGHTEN,
+};
 use crate::Mission;
+use core::marker::PhantomData;
 
 /// A mission's prepared constraints: thrusts, and pitch and roll.
 pub(crate) struct Feasible<const NT: usize, const NA: usize> {
@@ -58,7 +63,10 @@ pub(crate) fn prepare<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     let amax = angles::bounds(m);
     // The angle coefficients only when an angle is bounded (they are not used otherwise).
     let a = if amax[0].is_finite() || amax[1].is_finite() {
-        K::angle_coeffs(&m.start, &m.goal, &build::weights(m))
+        {
+            let (start, goal) = m.relative_ends();
+            K::angle_coeffs(&start, &goal, &build::weights(m))
+        }
     } else {
         [[[0.0; NS]; NA]; 2]
     };
@@ -76,39 +84,22 @@ const NONE: Extremum = Extremum {
     at_max: 0.0,
 };
 
-/// The exact extrema at one `s`: thrusts, and the angles that are bounded.
+/// The exact extrema at one `s`: thrusts, and the angles that are bounded; and the
+/// constraint closest to binding.
 pub(crate) struct Eval {
     pub thrust: [Extremum; 4],
     pub angle: [Extremum; 2],
+    /// The most violated constraint, or the one with the smallest slack.
+    pub worst: Worst,
 }
 
 pub(crate) fn eval<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Eval {
-    eval_with::<K, NT, NA>(f, s, min_time::all_extrema::<K, NT>(&f.p, s))
-}
-
-/// [`eval`] with the thrust extrema at `s` known.
-fn eval_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    s: f64,
-    thrust: [Extremum; 4],
-) -> Eval {
-    let angle = if f.angles_bounded() {
-        let t = K::angle_at(&f.a, s);
-        let e = |k: usize| {
-            if f.amax[k].is_finite() {
-                K::angle_extrema(&t[k])
-            } else {
-                NONE
-            }
-        };
-        [e(0), e(1)]
-    } else {
-        [NONE; 2]
-    };
-    Eval { thrust, angle }
+    let family = Family::<K, NT, NA>::of(f);
+    let mut at = family.at(s);
+    family.evaluate(&mut at)
 }
 
 /// The constraint with the largest violation (or smallest slack), its violation, abscissa
@@ -121,11 +112,15 @@ pub(crate) struct Worst {
     pub bound: f64,
 }
 
-pub(crate) fn worst<const NT: usize, const NA: usize>(f: &Feasible<NT, NA>, e: &Eval) -> Worst {
-    let (constraint, violation, tau) = min_time::worst(f.p.lower, &f.p.upper, &e.thrust);
+fn worst<const NT: usize, const NA: usize>(
+    f: &Feasible<NT, NA>,
+    thrust: &[Extremum; 4],
+    angle: &[Extremum; 2],
+) -> Worst {
+    let (constraint, violation, tau) = min_time::worst(f.p.lower, &f.p.upper, thrust);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {
-            let x = &e.thrust[rotor as usize];
+            let x = &thrust[rotor as usize];
             match side {
                 Side::Lower => (x.min, f.p.lower),
                 Side::Upper => (x.max, f.p.upper[rotor as usize]),
@@ -140,12 +135,11 @@ pub(crate) fn worst<const NT: usize, const NA: usize>(f: &Feasible<NT, NA>, e: &
         value,
         bound,
     };
-    for k in 0..2 {
+    for (k, x) in angle.iter().enumerate() {
         let b = f.amax[k];
         if !b.is_finite() {
             continue;
         }
-        let x = &e.angle[k];
         let mk = |side| {
             if k == 0 {
                 Constraint::Pitch { side }
@@ -215,84 +209,14 @@ fn angle_witness<const NA: usize>(
     q
 }
 
-fn horner(q: &[f64; NS], x: f64) -> f64 {
-    (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
-}
-
-/// One Newton step on `a` from `r`, kept only if it stays in `[0, 1]` and lowers `|a|`.
-fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
-    let f = horner(a, r);
-    let d = ((4.0 * a[4] * r + 3.0 * a[3]) * r + 2.0 * a[2]) * r + a[1];
-    let n = r - f / d;
-    if n.is_finite() && (0.0..=1.0).contains(&n) && horner(a, n).abs() < f.abs() {
-        n
-    } else {
-        r
-    }
-}
-
-/// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
-/// `s`), or `None` if `q > 0` all the way to `end`. Candidates that are no roots (complex real
-/// parts) are taken only where `q` is within rounding of 0, which only shortens the step.
-fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
-    let h = end - s;
-    // Taylor shift to s, then scale: Q(sigma) = q(s + sigma h), sigma in [0, 1].
-    let mut c = *q;
-    for i in 0..NS - 1 {
-        for j in (i..NS - 1).rev() {
-            c[j] += s * c[j + 1];
-        }
-    }
-    let mut a = [0.0; NS];
-    let mut f = 1.0;
-    let mut mag: f64 = 0.0;
-    for p in 0..NS {
-        a[p] = c[p] * f;
-        mag = mag.max(a[p].abs());
-        f *= h;
-    }
-    let tol = 1e-9 * mag;
-    let mut best = f64::INFINITY;
-    for r in unit_roots_quartic(&a) {
-        // A root that rounding put at (or clamped to) 0 is the current point: kept, it gives
-        // the minimal step below.
-        if r >= 0.0 && r < best && horner(&a, r) <= tol {
-            best = r;
-        }
-    }
-    if best > 1.0 {
-        return None;
-    }
-    // Two guarded Newton steps on Q itself: a root next to the current point, which the
-    // closed form may round onto 0, is resolved to its own (tiny) distance.
-    let best = newton_toward(&a, best);
-    let best = newton_toward(&a, best);
-    // Never stay on the current point.
-    let best = if best < 1e-15 { 1e-15 } else { best };
-    Some(s + best * h)
-}
-
-/// Outcome of a search.
-pub(crate) enum Search {
-    /// The feasible `s` found, and the exact extrema there.
-    Found(f64, Eval),
-    /// Certified: no feasible `s` in the interval.
-    Empty,
-    /// Budget exhausted at this `s`.
-    Budget(f64),
-}
-
 /// A constraint found violated at a known `tau`, carried to the next step of a search:
 /// `idx` 0..4 is a rotor's thrust, 4 and 5 are pitch and roll; `upper` the side.
 #[derive(Clone, Copy)]
-struct Witness {
-    idx: usize,
+pub(crate) struct Witness {
+    idx: u8,
     upper: bool,
     tau: f64,
 }
-
-/// At most every side of every constraint.
-const MAX_W: usize = 12;
 
 const NO_WITNESS: Witness = Witness {
     idx: 0,
@@ -303,7 +227,7 @@ const NO_WITNESS: Witness = Witness {
 impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
     /// `(sign, B)`: the witness fails against the tightened bound where `sign * v > B`.
     fn tight(&self, w: &Witness) -> (f64, f64) {
-        match (w.idx, w.upper) {
+        match (w.idx as usize, w.upper) {
             (i @ 0..=3, true) => (1.0, self.p.upper[i] - TIGHTEN),
             (0..=3, false) => (-1.0, -(self.p.lower + TIGHTEN)),
             (k, true) => (1.0, self.amax[k - 4] - TIGHTEN),
@@ -314,10 +238,11 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
     /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`.
     fn quartic(&self, w: &Witness) -> [f64; NS] {
         let (sign, b) = self.tight(w);
-        if w.idx < 4 {
-            thrust_witness(&self.p.c, w.idx, w.tau, sign * b, sign)
+        let idx = w.idx as usize;
+        if idx < 4 {
+            thrust_witness(&self.p.c, idx, w.tau, sign * b, sign)
         } else {
-            angle_witness(&self.a, w.idx - 4, w.tau, b, sign)
+            angle_witness(&self.a, idx - 4, w.tau, b, sign)
         }
     }
 }
@@ -353,164 +278,311 @@ fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
     (x, v)
 }
 
-/// The certified walk from `from` towards `end` (either direction) under every constraint.
-///
-/// The witnesses at hand (`carry`) are refined at the current `s` by Newton on `d/dtau` and,
-/// while one still fails (by more than 1e-13 against the tightened bound), their quartics
-/// step the walk past their certified-infeasible stretches (the farthest of their nearest
-/// roots; `Empty` when one fails all the way to `end`). Only when none fails are the exact
-/// extrema of every constraint computed: no violation is the only way to `Found`; otherwise
-/// the violated extrema are the next witnesses. `known`: the thrust extrema at `from`, if
-/// already computed.
-fn walk<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    from: f64,
-    end: f64,
-    mut carry: [Witness; MAX_W],
-    mut n_carry: usize,
-    mut known: Option<[Extremum; 4]>,
-) -> Search {
-    let down = end < from;
-    let mut s = from;
-    for _ in 0..MAX_ITER {
-        if s.is_nan() || (down && s < end) || (!down && s > end) {
-            return Search::Empty;
+/// `((tau, max), (tau, min))` of `c` on [0, 1], from a 9-point grid refined by Newton.
+fn grid_extremes<const N: usize>(c: &[f64; N]) -> ((f64, f64), (f64, f64)) {
+    let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
+    for k in 0..=8 {
+        let x = k as f64 / 8.0;
+        let v = eval2(c, x).0;
+        if v > hi.1 {
+            hi = (x, v);
         }
-        let mut next = s;
-        let mut take = |r: f64| {
-            if (down && r < next) || (!down && r > next) {
-                next = r;
-            }
-        };
-        let mut refuted = 0;
-        if n_carry > 0 {
-            let need_t = carry[..n_carry].iter().any(|w| w.idx < 4);
-            let need_a = carry[..n_carry].iter().any(|w| w.idx >= 4);
-            let t = if need_t {
-                K::thrust_at(&f.p.c, s)
-            } else {
-                [[0.0; NT]; 4]
-            };
-            let a = if need_a {
-                K::angle_at(&f.a, s)
-            } else {
-                [[0.0; NA]; 2]
-            };
-            for k in 0..n_carry {
-                let w = carry[k];
-                let (tau, v) = if w.idx < 4 {
-                    refine(&t[w.idx], w.tau, w.upper)
+        if v < lo.1 {
+            lo = (x, v);
+        }
+    }
+    (refine(c, hi.0, true), refine(c, lo.0, false))
+}
+
+/// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
+pub(crate) struct Family<'a, K, const NT: usize, const NA: usize> {
+    f: &'a Feasible<NT, NA>,
+    k: PhantomData<K>,
+}
+
+impl<'a, K, const NT: usize, const NA: usize> Family<'a, K, NT, NA> {
+    pub(crate) fn of(f: &'a Feasible<NT, NA>) -> Self {
+        Family { f, k: PhantomData }
+    }
+}
+
+/// The thrusts and angles in `tau` at one `s` (computed when first needed), and the exact
+/// extrema once checked.
+pub(crate) struct At<const NT: usize, const NA: usize> {
+    s: f64,
+    t: Option<[[f64; NT]; 4]>,
+    a: Option<[[f64; NA]; 2]>,
+    /// The exact extrema, after [`Constraints::check`].
+    pub eval: Option<Eval>,
+}
+
+impl<const NT: usize, const NA: usize> At<NT, NA> {
+    /// Nothing evaluated yet.
+    pub(crate) fn new() -> Self {
+        At {
+            s: 0.0,
+            t: None,
+            a: None,
+            eval: None,
+        }
+    }
+
+    /// The exact extrema at the walk's answer (computed there if the walk did not).
+    pub(crate) fn take_eval<K: FullKernel<NT, NA>>(&mut self, f: &Feasible<NT, NA>) -> Eval {
+        match self.eval.take() {
+            Some(e) => e,
+            None => eval::<K, NT, NA>(f, self.s),
+        }
+    }
+}
+
+impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, NA> {
+    fn thrusts<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NT]; 4] {
+        at.t.get_or_insert_with(|| K::thrust_at(&self.f.p.c, at.s))
+    }
+    fn angles<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NA]; 2] {
+        at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
+    }
+
+    /// The exact extrema of every constraint at `at.s`.
+    #[inline]
+    fn evaluate(&self, at: &mut At<NT, NA>) -> Eval {
+        let t = self.thrusts(at);
+        let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
+        let f = self.f;
+        let angle = if f.angles_bounded() {
+            let a = self.angles(at);
+            let e = |k: usize| {
+                if f.amax[k].is_finite() {
+                    K::angle_extrema(&a[k])
                 } else {
-                    refine(&a[w.idx - 4], w.tau, w.upper)
-                };
-                let w = Witness { tau, ..w };
-                let (sign, b) = f.tight(&w);
-                if sign * v - b > 1e-13 {
-                    match nearest_root(&f.quartic(&w), s, end) {
-                        Some(r) => take(r),
-                        None => return Search::Empty,
-                    }
-                    carry[refuted] = w;
-                    refuted += 1;
+                    NONE
                 }
-            }
-        }
-        n_carry = refuted;
-        if refuted == 0 {
-            let e = match known.take() {
-                Some(thrust) if s == from => eval_with::<K, NT, NA>(f, s, thrust),
-                _ => eval::<K, NT, NA>(f, s),
             };
-            let w = worst(f, &e);
-            #[cfg(feature = "trace")]
-            {
-                extern crate std;
-                std::eprintln!(
-                    "walk s = {s:.15e} tf = {:.12} v = {:e} {:?}",
-                    1.0 / s,
-                    w.violation,
-                    w.constraint
-                );
-            }
-            if w.violation <= 0.0 {
-                return Search::Found(s, e);
-            }
+            [e(0), e(1)]
+        } else {
+            [NONE; 2]
+        };
+        let worst = worst(f, &thrust, &angle);
+        Eval {
+            thrust,
+            angle,
+            worst,
+        }
+    }
+}
+
+impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
+    for Family<'_, K, NT, NA>
+{
+    type Witness = Witness;
+    type At = At<NT, NA>;
+
+    #[inline]
+    fn at(&self, s: f64) -> At<NT, NA> {
+        At {
+            s,
+            t: None,
+            a: None,
+            eval: None,
+        }
+    }
+
+    #[inline]
+    fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
+        let idx = w.idx as usize;
+        let (tau, v) = if idx < 4 {
+            refine(&self.thrusts(at)[idx], w.tau, w.upper)
+        } else {
+            refine(&self.angles(at)[idx - 4], w.tau, w.upper)
+        };
+        let w = Witness { tau, ..*w };
+        let (sign, b) = self.f.tight(&w);
+        (sign * v - b > REFUTE).then_some(w)
+    }
+
+    fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
+        match nearest_root(&self.f.quartic(w), s, end) {
+            Some(r) => Step::To(r),
+            None => Step::Never,
+        }
+    }
+
+    #[inline]
+    fn check(&self, at: &mut At<NT, NA>, _s: f64, out: &mut Carry<Witness>) -> bool {
+        let f = self.f;
+        let e = self.evaluate(at);
+        let feasible = e.worst.violation <= 0.0;
+        if !feasible {
             // Witnesses of the constraints violated against the true bounds, aimed at the
             // tightened ones: each quartic is then clearly positive at `s`.
-            let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| -> bool {
-                if !violated {
-                    return true;
+            let mut add = |idx: usize, upper: bool, tau: f64, violated: bool| {
+                if violated {
+                    let idx = idx as u8;
+                    out.push(Witness { idx, upper, tau });
                 }
-                let w = Witness { idx, upper, tau };
-                match nearest_root(&f.quartic(&w), s, end) {
-                    Some(r) => take(r),
-                    None => return false,
-                }
-                carry[n_carry] = w;
-                n_carry += 1;
-                true
             };
-            let mut open = true;
             for (i, x) in e.thrust.iter().enumerate() {
-                open &= add(i, true, x.at_max, x.max > f.p.upper[i]);
-                open &= add(i, false, x.at_min, x.min < f.p.lower);
+                add(i, true, x.at_max, x.max > f.p.upper[i]);
+                add(i, false, x.at_min, x.min < f.p.lower);
             }
             for k in 0..2 {
                 let (b, x) = (f.amax[k], &e.angle[k]);
                 if b.is_finite() {
-                    open &= add(4 + k, true, x.at_max, x.max > b);
-                    open &= add(4 + k, false, x.at_min, x.min < -b);
+                    add(4 + k, true, x.at_max, x.max > b);
+                    add(4 + k, false, x.at_min, x.min < -b);
                 }
             }
-            if !open {
-                return Search::Empty;
+        }
+        at.eval = Some(e);
+        feasible
+    }
+
+    /// The start from `s = infinity` under every constraint: for each constraint, the
+    /// coefficient polynomial of its highest power of `s` (above the bound's own power: 0 for
+    /// a thrust, 2 for an angle, see `angles`) is positive (negative) somewhere unless it
+    /// vanishes; at such a `tau_a` (its extreme value: closed form for a cubic, else on a
+    /// 9-point grid refined by Newton) the upper (lower) bound fails for every `s` beyond the
+    /// largest root of the witness quartic. Any one witness certifies `(root, inf)`; the one
+    /// taken has the smallest root as estimated from its two dominant terms, and only its
+    /// quartic is solved. The others that still fail at the start are carried into the walk.
+    fn start(&self) -> Start<Witness> {
+        let f = self.f;
+        // (witness, quartic, estimate, top)
+        let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
+        let mut n = 0;
+        let mut moving = false;
+        for idx in 0..6 {
+            let angle = idx >= 4;
+            if angle && !f.amax[idx - 4].is_finite() {
+                continue;
+            }
+            let coef = |j: usize, p: usize| {
+                if angle {
+                    f.a[idx - 4][j][p]
+                } else {
+                    f.p.c[idx][j][p]
+                }
+            };
+            let nj = if angle { NA } else { NT };
+            let base = if angle { 2 } else { 0 };
+            let mut top = 0;
+            for pw in 1..NS {
+                if (0..nj).any(|j| coef(j, pw) != 0.0) {
+                    top = pw;
+                }
+            }
+            if !angle && top > 0 {
+                moving = true;
+            }
+            if top <= base {
+                continue;
+            }
+            let (hi, lo) = if angle {
+                grid_extremes(&core::array::from_fn::<f64, NA, _>(|j| coef(j, top)))
+            } else if NT <= 4 {
+                // A cubic: its closed-form extrema are cheaper than a grid.
+                let e = K::extrema(&core::array::from_fn(|j| coef(j, top)));
+                ((e.at_max, e.max), (e.at_min, e.min))
+            } else {
+                grid_extremes(&core::array::from_fn::<f64, NT, _>(|j| coef(j, top)))
+            };
+            let upper_finite = angle || f.p.upper[idx].is_finite();
+            for (ok, upper, (tau, val)) in [
+                (hi.1 > 0.0 && upper_finite, true, hi),
+                (lo.1 < 0.0, false, lo),
+            ] {
+                if !ok {
+                    continue;
+                }
+                let w = Witness {
+                    idx: idx as u8,
+                    upper,
+                    tau,
+                };
+                let q = f.quartic(&w);
+                // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
+                let lead = libm::fabs(val);
+                let est = if q[base] < 0.0 {
+                    let r = -q[base] / lead;
+                    match top - base {
+                        1 => r,
+                        2 => libm::sqrt(r),
+                        3 => libm::cbrt(r),
+                        _ => libm::sqrt(libm::sqrt(r)),
+                    }
+                } else {
+                    0.0
+                };
+                cands[n] = (w, q, est, top);
+                n += 1;
             }
         }
-        #[cfg(feature = "trace")]
-        if refuted > 0 {
-            extern crate std;
-            std::eprintln!(
-                "walk s = {s:.15e} tf = {:.12} refuted by {refuted} carried witness(es)",
-                1.0 / s
-            );
+        if !moving || n == 0 {
+            // No thrust depends on `s`, or every highest-power polynomial vanished on the
+            // grid: treated as no motion.
+            return Start::NoMotion;
         }
-        if next == s {
-            // Violated against the true bounds but not the tightened ones: rounding only.
-            next = if down {
-                s * (1.0 - 1e-15)
-            } else {
-                s * (1.0 + 1e-15)
-            };
+        let mut best = 0;
+        for k in 1..n {
+            if cands[k].2 < cands[best].2 {
+                best = k;
+            }
         }
-        s = next;
+        let (_, q, _, top) = cands[best];
+        let s0 = match asymptotic_root(&q, top) {
+            Some(s0) => s0,
+            None => {
+                // Cauchy's bound on the roots (the leading coefficient was not positive or
+                // the certificate failed to rounding): the largest root below it.
+                let lc = libm::fabs(q[top]);
+                let mut b: f64 = 0.0;
+                for &qp in q.iter().take(top) {
+                    b = b.max(libm::fabs(qp / lc));
+                }
+                match nearest_root(&q, 1.0 + b, 0.0) {
+                    Some(s0) => s0,
+                    None => return Start::Infeasible,
+                }
+            }
+        };
+        let mut carry = Carry::empty(NO_WITNESS);
+        for (k, c) in cands.iter().enumerate().take(n) {
+            if k == best || horner(&c.1, s0) > 0.0 {
+                carry.push(c.0);
+            }
+        }
+        Start::At(s0, carry)
     }
-    Search::Budget(s)
 }
 
-/// The largest feasible `s` in `[lo, hi]`.
+/// The largest feasible `s` in `[lo, hi]`, walking down from `hi` (`at`: the extrema there).
 pub(crate) fn search_down<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     hi: f64,
     lo: f64,
-) -> Search {
-    walk::<K, NT, NA>(f, hi, lo, [NO_WITNESS; MAX_W], 0, None)
+    at: &mut At<NT, NA>,
+) -> Walk {
+    let family = Family::<K, NT, NA>::of(f);
+    search::walk(&family, hi, lo, Carry::empty(NO_WITNESS), at)
 }
 
-/// The smallest feasible `s` in `[lo, hi]`.
+/// The smallest feasible `s` in `[lo, hi]`, walking up from `lo` (`at`: the extrema there).
 pub(crate) fn search_up<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     f: &Feasible<NT, NA>,
     lo: f64,
     hi: f64,
-) -> Search {
-    walk::<K, NT, NA>(f, lo, hi, [NO_WITNESS; MAX_W], 0, None)
+    at: &mut At<NT, NA>,
+) -> Walk {
+    let family = Family::<K, NT, NA>::of(f);
+    search::walk(&family, lo, hi, Carry::empty(NO_WITNESS), at)
 }
 
 fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
 ) -> PlanError {
-    let e = eval::<K, NT, NA>(f, 1.0 / m.horizon);
-    let w = worst(f, &e);
+    let w = eval::<K, NT, NA>(f, 1.0 / m.horizon).worst;
     PlanError::NoFeasibleTime {
         horizon: m.horizon,
         constraint: w.constraint,
@@ -518,162 +590,19 @@ fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     }
 }
 
-/// The start of the walk from `s = infinity` under every constraint (as `min_time`'s sweep
-/// does for the thrusts alone): for each constraint, the coefficient polynomial of its highest
-/// power of `s` (above the bound's own power: 0 for a thrust, 2 for an angle, see `angles`)
-/// is positive (negative) somewhere unless it vanishes; at such a `tau_a` (its extreme value
-/// on a 9-point grid, refined by Newton) the upper (lower) bound fails for every `s` beyond
-/// the largest root of the witness quartic. Any one witness certifies `(root, inf)`; the one
-/// taken has the smallest root as estimated from its two dominant terms, and only its quartic
-/// is solved. The others that still fail at the start are carried into the walk.
-///
-/// `Err(true)`: no thrust depends on `s`; `Err(false)`: certified infeasible for all `s > 0`.
-fn asymptotic_start<const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-) -> Result<(f64, [Witness; MAX_W], usize), bool> {
-    // (witness, quartic, estimate, top)
-    let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
-    let mut n = 0;
-    let mut moving = false;
-    for idx in 0..6 {
-        let angle = idx >= 4;
-        if angle && !f.amax[idx - 4].is_finite() {
-            continue;
-        }
-        let coef = |j: usize, p: usize| {
-            if angle {
-                f.a[idx - 4][j][p]
-            } else {
-                f.p.c[idx][j][p]
-            }
-        };
-        let nj = if angle { NA } else { NT };
-        let base = if angle { 2 } else { 0 };
-        let mut top = 0;
-        for pw in 1..NS {
-            if (0..nj).any(|j| coef(j, pw) != 0.0) {
-                top = pw;
-            }
-        }
-        if !angle && top > 0 {
-            moving = true;
-        }
-        if top <= base {
-            continue;
-        }
-        // At most 8 coefficients in tau (the 5/9 angles); the rest stay 0.
-        let mut lead = [0.0; 8];
-        for (j, l) in lead.iter_mut().enumerate().take(nj) {
-            *l = coef(j, top);
-        }
-        let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
-        for k in 0..=8 {
-            let x = k as f64 / 8.0;
-            let v = eval2(&lead, x).0;
-            if v > hi.1 {
-                hi = (x, v);
-            }
-            if v < lo.1 {
-                lo = (x, v);
-            }
-        }
-        let hi = refine(&lead, hi.0, true);
-        let lo = refine(&lead, lo.0, false);
-        let upper_finite = angle || f.p.upper[idx].is_finite();
-        for (ok, upper, (tau, val)) in [
-            (hi.1 > 0.0 && upper_finite, true, hi),
-            (lo.1 < 0.0, false, lo),
-        ] {
-            if !ok {
-                continue;
-            }
-            let w = Witness { idx, upper, tau };
-            let q = f.quartic(&w);
-            // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
-            let est = if q[base] < 0.0 {
-                let r = -q[base] / libm::fabs(val);
-                match top - base {
-                    1 => r,
-                    2 => libm::sqrt(r),
-                    3 => libm::cbrt(r),
-                    _ => libm::sqrt(libm::sqrt(r)),
-                }
-            } else {
-                0.0
-            };
-            cands[n] = (w, q, est, top);
-            n += 1;
-        }
-    }
-    if !moving {
-        return Err(true);
-    }
-    if n == 0 {
-        // Every highest-power polynomial vanished on the grid: start from the horizon's
-        // other end is impossible; treat as no motion (as `min_time` does).
-        return Err(true);
-    }
-    let mut best = 0;
-    for k in 1..n {
-        if cands[k].2 < cands[best].2 {
-            best = k;
-        }
-    }
-    let (_, q, _, top) = cands[best];
-    // Cauchy bound on the positive roots (leading coefficient q[top] > 0 at tau_a).
-    let lc = q[top];
-    let mut b: f64 = 0.0;
-    for &qp in q.iter().take(top) {
-        b = b.max(libm::fabs(qp / lc));
-    }
-    let Some(s0) = nearest_root(&q, 1.0 + b, 0.0) else {
-        return Err(false);
-    };
-    let mut carry = [NO_WITNESS; MAX_W];
-    let mut m = 0;
-    for (k, c) in cands.iter().enumerate().take(n) {
-        if k == best || horner(&c.1, s0) > 0.0 {
-            carry[m] = c.0;
-            m += 1;
-        }
-    }
-    Ok((s0, carry, m))
-}
-
-/// The largest feasible `s` (the minimal time) and the exact extrema there. Thrusts only:
-/// the sweep of `min_time`. With pitch or roll bounded: the walk under every constraint from
-/// the joint asymptotic start, which certifies everything above its answer infeasible.
+/// The largest feasible `s` (the minimal time) under every constraint, and the exact
+/// extrema there.
+#[inline]
 pub(crate) fn largest_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
 ) -> Result<(f64, Eval), PlanError> {
-    let s_min = 1.0 / m.horizon;
-    if !f.angles_bounded() {
-        return match min_time::sweep::<K, NT>(&f.p, s_min, MAX_ITER) {
-            Sweep::Feasible(s, thrust) => Ok((
-                s,
-                Eval {
-                    thrust,
-                    angle: [NONE; 2],
-                },
-            )),
-            Sweep::NoMotion => Err(PlanError::NoMotion),
-            Sweep::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
-            Sweep::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
-        };
-    }
-    let (s0, carry, n) = match asymptotic_start(f) {
-        Ok(x) => x,
-        Err(true) => return Err(PlanError::NoMotion),
-        Err(false) => return Err(no_feasible::<K, NT, NA>(m, f)),
-    };
-    if s0 < s_min {
-        return Err(no_feasible::<K, NT, NA>(m, f));
-    }
-    match walk::<K, NT, NA>(f, s0, s_min, carry, n, None) {
-        Search::Found(s, e) => Ok((s, e)),
-        Search::Empty => Err(no_feasible::<K, NT, NA>(m, f)),
-        Search::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    let mut at = At::new();
+    match search::largest(&Family::<K, NT, NA>::of(f), 1.0 / m.horizon, &mut at) {
+        Largest::Found(s) => Ok((s, at.take_eval::<K>(f))),
+        Largest::NoMotion => Err(PlanError::NoMotion),
+        Largest::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
+        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
     }
 }
 
@@ -684,46 +613,37 @@ pub(crate) fn min_time<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     angles::check_boundary(m)?;
     let f = prepare::<K, NT, NA>(m);
     let (s, e) = largest_feasible::<K, NT, NA>(m, &f)?;
-    Ok(assemble_with::<K, NT, NA>(m, &f, s, &e, None))
+    Ok(assemble_with::<K, NT, NA>(m, s, &e))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
-/// and the generated energy index `J(t_f)`.
+/// and the energy index `J(t_f)` of (34) by the generated primitive (37) (as
+/// [`crate::EnergyIndex::at`]).
 pub(crate) fn assemble<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
     f: &Feasible<NT, NA>,
     s: f64,
 ) -> Plan {
-    if !f.angles_bounded() {
-        // The thrusts decide the binding constraint alone.
-        let mut plan = build::assemble::<K, NT>(m, &f.p, s);
-        plan.energy = crate::energy::energy_of::<K>(m, plan.tf);
-        return plan;
-    }
-    assemble_with::<K, NT, NA>(m, f, s, &eval::<K, NT, NA>(f, s), None)
+    assemble_with::<K, NT, NA>(m, s, &eval::<K, NT, NA>(f, s))
 }
 
-/// [`assemble`] with the extrema at `s` (and the energy coefficients, if at hand) known.
+/// [`assemble`] with the extrema at `s` known.
 pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
     m: &Mission,
-    f: &Feasible<NT, NA>,
     s: f64,
     e: &Eval,
-    energy: Option<&[f64; crate::energy::NE]>,
 ) -> Plan {
-    let mut plan = build::assemble_with::<K, NT>(m, &f.p, s, e.thrust);
-    let w = worst(f, e);
-    plan.binding = Binding {
+    let tf = 1.0 / s;
+    let w = &e.worst;
+    let binding = Binding {
         constraint: w.constraint,
-        time: w.tau * plan.tf,
+        time: w.tau * tf,
         value: w.value,
         bound: w.bound,
     };
-    plan.energy = match energy {
-        Some(c) => K::energy_at(c, plan.tf),
-        None => crate::energy::energy_of::<K>(m, plan.tf),
-    };
-    plan
+    let energy = crate::energy::energy_of::<K>(m, tf);
+    let flat = build::flat_coeffs::<K, NT>(m, tf);
+    build::plan_from(m, tf, &flat, &e.thrust, binding, energy)
 }
 
 /// The plan at `s`, bounds not enforced.
@@ -733,22 +653,4 @@ pub(crate) fn at<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Plan {
     let f = prepare::<K, NT, NA>(m);
     assemble::<K, NT, NA>(m, &f, s)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nearest_root_of_a_quartic_in_both_directions() {
-        // q(s) = s^4 - 0.25 s^2 = s^2 (s - 0.5)(s + 0.5): positive above 0.5.
-        let q = [0.0, 0.0, -0.25, 0.0, 1.0];
-        let r = nearest_root(&q, 0.9, 0.01).unwrap();
-        assert!((r - 0.5).abs() < 1e-14, "{r}");
-        // q(s) = (s - 0.1)(s - 0.3) negative between: from 0.05 upwards, root at 0.1.
-        let q = [0.03, -0.4, 1.0, 0.0, 0.0];
-        let r = nearest_root(&q, 0.05, 0.2).unwrap();
-        assert!((r - 0.1).abs() < 1e-14, "{r}");
-        assert!(nearest_root(&q, 0.05, 0.08).is_none());
-    }
 }
