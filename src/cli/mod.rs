@@ -12,6 +12,7 @@
 //! 2 bad input (unreadable or malformed mission file, a value the planner refuses as
 //! input, bad command line).
 
+pub mod batch;
 mod plan;
 mod summary;
 

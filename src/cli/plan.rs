@@ -1,11 +1,9 @@
 //! `quadplan plan`: one mission file, or a batch of JSON missions on stdin (`--jsonl`).
 
-use std::fmt::Write as _;
-use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use serde::Serialize;
 
 use super::summary::PlanSummary;
 use super::{io_failure, plan_error_exit_code, print_error, EXIT_BAD_INPUT};
@@ -58,9 +56,7 @@ pub enum ExportFormat {
 /// Run `quadplan plan`; returns the exit code.
 pub fn run(args: &PlanArgs) -> i32 {
     if args.jsonl {
-        let stdin = io::stdin().lock();
-        let stdout = io::stdout().lock();
-        return match batch(stdin, stdout) {
+        return match super::batch::batch(io::stdin(), io::stdout().lock()) {
             Ok(()) => 0,
             Err(e) => io_failure(&e),
         };
@@ -205,87 +201,6 @@ fn read_mission(path: &PathBuf) -> Result<(String, String), String> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {name}: {e}"))?;
     Ok((name, text))
-}
-
-/// A line of a batch that has no plan.
-#[derive(Serialize)]
-struct LineError<'a> {
-    /// The mission file error or the planner's `Display`.
-    error: &'a str,
-    /// `"input"` (malformed mission, or input the planner refuses) or `"plan"` (no plan).
-    kind: &'static str,
-    /// 1-based line of the input.
-    line: u64,
-}
-
-/// The `--jsonl` loop: every non-empty input line gives exactly one output line.
-///
-/// Output is buffered and flushed whenever the input has no more lines waiting, so a
-/// caller that writes one line and waits for the answer is served at once, and a large
-/// batch is written in large blocks.
-pub fn batch<R: Read, W: Write>(input: R, output: W) -> io::Result<()> {
-    let mut input = BufReader::with_capacity(1 << 16, input);
-    let mut out = BufWriter::with_capacity(1 << 16, output);
-    let mut line = Vec::with_capacity(1024);
-    let mut message = String::new();
-    let mut number = 0u64;
-    loop {
-        if input.buffer().is_empty() {
-            out.flush()?;
-        }
-        line.clear();
-        if input.read_until(b'\n', &mut line)? == 0 {
-            break;
-        }
-        number += 1;
-        let text = match std::str::from_utf8(&line) {
-            Ok(t) => t.trim(),
-            Err(e) => {
-                message.clear();
-                let _ = write!(message, "line is not UTF-8: {e}");
-                write_error(&mut out, &message, "input", number)?;
-                continue;
-            }
-        };
-        if text.is_empty() {
-            continue;
-        }
-        match mission_file::parse_route_json(text) {
-            Err(e) => {
-                message.clear();
-                let _ = write!(message, "{e}");
-                write_error(&mut out, &message, "input", number)?;
-            }
-            Ok(route) => match Trajectory::plan(route) {
-                Ok(t) => {
-                    serde_json::to_writer(&mut out, &PlanSummary::from_trajectory(&t))?;
-                    out.write_all(b"\n")?;
-                }
-                Err(e) => {
-                    let (text, code) = route_error(&e);
-                    message.clear();
-                    message.push_str(&text);
-                    let kind = if code == EXIT_BAD_INPUT {
-                        "input"
-                    } else {
-                        "plan"
-                    };
-                    write_error(&mut out, &message, kind, number)?;
-                }
-            },
-        }
-    }
-    out.flush()
-}
-
-fn write_error<W: Write>(
-    out: &mut W,
-    error: &str,
-    kind: &'static str,
-    line: u64,
-) -> io::Result<()> {
-    serde_json::to_writer(&mut *out, &LineError { error, kind, line })?;
-    out.write_all(b"\n")
 }
 
 /// `quadplan plan MISSION --unconstrained-energy [--json]`: the unconstrained minimal-energy

@@ -35,6 +35,11 @@ pub fn decode_toml_as<T: DeserializeOwned>(text: &str) -> Result<T, MissionFileE
 
 /// Decode one JSON mission without converting it.
 pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
+    // Most missions decode: only a failing one is decoded again, tracking the path of the
+    // field for its message (the tracking costs a third of the decoding).
+    if let Ok(file) = serde_json::from_str::<MissionFile>(text) {
+        return Ok(file);
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     let file: MissionFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = path_string(e.path());
