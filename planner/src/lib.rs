@@ -39,6 +39,7 @@ mod small_angle;
 mod thrust;
 mod validate;
 mod vehicle;
+pub mod verify;
 
 pub use angles::{AngleConstraints, AngleExtrema};
 pub use energy::{unconstrained_energy_optimum, EnergyIndex, EnergyOptimum, Violation};

@@ -6,6 +6,7 @@
 //! quadplan plan MISSION.toml      plan one mission, for a person
 //! quadplan plan MISSION.toml --json
 //! quadplan plan --jsonl           one JSON mission per stdin line, one JSON result per line
+//! quadplan validate --missions N --seed S [--json]   certify N random missions' answers
 //! ```
 //!
 //! Exit codes: 0 success; 1 the planner found no plan (infeasible, hover impossible ...);
@@ -14,6 +15,7 @@
 
 mod plan;
 mod summary;
+pub mod validate;
 
 use std::ffi::OsString;
 use std::io::{self, Write};
@@ -53,6 +55,10 @@ pub enum Command {
     /// Reproduce the paper's Table I: computing time of the planning approaches (§VI), 100 runs
     /// per cell, medians of repeated batches, beside the paper's.
     Table1(crate::baselines::cmd::Table1Args),
+    /// Plan random missions across everything the planner supports and certify each answer:
+    /// every bound on all of [0, t_f] (planner::verify), the minimality of t_f, every "no
+    /// plan" re-checked; prints the counts (exit 1 when a count that must be 0 is not).
+    Validate(validate::ValidateArgs),
 }
 
 /// Entry point of the binary; returns the process exit code.
@@ -79,6 +85,7 @@ where
         Some(Command::Plan(args)) => plan::run(&args),
         Some(Command::Simulate(args)) => crate::sim::cmd::run(&args),
         Some(Command::Table1(args)) => crate::baselines::cmd::run(&args),
+        Some(Command::Validate(args)) => validate::run(&args),
     }
 }
 

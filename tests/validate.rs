@@ -1,0 +1,70 @@
+//! `quadplan validate`: the counts of a run (what CI checks: 10^4 random missions, every plan
+//! certified, every "no plan" confirmed, nothing else tolerated).
+
+use std::process::Command;
+
+use serde_json::Value;
+
+const BIN: &str = env!("CARGO_BIN_EXE_quadplan");
+
+fn validate(missions: u64, seed: u64) -> (i32, Value) {
+    let out = Command::new(BIN)
+        .args([
+            "validate",
+            "--missions",
+            &missions.to_string(),
+            "--seed",
+            &seed.to_string(),
+            "--json",
+        ])
+        .output()
+        .expect("run quadplan");
+    let v: Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    (out.status.code().expect("exit code"), v)
+}
+
+#[test]
+fn validate_json_has_the_documented_counts() {
+    let (code, v) = validate(200, 7);
+    for key in [
+        "missions",
+        "planned",
+        "no_plan",
+        "violations",
+        "not_minimal",
+        "not_converged",
+        "unverified",
+        "wrong_no_plan",
+        "refused",
+        "seconds",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}: {v}");
+    }
+    assert_eq!(v["missions"], 200);
+    let n = |k: &str| v[k].as_u64().unwrap();
+    assert_eq!(
+        n("planned") + n("no_plan") + n("not_converged") + n("refused"),
+        200
+    );
+    let bad = n("violations") + n("not_minimal") + n("not_converged") + n("unverified");
+    let bad = bad + n("wrong_no_plan") + n("refused");
+    assert_eq!(code == 0, bad == 0, "exit status {code} with {v}");
+}
+
+/// The CI run: 10^4 missions, nothing tolerated.
+#[test]
+fn validate_ten_thousand_missions_finds_nothing_wrong() {
+    let (code, v) = validate(10_000, 0);
+    let failures = &v["failures"];
+    for k in [
+        "violations",
+        "not_minimal",
+        "not_converged",
+        "unverified",
+        "wrong_no_plan",
+        "refused",
+    ] {
+        assert_eq!(v[k], 0, "{k} in {v:#}\nfailures: {failures:#}");
+    }
+    assert_eq!(code, 0);
+}
