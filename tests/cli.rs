@@ -567,3 +567,20 @@ fn energy_and_small_angle_missions_through_the_cli() {
     let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
     assert!((v["tf"].as_f64().unwrap() - 6.8820).abs() < 1e-4, "{v}");
 }
+
+/// Issue 13 item 6: `margin = -0.0` is the margin 0 and never prints as `-0`.
+#[test]
+fn margin_minus_zero_prints_as_zero() {
+    let dir = std::env::temp_dir().join(format!("quadplan-minus-zero-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("m.toml");
+    std::fs::write(&path, format!("{GOAL}[limits]\nmargin = -0.0\n")).unwrap();
+    let p = path.to_str().unwrap();
+    let text = quadplan(&["plan", p], "");
+    assert_eq!(text.code, 0, "{}", text.stderr);
+    assert!(text.stdout.contains("margin 0,"), "{}", text.stdout);
+    assert!(!text.stdout.contains("-0"), "{}", text.stdout);
+    let json = quadplan(&["plan", p, "--json"], "");
+    assert!(!json.stdout.contains("-0.0"), "{}", json.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -160,6 +160,22 @@ pub enum PlanError {
     },
 }
 
+/// A number for a message: plain decimal where that is short, else scientific (`1e-200`, not
+/// two hundred digits), and `0` for `-0`.
+pub(crate) struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = if self.0 == 0.0 { 0.0 } else { self.0 };
+        let a = libm::fabs(v);
+        if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 impl fmt::Display for PlanError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
@@ -173,7 +189,7 @@ impl fmt::Display for PlanError {
                 if let Some(i) = index {
                     write!(f, "[{i}]")?;
                 }
-                write!(f, " = {value}: must be {requirement}")
+                write!(f, " = {}: must be {requirement}", Num(value))
             }
             PlanError::TooManyDerivatives {
                 field,
@@ -193,8 +209,10 @@ impl fmt::Display for PlanError {
                 max_loss,
             } => write!(
                 f,
-                "hover impossible: rotor {} with loss {loss} and margin {margin} cannot give the hover thrust {hover_thrust:.6} (largest loss with this margin: {max_loss:.6}, (46))",
-                rotor + 1
+                "hover impossible: rotor {} with loss {} and margin {} cannot give the hover thrust {hover_thrust:.6} (largest loss with this margin: {max_loss:.6}, (46))",
+                rotor + 1,
+                Num(loss),
+                Num(margin)
             ),
             PlanError::BoundaryViolation {
                 end,
@@ -204,12 +222,14 @@ impl fmt::Display for PlanError {
                 upper,
             } => write!(
                 f,
-                "the {} state already violates rotor {}'s bounds: thrust {thrust:.6} outside [{lower}, {upper}]",
+                "the {} state already violates rotor {}'s bounds: thrust {thrust:.6} outside [{}, {}]",
                 match end {
                     End::Start => "start",
                     End::Goal => "goal",
                 },
-                rotor + 1
+                rotor + 1,
+                Num(lower),
+                Num(upper)
             ),
             PlanError::BoundaryAngleViolation {
                 end,
@@ -218,11 +238,12 @@ impl fmt::Display for PlanError {
                 bound,
             } => write!(
                 f,
-                "the {} state already violates the {constraint}: angle {angle:.6} rad beyond {bound} rad",
+                "the {} state already violates the {constraint}: angle {angle:.6} rad beyond {} rad",
                 match end {
                     End::Start => "start",
                     End::Goal => "goal",
-                }
+                },
+                Num(bound)
             ),
             PlanError::NoFeasibleTime {
                 horizon,
@@ -230,7 +251,8 @@ impl fmt::Display for PlanError {
                 violation,
             } => write!(
                 f,
-                "no feasible t_f up to the horizon {horizon} s: at the horizon the {constraint} is still violated by {violation:.3e}"
+                "no feasible t_f up to the horizon {} s: at the horizon the {constraint} is still violated by {violation:.3e}",
+                Num(horizon)
             ),
             PlanError::NoMotion => write!(
                 f,
@@ -238,14 +260,16 @@ impl fmt::Display for PlanError {
             ),
             PlanError::CollectiveThrustNotPositive { tf, value } => write!(
                 f,
-                "model (5) is singular: F1'' + g reaches {value:.6} <= 0 at t_f = {tf} s"
+                "model (5) is singular: F1'' + g reaches {value:.6} <= 0 at t_f = {} s",
+                Num(tf)
             ),
             PlanError::Unsupported { feature } => {
                 write!(f, "{feature} is not implemented yet")
             }
             PlanError::NotConverged { tf } => write!(
                 f,
-                "the t_f search did not settle within its iteration budget (last candidate {tf} s)"
+                "the t_f search did not settle within its iteration budget (last candidate {} s)",
+                Num(tf)
             ),
         }
     }

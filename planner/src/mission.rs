@@ -119,8 +119,9 @@ impl Default for Limits {
 
 impl Limits {
     /// The admissible interval `[lower, upper]` of rotor `i`'s normalised thrust (47).
+    /// (`+ 0.0` makes a margin of `-0` the bound `0`.)
     pub fn thrust_bounds(&self, rotor: usize) -> (f64, f64) {
-        (self.margin, 1.0 - self.loss[rotor] - self.margin)
+        (self.margin + 0.0, 1.0 - self.loss[rotor] - self.margin)
     }
 }
 
@@ -128,6 +129,26 @@ impl Limits {
 pub const DEFAULT_HORIZON: f64 = 1000.0;
 
 /// A planning problem: from `start` at `t0 = 0` to `goal` at `t_f`.
+///
+/// # Accepted values
+///
+/// The planner answers for missions inside these ranges and refuses the rest with
+/// [`crate::PlanError::InvalidInput`], naming the field, the value and the range:
+///
+/// | field | range |
+/// |---|---|
+/// | every entry of `start` and `goal` (positions, derivatives, yaw) | `[-1e6, 1e6]` (m, m/s, ..., rad) |
+/// | `vehicle.mass` | `[1e-3, 1e4]` kg |
+/// | `vehicle.arm` | `[1e-3, 1e2]` m |
+/// | `vehicle.inertia` | `[1e-6, 1e6]` kg m^2 each |
+/// | `vehicle.yaw_moment` | `[1e-4, 1e4]` |
+/// | `vehicle.thrust_max` | `[1e-3, 1e7]` N |
+/// | `vehicle.gravity` | `[1e-2, 1e3]` m/s^2 |
+/// | `horizon` | `[1e-3, 1e6]` s |
+/// | `limits.margin` | `[0, 0.5)` |
+/// | `limits.loss` | `[0, 1)` each |
+/// | `limits.pitch_max`, `limits.roll_max` | `[1e-6, pi/2]` rad |
+/// | `objective` weighted `alpha` | `[0, 1]` |
 ///
 /// ```
 /// use planner::{Mission, FlatState};

@@ -30,6 +30,54 @@ fn positive(field: &'static str, index: Option<u8>, v: f64) -> Result<(), PlanEr
     }
 }
 
+/// The documented ranges of the mission's numbers ([`crate::Mission`]): `(min, max, requirement)`.
+pub(crate) mod range {
+    /// Largest magnitude of a state entry (position, derivative, yaw), m, m/s, ... rad.
+    pub const STATE_MAX: f64 = 1e6;
+    /// `vehicle.mass`, kg.
+    pub const MASS: (f64, f64, &str) = (1e-3, 1e4, "in [1e-3, 1e4] kg (the documented range)");
+    /// `vehicle.arm`, m.
+    pub const ARM: (f64, f64, &str) = (1e-3, 1e2, "in [1e-3, 1e2] m (the documented range)");
+    /// `vehicle.inertia`, kg m^2.
+    pub const INERTIA: (f64, f64, &str) =
+        (1e-6, 1e6, "in [1e-6, 1e6] kg m^2 (the documented range)");
+    /// `vehicle.yaw_moment` (C of (2)).
+    pub const YAW_MOMENT: (f64, f64, &str) = (1e-4, 1e4, "in [1e-4, 1e4] (the documented range)");
+    /// `vehicle.thrust_max`, N.
+    pub const THRUST_MAX: (f64, f64, &str) = (1e-3, 1e7, "in [1e-3, 1e7] N (the documented range)");
+    /// `vehicle.gravity`, m/s^2.
+    pub const GRAVITY: (f64, f64, &str) =
+        (1e-2, 1e3, "in [1e-2, 1e3] m/s^2 (the documented range)");
+    /// `horizon`, s.
+    pub const HORIZON: (f64, f64, &str) = (1e-3, 1e6, "in [1e-3, 1e6] s (the documented range)");
+    /// `limits.pitch_max`, `limits.roll_max`, rad.
+    pub const ANGLE: (f64, f64, &str) = (
+        1e-6,
+        core::f64::consts::FRAC_PI_2,
+        "in [1e-6, pi/2] rad (the documented range)",
+    );
+}
+
+/// `v` positive and finite, then inside its documented range.
+fn in_range(
+    field: &'static str,
+    index: Option<u8>,
+    v: f64,
+    (lo, hi, requirement): (f64, f64, &'static str),
+) -> Result<(), PlanError> {
+    positive(field, index, v)?;
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidInput {
+            field,
+            index,
+            value: v,
+            requirement,
+        })
+    }
+}
+
 fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(), PlanError> {
     let axes: [(&'static str, &[f64], usize); 4] = [
         (fields[0], &s.x, degrees.k_xy()),
@@ -40,6 +88,15 @@ fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(
     for (field, values, k) in axes {
         for (i, &v) in values.iter().enumerate() {
             finite(field, Some(i as u8), v)?;
+            let a = libm::fabs(v);
+            if a > range::STATE_MAX {
+                return Err(PlanError::InvalidInput {
+                    field,
+                    index: Some(i as u8),
+                    value: v,
+                    requirement: "in [-1e6, 1e6] (the documented range)",
+                });
+            }
             if i > k && v != 0.0 {
                 return Err(PlanError::TooManyDerivatives {
                     field,
@@ -56,15 +113,15 @@ fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(
 /// Check everything about `m` that does not depend on `t_f`.
 pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
     let v = &m.vehicle;
-    positive("vehicle.mass", None, v.mass)?;
-    positive("vehicle.arm", None, v.arm)?;
+    in_range("vehicle.mass", None, v.mass, range::MASS)?;
+    in_range("vehicle.arm", None, v.arm, range::ARM)?;
     for (i, &j) in v.inertia.iter().enumerate() {
-        positive("vehicle.inertia", Some(i as u8), j)?;
+        in_range("vehicle.inertia", Some(i as u8), j, range::INERTIA)?;
     }
-    positive("vehicle.yaw_moment", None, v.yaw_moment)?;
-    positive("vehicle.thrust_max", None, v.thrust_max)?;
-    positive("vehicle.gravity", None, v.gravity)?;
-    positive("horizon", None, m.horizon)?;
+    in_range("vehicle.yaw_moment", None, v.yaw_moment, range::YAW_MOMENT)?;
+    in_range("vehicle.thrust_max", None, v.thrust_max, range::THRUST_MAX)?;
+    in_range("vehicle.gravity", None, v.gravity, range::GRAVITY)?;
+    in_range("horizon", None, m.horizon, range::HORIZON)?;
     let l = &m.limits;
     if !(l.margin.is_finite() && (0.0..0.5).contains(&l.margin)) {
         return Err(PlanError::InvalidInput {
@@ -85,10 +142,10 @@ pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
         }
     }
     if let Some(p) = l.pitch_max {
-        positive("limits.pitch_max", None, p)?;
+        in_range("limits.pitch_max", None, p, range::ANGLE)?;
     }
     if let Some(r) = l.roll_max {
-        positive("limits.roll_max", None, r)?;
+        in_range("limits.roll_max", None, r, range::ANGLE)?;
     }
     if let Objective::Weighted(a) = m.objective {
         if !(a.is_finite() && (0.0..=1.0).contains(&a)) {

@@ -18,27 +18,42 @@
 //!   The verifier first proves `D > 0` on `[0, 1]`, then `P_i - rho D^3 >= 0` and
 //!   `(1 - delta_i - rho) D^3 - P_i >= 0`, all polynomials in `tau`.
 //!
-//! Every polynomial is computed in interval arithmetic and converted to the Bernstein basis
-//! on `[0, 1]`; its range over a cell lies in the hull of its Bernstein coefficients, and de
+//! Every polynomial is computed in ball arithmetic and converted to the Bernstein basis on
+//! `[0, 1]`; its range over a cell lies in the hull of its Bernstein coefficients, and de
 //! Casteljau halving gives the coefficients on each half. A cell is accepted when the hull is
 //! `>= 0`; a violation is proved by a point (a cell end, whose value is the first or last
-//! Bernstein coefficient, or a sample) whose whole interval is `< 0`.
+//! Bernstein coefficient, or a sample) whose whole ball is `< 0`.
 //!
 //! # Rounding-error analysis
 //!
-//! Rust has no directed rounding, so each interval operation rounds to nearest and then
-//! widens each end by one ulp (`next_down` of the lower end, `next_up` of the upper). IEEE 754
-//! `+ - * /` are correctly rounded: the exact result `r` of an operation on two floats lies
-//! within half an ulp of the rounded `fl(r)`, hence in `[next_down(fl(r)), next_up(fl(r))]`
-//! (also across a binade boundary, where the spacing below is half the spacing above, and in
-//! the subnormal range, where the spacing is 2^-1074; an overflow to `inf` keeps `inf` as the
-//! upper end and `f64::MAX` below the exact value). The interval operations take the exact
-//! operation's range over the operands' intervals (`min`/`max` of the four products for `*`),
-//! so by induction every computed interval contains the exact real value of the expression of
-//! the plan's coefficients (which are floats, hence exact inputs), of `s = 1/t_f`, of the
-//! vehicle's parameters and of the bounds. A NaN (`inf - inf`, `0 * inf`) makes the verdict
-//! [`Verdict::Undecided`]. The verdicts are therefore statements about real numbers: the
-//! trajectory these coefficients define, in exact arithmetic, keeps (or breaks) the bound.
+//! The plan's coefficients are floats, hence exact inputs; so are the vehicle's parameters, the
+//! limits and `t_f`. Every quantity derived from them is a *ball* `(m1 + m2) +- r`: a
+//! double-double midpoint and a radius such that the exact real value lies in
+//! `[m1 + m2 - r, m1 + m2 + r]`. Rust has no directed rounding, so the radius is a proven bound
+//! under IEEE 754 round-to-nearest (each `+ - * /` within `2^-53` relative of its exact result,
+//! plus at most `2^-1074` absolute on underflow):
+//!
+//! - TwoSum (Knuth) and TwoProduct (Dekker's split, `|a|, |b| < 1e290`) are exact; beyond
+//!   `1e290` a ball becomes NaN, and a NaN anywhere makes the verdict [`Verdict::Undecided`].
+//! - Sum: `(s, e) = TwoSum(x1, y1)`, `t = (e + x2) + y2` (two roundings: error
+//!   `<= 2^-52 (|e| + |x2| + |y2|)`), then an exact TwoSum; radius `rx + ry + 2.3e-16 (...)`.
+//! - Product: `(p, e) = TwoProduct(x1, y1)`, `t = ((e + x1 y2) + x2 y1) + x2 y2` (six
+//!   roundings: error `<= 4.6e-16 (|e| + |x1 y2| + |x2 y1| + |x2 y2|)`), radius
+//!   `|x| ry + |y| rx + rx ry` plus that error.
+//! - Reciprocal: `q1 = 1/x1`, `q2 = (1 - q1 (x1 + x2)) / x1` with the residual from TwoProduct;
+//!   error `<= |q2| (|x2/x1| + 9.2e-16)`, and `rx / low^2` for the radius (`low` a lower bound
+//!   of `|x|`); refused (NaN) unless `low > 0`.
+//! - Every radius is itself computed in floats from at most eight nonnegative terms, each
+//!   rounding within `2^-53`; multiplying by `1 + 2e-15` and adding `1e-290` (underflow) makes
+//!   it an upper bound.
+//! - Lower and upper ends of a ball for comparisons: `next_down(next_down(m1 + m2) - r)` and the
+//!   mirror (`next_down` / `next_up` step one float, which covers one rounding to nearest).
+//!
+//! By induction every ball contains the exact value of its expression, so the verdicts are
+//! statements about real numbers: the trajectory these coefficients define keeps (or breaks)
+//! the bound. The radii stay near `1e-30` relative to the terms, so a slack is decided when it
+//! exceeds about `1e-28` of the thrusts' power-basis coefficients; below that (or at a slack of
+//! exactly 0) the verdict is [`Verdict::Undecided`] after [`MAX_DEPTH`] halvings.
 //!
 //! What is *not* proved: that the coefficients are the interpolant of the mission's boundary
 //! states ([`Certificate::boundary_mismatch`] checks that to a relative 1e-8, in the

@@ -132,7 +132,9 @@ impl PlanSummary {
         let _ = writeln!(
             s,
             "planning  degrees {degrees}, {model}, {objective}, margin {}, horizon {} s",
-            mission.limits.margin, mission.horizon
+            // `+ 0.0`: a margin of -0 prints as 0.
+            mission.limits.margin + 0.0,
+            mission.horizon
         );
         let _ = writeln!(s);
         let _ = writeln!(
