@@ -4,6 +4,9 @@
 
 use planner::{plan, unconstrained_energy_optimum, verify, Degrees, Mission, Model, PlanError};
 
+/// Changes one field of a mission.
+type Setter = Box<dyn Fn(&mut Mission)>;
+
 fn refused(m: &Mission, field: &str) -> String {
     match plan(m) {
         Err(e @ PlanError::InvalidInput { field: f, .. }) => {
@@ -38,7 +41,7 @@ fn answered(m: &Mission) {
 #[test]
 fn documented_range_refuses_extreme_magnitudes_with_the_field() {
     let base = Mission::table_i(Degrees::D5_9);
-    let cases: Vec<(&str, Box<dyn Fn(&mut Mission)>)> = vec![
+    let cases: Vec<(&str, Setter)> = vec![
         ("goal.x", Box::new(|m| m.goal.x[0] = 1e308)),
         ("goal.x", Box::new(|m| m.goal.x[0] = 1e303)),
         ("goal.x", Box::new(|m| m.goal.x[0] = 1.000001e6)),
@@ -112,7 +115,7 @@ fn documented_range_messages_print_short_numbers() {
 #[test]
 fn documented_range_ends_are_answered() {
     let base = Mission::table_i(Degrees::D5_9);
-    let ends: Vec<Box<dyn Fn(&mut Mission)>> = vec![
+    let ends: Vec<Setter> = vec![
         Box::new(|m| m.goal.x[0] = 1e6),
         Box::new(|m| m.goal.x[0] = -1e6),
         Box::new(|m| m.goal.y[0] = 1e-12),
