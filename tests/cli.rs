@@ -11,12 +11,16 @@ use serde_json::Value;
 const GOAL: &str = "[goal]\nx = [20.0]\ny = [30.0]\nz = [4.0]\n";
 
 /// `quadplan plan -` with the TOML mission on stdin; asserts the failure's exit code and
-/// that stderr is the one line `error: <start>...`.
+/// that stderr is the one line `error: <stdin>: <start>...` (every refusal names the file).
 fn plan_fails(toml: &str, code: i32, start: &str) -> String {
     let out = quadplan(&["plan", "-"], toml);
     assert_eq!(out.code, code, "stderr: {}", out.stderr);
     assert!(out.stdout.is_empty(), "{}", out.stdout);
     assert_eq!(out.stderr.lines().count(), 1, "{}", out.stderr);
+    let start = match start.strip_prefix("<stdin>: ") {
+        Some(rest) => format!("<stdin>: {rest}"),
+        None => format!("<stdin>: {start}"),
+    };
     assert!(
         out.stderr.starts_with(&format!("error: {start}")),
         "expected `error: {start}...`, got {}",
@@ -552,6 +556,128 @@ fn margin_minus_zero_prints_as_zero() {
     assert!(text.stdout.contains("margin 0,"), "{}", text.stdout);
     assert!(!text.stdout.contains("-0"), "{}", text.stdout);
     let json = quadplan(&["plan", p, "--json"], "");
-    assert!(!json.stdout.contains("-0.0"), "{}", json.stdout);
+    assert!(
+        json.stdout.contains("\"thrust_lower\":[0.0,0.0,0.0,0.0]"),
+        "{}",
+        json.stdout
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- issue 13 item 6: input strictness and limits ----
+
+fn jsonl(input: &str) -> Vec<Value> {
+    let out = quadplan(&["plan", "--jsonl"], input);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    out.stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn json_refuses_arrays_in_place_of_objects() {
+    let lines = jsonl(concat!(
+        "[null, null, null, null, null, null, {\"x\": [20]}]\n",
+        "{\"goal\": {\"x\": [20]}, \"limits\": [0.2]}\n",
+        "{\"goal\": [[20]]}\n",
+        "{\"goal\": {\"x\": [20]}, \"waypoints\": [[1]]}\n",
+    ));
+    let fields = ["mission", "limits", "goal", "waypoints[0]"];
+    for (l, field) in lines.iter().zip(fields) {
+        assert_eq!(l["kind"], "input", "{l}");
+        let e = l["error"].as_str().unwrap();
+        assert!(e.starts_with(&format!("{field}: expected a table")), "{e}");
+    }
+    plan_fails(
+        &format!("vehicle = [2.0, 0.2]\n{GOAL}"),
+        2,
+        "vehicle: expected a table (a TOML table), found a list",
+    );
+}
+
+#[test]
+fn mission_size_limit_per_file_and_per_jsonl_line() {
+    // A line beyond 1 MiB is refused by itself; the batch goes on.
+    let long = format!("{{\"goal\": {{\"x\": [{}1]}}}}\n", "1,".repeat(600_000));
+    let lines = jsonl(&format!("{long}{{\"goal\": {{\"x\": [20]}}}}\n"));
+    assert_eq!(lines.len(), 2);
+    let e = lines[0]["error"].as_str().unwrap();
+    assert!(
+        e.contains("more than the limit of 1048576 bytes (1 MiB)"),
+        "{e}"
+    );
+    assert!(lines[1]["tf"].as_f64().is_some(), "{}", lines[1]);
+    // A file beyond 1 MiB (stdin here), and a device that never ends.
+    plan_fails(
+        &format!("# {}\n{GOAL}", "x".repeat(1 << 20)),
+        2,
+        "<stdin>: the mission is more than 1048576 bytes (1 MiB), the limit",
+    );
+    if std::path::Path::new("/dev/zero").exists() {
+        let out = quadplan(&["plan", "/dev/zero"], "");
+        assert_eq!(out.code, 2);
+        assert!(
+            out.stderr
+                .starts_with("error: /dev/zero: the mission is more than"),
+            "{}",
+            out.stderr
+        );
+    }
+}
+
+#[test]
+fn unknown_key_inside_objective_is_named() {
+    let lines =
+        jsonl("{\"goal\": {\"x\": [20]}, \"objective\": {\"weighted\": 0.5, \"alpha\": 1}}\n");
+    let e = lines[0]["error"].as_str().unwrap();
+    assert!(e.starts_with("objective: unknown key `alpha`"), "{e}");
+    plan_fails(
+        &format!("objective = {{ weightd = 0.5 }}\n{GOAL}"),
+        2,
+        "objective (line 1, column 15): unknown variant `weightd`",
+    );
+}
+
+#[test]
+fn byte_order_mark_accepted_in_toml_and_jsonl() {
+    let out = quadplan(&["plan", "-", "--json"], &format!("\u{feff}{GOAL}"));
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let lines = jsonl("\u{feff}{\"goal\": {\"x\": [20], \"y\": [30], \"z\": [4]}}\n");
+    let v: Value = serde_json::from_str(&out.stdout).unwrap();
+    assert_eq!(lines[0]["tf"], v["tf"]);
+}
+
+#[test]
+fn single_file_refusal_names_the_file() {
+    let out = quadplan(
+        &[
+            "plan",
+            "missions/table_i_5_9.toml",
+            "--unconstrained-energy",
+        ],
+        "",
+    );
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let dir = std::env::temp_dir().join(format!("quadplan-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("far.toml");
+    std::fs::write(&path, "[goal]\nx = [1e300]\n").unwrap();
+    let p = path.to_str().unwrap();
+    for args in [
+        vec!["plan", p],
+        vec!["plan", p, "--unconstrained-energy", "--json"],
+    ] {
+        let out = quadplan(&args, "");
+        assert_eq!(out.code, 2, "{}", out.stderr);
+        assert!(
+            out.stderr.starts_with(&format!(
+                "error: {p}: invalid goal.x[0] = 1e300: must be in [-1e6, 1e6]"
+            )),
+            "{}",
+            out.stderr
+        );
+        assert!(out.stdout.is_empty(), "{}", out.stdout);
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

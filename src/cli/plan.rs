@@ -89,7 +89,7 @@ pub fn run(args: &PlanArgs) -> i32 {
             print_error(&"--unconstrained-energy plans one free leg: the mission has waypoints or a goal.duration");
             return EXIT_BAD_INPUT;
         }
-        return unconstrained_energy(&route.mission, args.json);
+        return unconstrained_energy(&name, &route.mission, args.json);
     }
     let csv_to_stdout = (args.samples.is_some() || args.export.is_some()) && args.out.is_none();
     if args.out.is_some() && args.samples.is_none() && args.export.is_none() {
@@ -104,7 +104,7 @@ pub fn run(args: &PlanArgs) -> i32 {
         Ok(t) => t,
         Err(e) => {
             let (message, code) = route_error(&e);
-            print_error(&message);
+            print_error(&format_args!("{name}: {message}"));
             return code;
         }
     };
@@ -195,16 +195,71 @@ pub fn route_error(e: &RouteError) -> (String, i32) {
 
 /// The mission's display name and text.
 fn read_mission(path: &PathBuf) -> Result<(String, String), String> {
+    let limit = mission_file::MAX_MISSION_BYTES as u64;
+    let too_large =
+        |name: &str| format!("{name}: the mission is more than {limit} bytes (1 MiB), the limit");
+    let mut text = String::new();
     if path.as_os_str() == "-" {
-        let mut text = String::new();
         io::stdin()
+            .take(limit + 1)
             .read_to_string(&mut text)
             .map_err(|e| format!("cannot read the mission from stdin: {e}"))?;
+        if text.len() as u64 > limit {
+            return Err(too_large("<stdin>"));
+        }
         return Ok(("<stdin>".to_string(), text));
     }
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {name}: {e}"))?;
+    // Read at most the limit (and one byte more to tell): `plan /dev/zero` ends here.
+    std::fs::File::open(path)
+        .and_then(|f| f.take(limit + 1).read_to_string(&mut text))
+        .map_err(|e| format!("cannot read {name}: {e}"))?;
+    if text.len() as u64 > limit {
+        return Err(too_large(&name));
+    }
     Ok((name, text))
+}
+
+/// Read one line of at most `limit` bytes into `line` (newline included); a longer line is
+/// consumed to its end and `Ok(Some(len))` is returned with `line` cleared. `Ok(None)` at the
+/// end of the input.
+fn read_line_limited<R: BufRead>(
+    input: &mut R,
+    line: &mut Vec<u8>,
+    limit: usize,
+) -> io::Result<Option<Option<usize>>> {
+    let n = input
+        .by_ref()
+        .take(limit as u64 + 1)
+        .read_until(b'\n', line)?;
+    if n == 0 {
+        return Ok(None);
+    }
+    if line.len() <= limit || line.last() == Some(&b'\n') && line.len() <= limit + 1 {
+        return Ok(Some(None));
+    }
+    // Too long: skip to the end of the line without keeping it.
+    let mut len = line.len();
+    loop {
+        let buf = input.fill_buf()?;
+        if buf.is_empty() {
+            break;
+        }
+        match buf.iter().position(|&b| b == b'\n') {
+            Some(i) => {
+                len += i + 1;
+                input.consume(i + 1);
+                break;
+            }
+            None => {
+                let k = buf.len();
+                len += k;
+                input.consume(k);
+            }
+        }
+    }
+    line.clear();
+    Ok(Some(Some(len)))
 }
 
 /// A line of a batch that has no plan.
@@ -234,10 +289,21 @@ pub fn batch<R: Read, W: Write>(input: R, output: W) -> io::Result<()> {
             out.flush()?;
         }
         line.clear();
-        if input.read_until(b'\n', &mut line)? == 0 {
+        let read = read_line_limited(&mut input, &mut line, mission_file::MAX_MISSION_BYTES)?;
+        let Some(too_long) = read else {
             break;
-        }
+        };
         number += 1;
+        if let Some(len) = too_long {
+            message.clear();
+            let _ = write!(
+                message,
+                "line of {len} bytes, more than the limit of {} bytes (1 MiB) per mission",
+                mission_file::MAX_MISSION_BYTES
+            );
+            write_error(&mut out, &message, "input", number)?;
+            continue;
+        }
         let text = match std::str::from_utf8(&line) {
             Ok(t) => t.trim(),
             Err(e) => {
@@ -290,11 +356,11 @@ fn write_error<W: Write>(
 
 /// `quadplan plan MISSION --unconstrained-energy [--json]`: the unconstrained minimal-energy
 /// `t_f` (paper §V-C) and, when it is infeasible, which bound it violates and by how much.
-fn unconstrained_energy(mission: &planner::Mission, json: bool) -> i32 {
+fn unconstrained_energy(name: &str, mission: &planner::Mission, json: bool) -> i32 {
     let o = match planner::unconstrained_energy_optimum(mission) {
         Ok(o) => o,
         Err(e) => {
-            print_error(&e);
+            print_error(&format_args!("{name}: {e}"));
             return plan_error_exit_code(&e);
         }
     };

@@ -4,14 +4,137 @@ use serde::de::DeserializeOwned;
 
 use super::{Format, MissionFile, MissionFileError};
 
+/// The largest mission accepted, in bytes (a mission file, a `--jsonl` line): 1 MiB.
+pub const MAX_MISSION_BYTES: usize = 1 << 20;
+
+/// Refuse a text beyond [`MAX_MISSION_BYTES`].
+pub fn check_size(text: &str, format: Format) -> Result<(), MissionFileError> {
+    if text.len() > MAX_MISSION_BYTES {
+        return Err(MissionFileError::Decode {
+            format,
+            path: String::new(),
+            line: None,
+            column: None,
+            message: format!(
+                "the mission is {} bytes, more than the limit of {MAX_MISSION_BYTES} bytes (1 MiB)",
+                text.len()
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The fields that are tables (objects) in a mission file, and `waypoints`, a list of them.
+const TABLES: [&str; 4] = ["vehicle", "start", "goal", "limits"];
+
+/// serde's derived structs also take sequences (`"limits": [0.2]` would set the margin):
+/// refuse a list, a number or a string where the schema has a table.
+fn check_shapes(v: &serde_json::Value, format: Format) -> Result<(), MissionFileError> {
+    let err = |path: &str, found: &serde_json::Value| {
+        let what = match found {
+            serde_json::Value::Array(_) => "a list",
+            serde_json::Value::String(_) => "a string",
+            serde_json::Value::Number(_) => "a number",
+            serde_json::Value::Bool(_) => "a boolean",
+            serde_json::Value::Null => "null",
+            serde_json::Value::Object(_) => "a table",
+        };
+        MissionFileError::Decode {
+            format,
+            path: path.to_string(),
+            line: None,
+            column: None,
+            message: format!(
+                "expected a table ({}), found {what}",
+                match format {
+                    Format::Json => "a JSON object",
+                    _ => "a TOML table",
+                }
+            ),
+        }
+    };
+    let Some(root) = v.as_object() else {
+        return Err(err("mission", v));
+    };
+    for (k, sub) in root {
+        if TABLES.contains(&k.as_str()) && !sub.is_object() {
+            return Err(err(k, sub));
+        }
+        if k == "waypoints" {
+            match sub.as_array() {
+                Some(items) => {
+                    for (i, w) in items.iter().enumerate() {
+                        if !w.is_object() {
+                            return Err(err(&format!("waypoints[{i}]"), w));
+                        }
+                    }
+                }
+                None => {
+                    return Err(MissionFileError::Decode {
+                        format,
+                        path: k.clone(),
+                        line: None,
+                        column: None,
+                        message: "expected a list of tables".to_string(),
+                    })
+                }
+            }
+        }
+        if let Some(obj) = sub.as_object().filter(|_| k == "objective") {
+            let mut keys = obj.keys();
+            let first = keys.next();
+            if first.map(String::as_str) != Some("weighted") || keys.next().is_some() {
+                let bad = obj.keys().find(|k| k.as_str() != "weighted");
+                return Err(MissionFileError::Decode {
+                    format,
+                    path: k.clone(),
+                    line: None,
+                    column: None,
+                    message: match bad {
+                        Some(b) => format!(
+                            "unknown key `{b}`: the objective is \"time\", \"energy\" or {{ weighted = alpha }}"
+                        ),
+                        None => "expected { weighted = alpha }".to_string(),
+                    },
+                });
+            }
+        }
+        if k == "objective" && !(sub.is_object() || sub.is_string()) {
+            return Err(MissionFileError::Decode {
+                format,
+                path: k.clone(),
+                line: None,
+                column: None,
+                message: "expected \"time\", \"energy\" or { weighted = alpha }".to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// A leading byte-order mark, which some editors write, is skipped (TOML and JSON alike).
+fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 /// Decode a TOML mission file without converting it.
 pub fn decode_toml(text: &str) -> Result<MissionFile, MissionFileError> {
-    decode_toml_as(text)
+    let text = strip_bom(text);
+    let file = decode_toml_as(text)?;
+    // Decoded: the shapes are checked on the generic value (tables where tables belong).
+    if let Ok(v) = toml::from_str::<toml::Value>(text) {
+        if let Ok(j) = serde_json::to_value(v) {
+            check_shapes(&j, Format::Toml)?;
+        }
+    }
+    Ok(file)
 }
 
 /// Decode TOML text into any serde schema (a mission file, a scenario), with the errors of
 /// [`decode_toml`]: the path of the field, its line and column, the decoder's message.
 pub fn decode_toml_as<T: DeserializeOwned>(text: &str) -> Result<T, MissionFileError> {
+    check_size(text, Format::Toml)?;
+    let text = strip_bom(text);
     let de = toml::Deserializer::new(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = path_string(e.path());
@@ -35,6 +158,13 @@ pub fn decode_toml_as<T: DeserializeOwned>(text: &str) -> Result<T, MissionFileE
 
 /// Decode one JSON mission without converting it.
 pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
+    check_size(text, Format::Json)?;
+    let text = strip_bom(text);
+    // The shapes first: a list where a table belongs is refused before serde's derived
+    // structs would take it as a sequence of fields.
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
+        check_shapes(&v, Format::Json)?;
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     let file: MissionFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = path_string(e.path());

@@ -62,7 +62,7 @@ mod errors;
 mod schema;
 
 pub use convert::{to_file, MissionRoute};
-pub use decode::{decode_json, decode_toml, decode_toml_as};
+pub use decode::{check_size, decode_json, decode_toml, decode_toml_as, MAX_MISSION_BYTES};
 pub use errors::{Format, MissionFileError};
 pub use schema::{
     DegreesName, LimitsFile, MissionFile, ModelName, ObjectiveSpec, StateFile, VehicleFile,
