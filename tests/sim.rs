@@ -426,12 +426,12 @@ fn csv_and_figures_are_written() {
     assert_eq!(summary["goal_reached"], true);
     assert!(summary["replan"]["tf"].as_f64().unwrap() > 4.0);
     std::fs::remove_dir_all(&dir).ok();
-    // A missing file is one error line and exit code 1.
+    // A missing file is one error line and exit code 2 (bad input, as the README says).
     let bad = quadplan::sim::cmd::SimulateArgs {
         scenario: "does/not/exist.toml".into(),
         ..args
     };
-    assert_eq!(quadplan::sim::cmd::run(&bad), 1);
+    assert_eq!(quadplan::sim::cmd::run(&bad), 2);
 }
 
 #[test]
@@ -447,4 +447,92 @@ fn report_section_gives_the_replanned_tf_beside_the_papers() {
     assert!(body.contains(&dir.display().to_string()));
     assert!(dir.join("thrusts.svg").exists() && dir.join("flat_outputs.svg").exists());
     std::fs::remove_dir_all(&dir).ok();
+}
+
+// ---- issue 13 item 7: bounded runs, exit codes, messages, crashes ----
+
+const FLIGHT: &str = "[trajectory]\nstart = { x = [0.0], y = [0.0], z = [5.0] }\ngoal = { x = [20.0], y = [30.0], z = [5.0] }\n";
+
+fn scenario_error(text: &str) -> String {
+    match quadplan::sim::Scenario::from_toml(text, "t") {
+        Ok(_) => panic!("accepted {text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn simulate_step_count_limit_refused() {
+    let e = scenario_error(&format!("step = 1e-7\n{FLIGHT}"));
+    assert!(
+        e.contains("steps, more than the limit of 1000000 steps per run"),
+        "{e}"
+    );
+    assert_eq!(quadplan::sim::MAX_STEPS, 1_000_000);
+    // At the limit it is accepted.
+    let ok =
+        quadplan::sim::Scenario::from_toml(&format!("step = 1e-3\nduration = 1000\n{FLIGHT}"), "t");
+    assert!(ok.is_ok(), "{:?}", ok.err());
+}
+
+#[test]
+fn simulate_bad_scenario_exits_2() {
+    let dir = std::env::temp_dir().join(format!("quadplan-sim-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, text) in [
+        ("steps.toml", format!("step = 1e-7\n{FLIGHT}")),
+        ("value.toml", format!("step = -1\n{FLIGHT}")),
+        ("syntax.toml", "step = [\n".to_string()),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let args = quadplan::sim::cmd::SimulateArgs {
+            scenario: path,
+            out: dir.join("out"),
+            json: false,
+            integrator: None,
+            quiet: true,
+        };
+        assert_eq!(quadplan::sim::cmd::run(&args), 2, "{name}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_messages_name_the_values_written() {
+    // A waypoint duration of 1e6 s: the message names the reference's end and the hold, not
+    // a derived "duration".
+    let e = scenario_error(
+        "[trajectory]\nstart = { z = [5.0] }\ngoal = { x = [20.0], z = [5.0], duration = 1e6 }\n",
+    );
+    assert!(
+        e.contains("the reference ends at") && !e.starts_with("invalid duration"),
+        "{e}"
+    );
+    // Accommodation defaulting to a fault's loss of 1.
+    let e = scenario_error(&format!(
+        "{FLIGHT}[[fault]]\nrotor = 1\nloss = 1.0\ntime = 1.0\n[accommodation]\ntime = 1.5\n"
+    ));
+    assert!(
+        e.contains("accommodation.loss is not given") && e.contains("rotor 1 entirely"),
+        "{e}"
+    );
+}
+
+#[test]
+fn simulate_crash_reported_below_ground() {
+    let mut text = format!("duration = 8.0\n{FLIGHT}");
+    for rotor in 1..=4 {
+        text += &format!("[[fault]]\nrotor = {rotor}\nloss = 1.0\ntime = 1.0\n");
+    }
+    let s = quadplan::sim::Scenario::from_toml(&text, "fall").unwrap();
+    let out = s.run(|_, _| {}).unwrap();
+    let t = out.summary.crash_time.expect("a crash");
+    assert!(t > 1.0 && t < 8.0, "{t}");
+    assert!(!out.summary.goal_reached);
+    assert!(out.summary.text().contains("CRASHED"));
+    // The nominal flight does not crash.
+    let s = quadplan::sim::Scenario::from_toml(FLIGHT, "fly").unwrap();
+    let out = s.run(|_, _| {}).unwrap();
+    assert_eq!(out.summary.crash_time, None);
+    assert_eq!(out.summary.ground, 0.0);
 }

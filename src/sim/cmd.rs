@@ -26,34 +26,39 @@ pub struct SimulateArgs {
 }
 
 /// Runs `quadplan simulate`; returns the exit code (errors as one `error: ...` line on stderr).
+///
+/// Exit codes as for `plan`: 2 for a bad scenario (unreadable, malformed, a value refused,
+/// a bad option), 1 when the flight or its outputs fail.
 pub fn run(args: &SimulateArgs) -> i32 {
     match simulate(args) {
         Ok(()) => 0,
-        Err(msg) => {
+        Err((msg, code)) => {
             eprintln!("error: {msg}");
-            1
+            code
         }
     }
 }
 
-fn simulate(args: &SimulateArgs) -> Result<(), String> {
-    let mut scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+fn simulate(args: &SimulateArgs) -> Result<(), (String, i32)> {
+    let bad = |e: String| (e, crate::cli::EXIT_BAD_INPUT);
+    let failed = |e: String| (e, crate::cli::EXIT_NO_PLAN);
+    let mut scenario = Scenario::from_path(&args.scenario).map_err(|e| bad(e.to_string()))?;
     if let Some(i) = &args.integrator {
         scenario.config.integrator = match i.as_str() {
             "euler" => super::Integrator::Euler,
             "rk4" => super::Integrator::Rk4,
             o => {
-                return Err(format!(
+                return Err(bad(format!(
                     "invalid --integrator \"{o}\": must be \"euler\" or \"rk4\""
-                ))
+                )))
             }
         };
     }
-    let outcome = fly(&scenario, !args.quiet)?;
-    let files = write_outputs(&scenario, &outcome, &args.out)?;
+    let outcome = fly(&scenario, !args.quiet).map_err(failed)?;
+    let files = write_outputs(&scenario, &outcome, &args.out).map_err(failed)?;
     if args.json {
         let json = serde_json::to_string_pretty(&outcome.summary)
-            .map_err(|e| format!("cannot write JSON: {e}"))?;
+            .map_err(|e| failed(format!("cannot write JSON: {e}")))?;
         println!("{json}");
     } else {
         print!("{}", outcome.summary.text());

@@ -62,7 +62,7 @@ pub use noise::{NoiseConfig, SensorNoise};
 pub use plant::Plant;
 pub use reference::{PlanSequence, Reference, Switch};
 
-pub use scenario::{PaperFile, Scenario, ScenarioError, ScenarioOutcome};
+pub use scenario::{PaperFile, Scenario, ScenarioError, ScenarioOutcome, MAX_STEPS};
 pub use simulator::{Record, Replan, ReplanOutcome, SimConfig, SimError, SimRun, Simulator};
 pub use state::State;
 pub use summary::{ReplanSummary, RotorSummary, Summary};

@@ -80,6 +80,11 @@ pub struct Summary {
     pub goal_reached: bool,
     /// Largest `|position - reference position|` over the run, m.
     pub max_tracking_error: f64,
+    /// The ground plane: `z = min(0, start z, goal z)`, m. The vehicle crashes when its `z`
+    /// goes below it by more than `goal_tolerance`.
+    pub ground: f64,
+    /// The first time the vehicle is below the ground plane (a crash), s.
+    pub crash_time: Option<f64>,
     /// Each rotor's thrusts.
     pub rotors: [RotorSummary; 4],
     /// Smallest delivered thrust of all rotors.
@@ -108,6 +113,13 @@ impl Summary {
                 )
             })
             .fold(0.0, f64::max);
+        let start_z = run.records.first().map_or(0.0, |r| r.state.pos[2]);
+        let ground = 0f64.min(start_z).min(scenario.goal[2]);
+        let crash_time = run
+            .records
+            .iter()
+            .find(|r| r.state.pos[2] < ground - scenario.goal_tolerance || r.state.pos[2].is_nan())
+            .map(|r| r.t);
         // The final record's control is not applied: leave it out of the ranges.
         let applied = &run.records[..run.records.len().saturating_sub(1)];
         let final_loss = last.map(|r| r.loss).unwrap_or([0.0; 4]);
@@ -146,8 +158,10 @@ impl Summary {
             final_position,
             final_position_error: e,
             goal_tolerance: scenario.goal_tolerance,
-            goal_reached: e <= scenario.goal_tolerance,
+            goal_reached: e <= scenario.goal_tolerance && crash_time.is_none(),
             max_tracking_error,
+            ground,
+            crash_time,
             rotors,
             thrust_min,
             thrust_max,
@@ -200,6 +214,12 @@ impl Summary {
                 (None, Some(e)) => s += &format!("  replanning at {:.2} s failed: {e}\n", r.time),
                 _ => {}
             }
+        }
+        if let Some(t) = self.crash_time {
+            s += &format!(
+                "  CRASHED at t = {t:.3} s: the vehicle went below the ground plane z = {} m\n",
+                self.ground
+            );
         }
         s += &format!(
             "  final position error {:.4} m at t = {:.2} s: goal {}reached (tolerance {} m); largest tracking error {:.3} m\n",

@@ -101,6 +101,10 @@ impl From<SimError> for ScenarioError {
     }
 }
 
+/// The most steps a run may take (`duration / step`): a run keeps every step's record, so
+/// this bounds its memory (about 0.5 KB a step). Scenarios beyond it are refused.
+pub const MAX_STEPS: usize = 1_000_000;
+
 /// A scenario ready to fly: the simulator's configuration and the planned reference.
 #[derive(Clone, Debug)]
 pub struct Scenario {
@@ -161,12 +165,28 @@ impl Scenario {
         let mission = &route.mission;
         let faults = sections::faults(f.fault.as_ref())?;
         let accommodation = sections::accommodation(f.accommodation.as_ref(), &faults)?;
+        let duration = run.duration.unwrap_or(reference.end_time() + run.hold);
+        if run.duration.is_none() && !(duration <= 1e4) {
+            return Err(ScenarioError(format!(
+                "the reference ends at {} s and hold = {} s: the run would last {duration} s, more than the 10000 s a run may last (set duration, or shorten the trajectory)",
+                reference.end_time(),
+                run.hold
+            )));
+        }
+        let steps = duration / run.step;
+        if !(steps <= MAX_STEPS as f64) {
+            return Err(ScenarioError(format!(
+                "{duration} s at step = {} s is {} steps, more than the limit of {MAX_STEPS} steps per run (use a larger step or a shorter duration)",
+                run.step,
+                steps.ceil()
+            )));
+        }
         let config = SimConfig {
             vehicle,
             plant: run.plant,
             integrator: run.integrator,
             step: run.step,
-            duration: run.duration.unwrap_or(reference.end_time() + run.hold),
+            duration,
             controller: sections::controller(f.controller.as_ref(), vehicle)?,
             noise: sections::noise(f.noise.as_ref(), run.step)?,
             initial: sections::initial(f.initial.as_ref(), mission)?,
@@ -205,7 +225,8 @@ impl Scenario {
                 None => sim.reference_end(&self.reference) + self.hold,
             };
             let total = (end / h).round() as usize;
-            if records.len() >= total {
+            // A replanned reference may end later: never beyond MAX_STEPS.
+            if records.len() >= total.min(MAX_STEPS) {
                 break;
             }
             records.push(sim.step(&self.reference)?);

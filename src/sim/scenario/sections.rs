@@ -264,6 +264,20 @@ pub(super) fn fault_loss(faults: &[Fault]) -> [f64; 4] {
     loss
 }
 
+/// The faults' combined losses as the default of `section.loss`: a rotor lost entirely
+/// (`fault.loss = 1`) cannot be accommodated or planned for, so say so in the user's terms.
+fn derived_loss(loss: [f64; 4], section: &str) -> Result<[f64; 4], ScenarioError> {
+    for (i, &l) in loss.iter().enumerate() {
+        if !(0.0..1.0).contains(&l) {
+            return err(format!(
+                "{section}.loss is not given and defaults to the faults' losses, but the faults take rotor {} entirely (combined loss {l}): {section} needs a loss below 1; give {section}.loss",
+                i + 1
+            ));
+        }
+    }
+    Ok(loss)
+}
+
 /// `[accommodation]`: from `time` (default: the first fault) on, command `i` is scaled by
 /// `1 / (1 - loss[i])` (default: the faults' losses).
 pub(super) fn accommodation(
@@ -271,7 +285,10 @@ pub(super) fn accommodation(
     faults: &[Fault],
 ) -> Result<Option<Accommodation>, ScenarioError> {
     let Some(a) = a else { return Ok(None) };
-    let loss = a.loss.unwrap_or(fault_loss(faults));
+    let loss = match a.loss {
+        Some(l) => l,
+        None => derived_loss(fault_loss(faults), "accommodation")?,
+    };
     each("accommodation.loss", &loss, unit_loss, "in [0, 1)")?;
     let first_fault = faults.iter().map(|f| f.time).fold(f64::INFINITY, f64::min);
     let default_time = if first_fault.is_finite() {
@@ -306,10 +323,11 @@ pub(super) fn replan(
         "finite and >= 0 s",
     )?;
     let margin = num("replan.margin", r.margin, 0.0, margin, "in [0, 0.5)")?;
-    let loss = r
-        .loss
-        .or(accommodation.map(|a| a.loss))
-        .unwrap_or(fault_loss(faults));
+    let loss = match (r.loss, accommodation) {
+        (Some(l), _) => l,
+        (None, Some(a)) => a.loss,
+        (None, None) => derived_loss(fault_loss(faults), "replan")?,
+    };
     each("replan.loss", &loss, unit_loss, "in [0, 1)")?;
     Ok(Some(Replan {
         time,
