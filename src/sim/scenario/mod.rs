@@ -166,7 +166,7 @@ impl Scenario {
         let faults = sections::faults(f.fault.as_ref())?;
         let accommodation = sections::accommodation(f.accommodation.as_ref(), &faults)?;
         let duration = run.duration.unwrap_or(reference.end_time() + run.hold);
-        if run.duration.is_none() && !(duration <= 1e4) {
+        if run.duration.is_none() && (duration.is_nan() || duration > 1e4) {
             return Err(ScenarioError(format!(
                 "the reference ends at {} s and hold = {} s: the run would last {duration} s, more than the 10000 s a run may last (set duration, or shorten the trajectory)",
                 reference.end_time(),
@@ -174,7 +174,7 @@ impl Scenario {
             )));
         }
         let steps = duration / run.step;
-        if !(steps <= MAX_STEPS as f64) {
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(ScenarioError(format!(
                 "{duration} s at step = {} s is {} steps, more than the limit of {MAX_STEPS} steps per run (use a larger step or a shorter duration)",
                 run.step,
