@@ -24,9 +24,9 @@ use crate::trajectory::Trajectory;
 pub const CHUNK: usize = 4096;
 /// Lines read ahead at most.
 pub const QUEUE: usize = 2 * CHUNK;
-/// The longest mission line accepted, bytes (without its newline). A longer line is
-/// answered with an `"input"` error and skipped.
-pub const MAX_LINE: usize = 1 << 20;
+/// The longest mission line accepted, bytes (without its newline): a mission's limit. A
+/// longer line is answered with an `"input"` error and skipped.
+pub const MAX_LINE: usize = mission_file::MAX_MISSION_BYTES;
 
 /// One input line: its 1-based number and its bytes, or that it was too long.
 struct Line {
@@ -191,7 +191,7 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
         Err(len) => {
             let _ = write!(
                 message,
-                "line is {len} bytes long: a mission line must be at most {MAX_LINE} bytes (1 MiB)"
+                "line of {len} bytes, more than the limit of {MAX_LINE} bytes (1 MiB) per mission"
             );
             return write_error(out, message, "input", line.number);
         }
@@ -303,7 +303,8 @@ mod tests {
         let lines: Vec<&str> = out.lines().collect();
         assert_eq!(lines.len(), 2, "{out:.300}");
         assert!(
-            lines[0].contains("must be at most 1048576 bytes") && lines[0].contains("\"line\":1"),
+            lines[0].contains("more than the limit of 1048576 bytes")
+                && lines[0].contains("\"line\":1"),
             "{}",
             lines[0]
         );

@@ -85,7 +85,7 @@ pub fn run(args: &PlanArgs) -> i32 {
             print_error(&"--unconstrained-energy plans one free leg: the mission has waypoints or a goal.duration");
             return EXIT_BAD_INPUT;
         }
-        return unconstrained_energy(&route.mission, args.json);
+        return unconstrained_energy(&name, &route.mission, args.json);
     }
     let csv_to_stdout = (args.samples.is_some() || args.export.is_some()) && args.out.is_none();
     if args.out.is_some() && args.samples.is_none() && args.export.is_none() {
@@ -100,7 +100,7 @@ pub fn run(args: &PlanArgs) -> i32 {
         Ok(t) => t,
         Err(e) => {
             let (message, code) = route_error(&e);
-            print_error(&message);
+            print_error(&format_args!("{name}: {message}"));
             return code;
         }
     };
@@ -191,25 +191,38 @@ pub fn route_error(e: &RouteError) -> (String, i32) {
 
 /// The mission's display name and text.
 fn read_mission(path: &PathBuf) -> Result<(String, String), String> {
+    let limit = mission_file::MAX_MISSION_BYTES as u64;
+    let too_large =
+        |name: &str| format!("{name}: the mission is more than {limit} bytes (1 MiB), the limit");
+    let mut text = String::new();
     if path.as_os_str() == "-" {
-        let mut text = String::new();
         io::stdin()
+            .take(limit + 1)
             .read_to_string(&mut text)
             .map_err(|e| format!("cannot read the mission from stdin: {e}"))?;
+        if text.len() as u64 > limit {
+            return Err(too_large("<stdin>"));
+        }
         return Ok(("<stdin>".to_string(), text));
     }
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {name}: {e}"))?;
+    // Read at most the limit (and one byte more to tell): `plan /dev/zero` ends here.
+    std::fs::File::open(path)
+        .and_then(|f| f.take(limit + 1).read_to_string(&mut text))
+        .map_err(|e| format!("cannot read {name}: {e}"))?;
+    if text.len() as u64 > limit {
+        return Err(too_large(&name));
+    }
     Ok((name, text))
 }
 
 /// `quadplan plan MISSION --unconstrained-energy [--json]`: the unconstrained minimal-energy
 /// `t_f` (paper §V-C) and, when it is infeasible, which bound it violates and by how much.
-fn unconstrained_energy(mission: &planner::Mission, json: bool) -> i32 {
+fn unconstrained_energy(name: &str, mission: &planner::Mission, json: bool) -> i32 {
     let o = match planner::unconstrained_energy_optimum(mission) {
         Ok(o) => o,
         Err(e) => {
-            print_error(&e);
+            print_error(&format_args!("{name}: {e}"));
             return plan_error_exit_code(&e);
         }
     };
