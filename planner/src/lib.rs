@@ -46,6 +46,7 @@ mod thrust_bounds;
 mod trajectory;
 mod validate;
 mod vehicle;
+pub mod verify;
 
 pub use angles::{AngleConstraints, AngleExtrema};
 pub use energy::{unconstrained_energy_optimum, EnergyIndex, EnergyOptimum, Violation};

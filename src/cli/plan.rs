@@ -1,11 +1,9 @@
 //! `quadplan plan`: one mission file, or a batch of JSON missions on stdin (`--jsonl`).
 
-use std::fmt::Write as _;
-use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use serde::Serialize;
 
 use super::summary::PlanSummary;
 use super::{io_failure, plan_error_exit_code, print_error, EXIT_BAD_INPUT};
@@ -58,9 +56,7 @@ pub enum ExportFormat {
 /// Run `quadplan plan`; returns the exit code.
 pub fn run(args: &PlanArgs) -> i32 {
     if args.jsonl {
-        let stdin = io::stdin().lock();
-        let stdout = io::stdout().lock();
-        return match batch(stdin, stdout) {
+        return match super::batch::batch(io::stdin(), io::stdout().lock()) {
             Ok(()) => 0,
             Err(e) => io_failure(&e),
         };
@@ -89,7 +85,7 @@ pub fn run(args: &PlanArgs) -> i32 {
             print_error(&"--unconstrained-energy plans one free leg: the mission has waypoints or a goal.duration");
             return EXIT_BAD_INPUT;
         }
-        return unconstrained_energy(&route.mission, args.json);
+        return unconstrained_energy(&name, &route.mission, args.json);
     }
     let csv_to_stdout = (args.samples.is_some() || args.export.is_some()) && args.out.is_none();
     if args.out.is_some() && args.samples.is_none() && args.export.is_none() {
@@ -104,7 +100,7 @@ pub fn run(args: &PlanArgs) -> i32 {
         Ok(t) => t,
         Err(e) => {
             let (message, code) = route_error(&e);
-            print_error(&message);
+            print_error(&format_args!("{name}: {message}"));
             return code;
         }
     };
@@ -195,106 +191,38 @@ pub fn route_error(e: &RouteError) -> (String, i32) {
 
 /// The mission's display name and text.
 fn read_mission(path: &PathBuf) -> Result<(String, String), String> {
+    let limit = mission_file::MAX_MISSION_BYTES as u64;
+    let too_large =
+        |name: &str| format!("{name}: the mission is more than {limit} bytes (1 MiB), the limit");
+    let mut text = String::new();
     if path.as_os_str() == "-" {
-        let mut text = String::new();
         io::stdin()
+            .take(limit + 1)
             .read_to_string(&mut text)
             .map_err(|e| format!("cannot read the mission from stdin: {e}"))?;
+        if text.len() as u64 > limit {
+            return Err(too_large("<stdin>"));
+        }
         return Ok(("<stdin>".to_string(), text));
     }
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {name}: {e}"))?;
-    Ok((name, text))
-}
-
-/// A line of a batch that has no plan.
-#[derive(Serialize)]
-struct LineError<'a> {
-    /// The mission file error or the planner's `Display`.
-    error: &'a str,
-    /// `"input"` (malformed mission, or input the planner refuses) or `"plan"` (no plan).
-    kind: &'static str,
-    /// 1-based line of the input.
-    line: u64,
-}
-
-/// The `--jsonl` loop: every non-empty input line gives exactly one output line.
-///
-/// Output is buffered and flushed whenever the input has no more lines waiting, so a
-/// caller that writes one line and waits for the answer is served at once, and a large
-/// batch is written in large blocks.
-pub fn batch<R: Read, W: Write>(input: R, output: W) -> io::Result<()> {
-    let mut input = BufReader::with_capacity(1 << 16, input);
-    let mut out = BufWriter::with_capacity(1 << 16, output);
-    let mut line = Vec::with_capacity(1024);
-    let mut message = String::new();
-    let mut number = 0u64;
-    loop {
-        if input.buffer().is_empty() {
-            out.flush()?;
-        }
-        line.clear();
-        if input.read_until(b'\n', &mut line)? == 0 {
-            break;
-        }
-        number += 1;
-        let text = match std::str::from_utf8(&line) {
-            Ok(t) => t.trim(),
-            Err(e) => {
-                message.clear();
-                let _ = write!(message, "line is not UTF-8: {e}");
-                write_error(&mut out, &message, "input", number)?;
-                continue;
-            }
-        };
-        if text.is_empty() {
-            continue;
-        }
-        match mission_file::parse_route_json(text) {
-            Err(e) => {
-                message.clear();
-                let _ = write!(message, "{e}");
-                write_error(&mut out, &message, "input", number)?;
-            }
-            Ok(route) => match Trajectory::plan(route) {
-                Ok(t) => {
-                    serde_json::to_writer(&mut out, &PlanSummary::from_trajectory(&t))?;
-                    out.write_all(b"\n")?;
-                }
-                Err(e) => {
-                    let (text, code) = route_error(&e);
-                    message.clear();
-                    message.push_str(&text);
-                    let kind = if code == EXIT_BAD_INPUT {
-                        "input"
-                    } else {
-                        "plan"
-                    };
-                    write_error(&mut out, &message, kind, number)?;
-                }
-            },
-        }
+    // Read at most the limit (and one byte more to tell): `plan /dev/zero` ends here.
+    std::fs::File::open(path)
+        .and_then(|f| f.take(limit + 1).read_to_string(&mut text))
+        .map_err(|e| format!("cannot read {name}: {e}"))?;
+    if text.len() as u64 > limit {
+        return Err(too_large(&name));
     }
-    out.flush()
-}
-
-fn write_error<W: Write>(
-    out: &mut W,
-    error: &str,
-    kind: &'static str,
-    line: u64,
-) -> io::Result<()> {
-    serde_json::to_writer(&mut *out, &LineError { error, kind, line })?;
-    out.write_all(b"\n")
+    Ok((name, text))
 }
 
 /// `quadplan plan MISSION --unconstrained-energy [--json]`: the unconstrained minimal-energy
 /// `t_f` (paper §V-C) and, when it is infeasible, which bound it violates and by how much.
-fn unconstrained_energy(mission: &planner::Mission, json: bool) -> i32 {
+fn unconstrained_energy(name: &str, mission: &planner::Mission, json: bool) -> i32 {
     let o = match planner::unconstrained_energy_optimum(mission) {
         Ok(o) => o,
         Err(e) => {
-            print_error(&e);
+            print_error(&format_args!("{name}: {e}"));
             return plan_error_exit_code(&e);
         }
     };
