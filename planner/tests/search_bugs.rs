@@ -140,10 +140,11 @@ fn translated(m: &Mission, off: f64) -> Mission {
 }
 
 /// Item 4: the same move gives the same plan anywhere (the dynamics are translation
-/// invariant): z from 20 to 19.999999, and at 1e7 m.
+/// invariant): z from 20 to 19.999999, and at 1e6 m.
 #[test]
 fn plans_do_not_depend_on_where_the_move_happens() {
-    for (start, goal) in [(20.0, 19.999999), (1e7, 1e7 - 1e-6), (-3e5, -3e5 + 2e-7)] {
+    // (1e6 m is the end of the documented range of positions.)
+    for (start, goal) in [(20.0, 19.999999), (1e6, 1e6 - 1e-6), (-3e5, -3e5 + 2e-7)] {
         for model in [Model::Hover, Model::SmallAngle] {
             let mut m = Mission::rest_to_rest(FlatState::at_rest(0.0, 0.0, start, 0.0));
             m.start.z[0] = start;
