@@ -38,8 +38,12 @@
 //! evaluation.
 //!
 //! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
-//! root (relative ~1e-13) could be stepped over; the bounds are tightened by
-//! [`crate::search::TIGHTEN`] and the final `s` is checked against the true ones.
+//! root (relative ~1e-13) could be stepped over. The extrema of the rational thrusts are
+//! less accurate than those of (6)'s polynomials (numerators with coefficients up to ~1e10,
+//! ~1e-12 absolute in `T_i` seen): the walk runs against bounds tightened by [`GUARD`] +
+//! [`crate::search::TIGHTEN`] and accepts the first `s` whose extrema keep every bound by
+//! `GUARD / 2`. Between the two, an `s` is accepted; beyond, its witnesses fail by more than
+//! `GUARD / 2`, far above their rounding, so every step they certify makes progress.
 
 // `!(x > 0.0)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -47,7 +51,14 @@
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
 use crate::plan::{Binding, Plan};
-use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE, TIGHTEN};
+use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
+
+/// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
+/// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
+/// 3776 of seed 0), and no step stalls on a witness within rounding (mission 2599).
+pub(crate) const GUARD: f64 = 1e-10;
+/// The walk's tightening under (5): [`GUARD`] and the search's own.
+const TIGHTEN: f64 = GUARD + crate::search::TIGHTEN;
 use crate::thrust_bounds::worst;
 use crate::{Degrees, Mission};
 
@@ -614,7 +625,7 @@ macro_rules! small_angle_pair {
                     let ext = extrema(&at.a);
                     let (_, v, _) = worst(p.lower, &p.upper, &ext);
                     at.ext = Some(ext);
-                    if v <= 0.0 {
+                    if v <= -0.5 * GUARD {
                         return true;
                     }
                     for (i, e) in ext.iter().enumerate() {
