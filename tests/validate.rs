@@ -36,6 +36,7 @@ fn validate_json_has_the_documented_counts() {
         "unverified",
         "wrong_no_plan",
         "refused",
+        "wrong_energy",
         "seconds",
     ] {
         assert!(v.get(key).is_some(), "missing {key}: {v}");
@@ -47,7 +48,7 @@ fn validate_json_has_the_documented_counts() {
         200
     );
     let bad = n("violations") + n("not_minimal") + n("not_converged") + n("unverified");
-    let bad = bad + n("wrong_no_plan") + n("refused");
+    let bad = bad + n("wrong_no_plan") + n("refused") + n("wrong_energy");
     assert_eq!(code == 0, bad == 0, "exit status {code} with {v}");
 }
 
@@ -63,6 +64,7 @@ fn validate_ten_thousand_missions_finds_nothing_wrong() {
         "unverified",
         "wrong_no_plan",
         "refused",
+        "wrong_energy",
     ] {
         assert_eq!(v[k], 0, "{k} in {v:#}\nfailures: {failures:#}");
     }

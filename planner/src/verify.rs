@@ -448,6 +448,9 @@ pub struct Certificate {
     /// The first boundary derivative where the plan's polynomials miss the mission's start or
     /// goal by more than 1e-8 (relative): `(axis 0..4 = z, x, y, yaw, order, at_goal)`.
     pub boundary_mismatch: Option<(u8, u8, bool)>,
+    /// Under the hover model, a proved enclosure `[lo, hi]` of the energy index
+    /// `J = t_f int_0^1 sum_i T_i(tau)^2 dtau` (34) of the plan, for checking `Plan::energy`.
+    pub energy: Option<Interval>,
 }
 
 impl Certificate {
@@ -864,6 +867,20 @@ fn boundary_mismatch(plan: &Plan) -> Option<(u8, u8, bool)> {
     None
 }
 
+/// `J = t_f sum_i int_0^1 T_i^2 dtau = t_f sum_i sum_{a,b} c_a c_b / (a + b + 1)` (34).
+fn energy(f: &Functions) -> Ball {
+    let mut j = Ball::ZERO;
+    for t in &f.t {
+        for a in 0..t.n {
+            for b in 0..t.n {
+                let w = Ball::point((a + b + 1) as f64).recip();
+                j = j.add(t.c[a].mul(t.c[b]).mul(w));
+            }
+        }
+    }
+    j.mul(Ball::point(f.tf))
+}
+
 /// Certify `plan`: every thrust bound (47) (and, under the hover model, every angle bound
 /// (32)) on all of `[0, t_f]`, from the plan's coefficients alone (module docs).
 ///
@@ -878,6 +895,7 @@ pub fn certify(plan: &Plan) -> Certificate {
         results: [(Condition::CollectiveThrust, Verdict::NotChecked); MAX_CONDITIONS],
         len: 0,
         boundary_mismatch: boundary_mismatch(plan),
+        energy: None,
     };
     let Some(f) = Functions::new(plan, None) else {
         out.results[0].1 = Verdict::Undecided {
@@ -887,6 +905,9 @@ pub fn certify(plan: &Plan) -> Certificate {
         out.len = 1;
         return out;
     };
+    if f.hover {
+        out.energy = Some(energy(&f).iv());
+    }
     let (conds, n) = f.conditions();
     let mut d_ok = f.hover;
     for (k, &c) in conds[..n].iter().enumerate() {

@@ -126,3 +126,24 @@ fn ignore_upper_drops_the_upper_condition() {
         })
     )));
 }
+
+#[test]
+fn certificate_encloses_the_energy_index() {
+    for degrees in [Degrees::D5_9, Degrees::D3_7] {
+        let m = Mission::table_i(degrees);
+        let p = plan(&m).unwrap();
+        let j = verify::certify(&p).energy.unwrap();
+        assert!(j.lo <= j.hi && j.hi - j.lo < 1e-12 * j.hi, "{j:?}");
+        assert!(
+            (p.energy - j.lo).abs() < 1e-9 * j.hi,
+            "{} vs {j:?}",
+            p.energy
+        );
+        // Paper §V-C: J(7.39 s) = 11.3833 under 5/9.
+        if degrees == Degrees::D5_9 {
+            let q = evaluate_at(&m, 7.39).unwrap();
+            let j = verify::certify(&q).energy.unwrap();
+            assert!((j.lo - 11.3833).abs() < 1e-4, "{j:?}");
+        }
+    }
+}

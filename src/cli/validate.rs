@@ -56,6 +56,8 @@ pub struct Counts {
     pub wrong_no_plan: u64,
     /// Valid missions refused as input or as unsupported.
     pub refused: u64,
+    /// Plans whose reported energy `J` (34) is more than 1e-9 (relative) off the proved one.
+    pub wrong_energy: u64,
     /// Wall-clock seconds.
     pub seconds: f64,
 }
@@ -71,6 +73,7 @@ impl Counts {
         self.unverified += o.unverified;
         self.wrong_no_plan += o.wrong_no_plan;
         self.refused += o.refused;
+        self.wrong_energy += o.wrong_energy;
     }
     /// Whether every count that must be 0 is.
     pub fn clean(&self) -> bool {
@@ -80,6 +83,7 @@ impl Counts {
             + self.unverified
             + self.wrong_no_plan
             + self.refused
+            + self.wrong_energy
             == 0
     }
 }
@@ -97,8 +101,8 @@ pub struct Failure {
     pub mission: serde_json::Value,
 }
 
-/// How many failures are kept for the report.
-const KEEP: usize = 20;
+/// How many failures of each kind are kept for the report.
+const KEEP: usize = 5;
 
 fn log_uniform(r: &mut ChaCha8Rng, a: f64, b: f64) -> f64 {
     (a.ln() + r.gen::<f64>() * (b.ln() - a.ln())).exp()
@@ -283,6 +287,18 @@ pub fn validate_one(seed: u64, index: u64) -> (Counts, Option<(&'static str, Str
                         "violations",
                         format!("boundary state missed (axis z/x/y/yaw, order, at goal): {b:?}"),
                     ))
+                } else if let Some(j) = cert.energy.filter(|j| {
+                    let tol = 1e-9 * j.hi.abs().max(1e-300);
+                    !(p.energy >= j.lo - tol && p.energy <= j.hi + tol)
+                }) {
+                    c.wrong_energy = 1;
+                    Some((
+                        "wrong_energy",
+                        format!(
+                            "t_f {}: energy {} reported, proved in [{}, {}]",
+                            p.tf, p.energy, j.lo, j.hi
+                        ),
+                    ))
                 } else if !cert.verified() {
                     c.unverified = 1;
                     let what: Vec<String> = cert
@@ -367,7 +383,13 @@ pub fn validate(
                                 .unwrap_or(serde_json::Value::Null),
                             });
                             f.sort_by_key(|f| f.index);
-                            f.truncate(KEEP);
+                            // The first KEEP failures of each kind.
+                            let mut seen = std::collections::HashMap::new();
+                            f.retain(|x| {
+                                let n = seen.entry(x.kind).or_insert(0);
+                                *n += 1;
+                                *n <= KEEP
+                            });
                         }
                     }
                     bar.inc(b - a);
@@ -420,9 +442,9 @@ pub fn run(args: &ValidateArgs) -> i32 {
     } else {
         let c = &counts;
         let mut t = format!(
-            "missions       {}\nplanned        {}\nno_plan        {}\nviolations     {}\nnot_minimal    {}\nnot_converged  {}\nunverified     {}\nwrong_no_plan  {}\nrefused        {}\nseconds        {:.2}\n",
+            "missions       {}\nplanned        {}\nno_plan        {}\nviolations     {}\nnot_minimal    {}\nnot_converged  {}\nunverified     {}\nwrong_no_plan  {}\nrefused        {}\nwrong_energy   {}\nseconds        {:.2}\n",
             c.missions, c.planned, c.no_plan, c.violations, c.not_minimal, c.not_converged,
-            c.unverified, c.wrong_no_plan, c.refused, c.seconds
+            c.unverified, c.wrong_no_plan, c.refused, c.wrong_energy, c.seconds
         );
         for f in &failures {
             t += &format!(
