@@ -464,14 +464,16 @@ fn scenario_error(text: &str) -> String {
 fn simulate_step_count_limit_refused() {
     let e = scenario_error(&format!("step = 1e-7\n{FLIGHT}"));
     assert!(
-        e.contains("steps, more than the limit of 1000000 steps per run"),
+        e.contains("steps, more than the limit of 200000 steps per run"),
         "{e}"
     );
-    assert_eq!(quadplan::sim::MAX_STEPS, 1_000_000);
-    // At the limit it is accepted.
+    assert_eq!(quadplan::sim::MAX_STEPS, 200_000);
+    // At the limit it is accepted, beyond it not.
     let ok =
-        quadplan::sim::Scenario::from_toml(&format!("step = 1e-3\nduration = 1000\n{FLIGHT}"), "t");
+        quadplan::sim::Scenario::from_toml(&format!("step = 5e-3\nduration = 1000\n{FLIGHT}"), "t");
     assert!(ok.is_ok(), "{:?}", ok.err());
+    let e = scenario_error(&format!("step = 5e-3\nduration = 1000.01\n{FLIGHT}"));
+    assert!(e.contains("200002 steps"), "{e}");
 }
 
 #[test]
@@ -535,4 +537,33 @@ fn simulate_crash_reported_below_ground() {
     let out = s.run(|_, _| {}).unwrap();
     assert_eq!(out.summary.crash_time, None);
     assert_eq!(out.summary.ground, 0.0);
+}
+
+#[test]
+fn simulate_memory_bounded_streams_the_log() {
+    let s = quadplan::sim::Scenario::from_toml(quadplan::sim::cmd::V_E_REPLAN_TOML, "v-e").unwrap();
+    let full = s.run(|_, _| {}).unwrap();
+    let mut rows = 0usize;
+    let mut last_t = f64::NEG_INFINITY;
+    let mut sink = |r: &quadplan::sim::Record| {
+        assert!(r.t > last_t);
+        last_t = r.t;
+        rows += 1;
+        Ok(())
+    };
+    let streamed = s.run_streaming(|_, _| {}, &mut sink, 100).unwrap();
+    // Every step reaches the log, at most 2 x 100 (+ the last) stay in memory, and the
+    // summary is the same as from every record.
+    assert_eq!(rows, full.run.records.len());
+    assert!(
+        streamed.run.records.len() <= 201,
+        "{}",
+        streamed.run.records.len()
+    );
+    assert!(streamed.run.records.len() >= 100);
+    assert_eq!(streamed.summary, full.summary);
+    assert_eq!(
+        streamed.run.records.last().unwrap().t,
+        full.run.records.last().unwrap().t
+    );
 }

@@ -54,8 +54,7 @@ fn simulate(args: &SimulateArgs) -> Result<(), (String, i32)> {
             }
         };
     }
-    let outcome = fly(&scenario, !args.quiet).map_err(failed)?;
-    let files = write_outputs(&scenario, &outcome, &args.out).map_err(failed)?;
+    let (outcome, files) = fly_to(&scenario, !args.quiet, &args.out).map_err(failed)?;
     if args.json {
         let json = serde_json::to_string_pretty(&outcome.summary)
             .map_err(|e| failed(format!("cannot write JSON: {e}")))?;
@@ -74,9 +73,57 @@ fn simulate(args: &SimulateArgs) -> Result<(), (String, i32)> {
     Ok(())
 }
 
-/// Flies `scenario`, with a progress bar on stderr for runs of more than 2000 steps if
-/// `progress` (hidden when stderr is not a terminal).
-fn fly(scenario: &Scenario, progress: bool) -> Result<ScenarioOutcome, String> {
+/// Records kept in memory for the figures (the log gets every step).
+const KEEP_FOR_FIGURES: usize = 20_000;
+
+/// Flies `scenario` into `out`: `log.csv` written while flying (every step; only
+/// [`KEEP_FOR_FIGURES`] to `2 KEEP_FOR_FIGURES` records stay in memory, for the figures), then
+/// `summary.json` and the figures. A progress bar as [`fly`].
+fn fly_to(
+    scenario: &Scenario,
+    progress: bool,
+    out: &Path,
+) -> Result<(ScenarioOutcome, Vec<PathBuf>), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let csv = out.join("log.csv");
+    let mut f = std::io::BufWriter::new(
+        std::fs::File::create(&csv).map_err(|e| format!("cannot create {}: {e}", csv.display()))?,
+    );
+    let cannot = |e: std::io::Error| format!("cannot write {}: {e}", csv.display());
+    writeln!(f, "{}", super::CSV_HEADER).map_err(cannot)?;
+    let bar = progress_bar(scenario, progress);
+    let mut sink = |r: &super::Record| super::write_csv_row(&mut f, r);
+    let outcome = scenario
+        .run_streaming(
+            |k, n| {
+                if k % 50 == 0 {
+                    bar.set_length(n as u64);
+                    bar.set_position(k as u64);
+                }
+            },
+            &mut sink,
+            KEEP_FOR_FIGURES,
+        )
+        .map_err(|e| e.to_string());
+    bar.finish_and_clear();
+    let outcome = outcome?;
+    f.flush().map_err(cannot)?;
+    let json = out.join("summary.json");
+    let text = serde_json::to_string_pretty(&outcome.summary)
+        .map_err(|e| format!("cannot write JSON: {e}"))?;
+    std::fs::write(&json, text + "\n")
+        .map_err(|e| format!("cannot write {}: {e}", json.display()))?;
+    let mut files = vec![csv.clone(), json];
+    files.extend(write_figures(
+        out,
+        &scenario.name,
+        &outcome.run,
+        &events(scenario, &outcome),
+    )?);
+    Ok((outcome, files))
+}
+
+fn progress_bar(scenario: &Scenario, progress: bool) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::hidden();
     let estimate = (scenario.config.duration / scenario.config.step) as u64;
     if progress && estimate > 2000 {
@@ -88,6 +135,13 @@ fn fly(scenario: &Scenario, progress: bool) -> Result<ScenarioOutcome, String> {
         );
         bar.set_prefix(scenario.name.clone());
     }
+    bar
+}
+
+/// Flies `scenario`, with a progress bar on stderr for runs of more than 2000 steps if
+/// `progress` (hidden when stderr is not a terminal).
+fn fly(scenario: &Scenario, progress: bool) -> Result<ScenarioOutcome, String> {
+    let bar = progress_bar(scenario, progress);
     let outcome = scenario
         .run(|k, n| {
             if k % 50 == 0 {

@@ -18,6 +18,14 @@ loss1,loss2,loss3,loss4,lower1,lower2,lower3,lower4,upper1,upper2,upper3,upper4"
 pub fn write_csv(out: &mut dyn Write, records: &[Record]) -> std::io::Result<()> {
     writeln!(out, "{CSV_HEADER}")?;
     for r in records {
+        write_csv_row(out, r)?;
+    }
+    Ok(())
+}
+
+/// One row of [`write_csv`] (for a log written while the run goes on).
+pub fn write_csv_row(out: &mut dyn Write, r: &Record) -> std::io::Result<()> {
+    {
         let s = &r.state;
         let f = &r.reference;
         let mut row: Vec<String> = Vec::with_capacity(52);

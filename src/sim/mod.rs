@@ -56,7 +56,7 @@ pub use figures::{write_figures, Event};
 pub use flat_state::{truncate_to, vehicle_flat_state};
 pub use gains::{gains_from_poles, Gains, Pole, PoleError, Poles};
 pub use integrator::Integrator;
-pub use log::{write_csv, CSV_HEADER};
+pub use log::{write_csv, write_csv_row, CSV_HEADER};
 
 pub use noise::{NoiseConfig, SensorNoise};
 pub use plant::Plant;
@@ -65,6 +65,6 @@ pub use reference::{PlanSequence, Reference, Switch};
 pub use scenario::{PaperFile, Scenario, ScenarioError, ScenarioOutcome, MAX_STEPS};
 pub use simulator::{Record, Replan, ReplanOutcome, SimConfig, SimError, SimRun, Simulator};
 pub use state::State;
-pub use summary::{ReplanSummary, RotorSummary, Summary};
+pub use summary::{ReplanSummary, RotorSummary, Stats, Summary};
 
 pub use vehicle::{SimVehicle, DEFAULT_DRAG};

@@ -97,38 +97,119 @@ pub struct Summary {
     pub paper: PaperFile,
 }
 
+/// The summary's numbers over a run, accumulated one record at a time, so that a run need not
+/// keep its records ([`Scenario::run_streaming`]).
+#[derive(Clone, Debug)]
+pub struct Stats {
+    goal_z: f64,
+    tolerance: f64,
+    /// `(replan.time, step)`: records from the replanning step on count in `rotors_after`.
+    replan: Option<(f64, f64)>,
+    ground: Option<f64>,
+    max_tracking_error: f64,
+    crash_time: Option<f64>,
+    rotors: [RotorSummary; 4],
+    rotors_after: [RotorSummary; 4],
+    /// The latest record: its control is applied only if another record follows.
+    last: Option<super::Record>,
+}
+
+fn empty_ranges() -> [RotorSummary; 4] {
+    [0u8, 1, 2, 3].map(|i| RotorSummary {
+        rotor: i + 1,
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
+        command_min: f64::INFINITY,
+        command_max: f64::NEG_INFINITY,
+        saturated_steps: 0,
+        final_loss: 0.0,
+    })
+}
+
+fn add_range(rotors: &mut [RotorSummary; 4], r: &super::Record) {
+    for (i, s) in rotors.iter_mut().enumerate() {
+        s.min = s.min.min(r.rotors.thrust[i]);
+        s.max = s.max.max(r.rotors.thrust[i]);
+        s.command_min = s.command_min.min(r.rotors.command[i]);
+        s.command_max = s.command_max.max(r.rotors.command[i]);
+        s.saturated_steps += r.rotors.saturated[i] as usize;
+    }
+}
+
+impl Stats {
+    /// Nothing seen yet, for a flight of `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        let c = &scenario.config;
+        Stats {
+            goal_z: scenario.goal[2],
+            tolerance: scenario.goal_tolerance,
+            replan: c.replan.map(|r| (r.time, c.step)),
+            ground: None,
+            max_tracking_error: 0.0,
+            crash_time: None,
+            rotors: empty_ranges(),
+            rotors_after: empty_ranges(),
+            last: None,
+        }
+    }
+
+    /// One more record (in time order).
+    pub fn push(&mut self, r: &super::Record) {
+        // The previous record's control was applied: it counts in the ranges.
+        if let Some(p) = self.last.take() {
+            add_range(&mut self.rotors, &p);
+            if let Some((time, step)) = self.replan {
+                if p.t + 0.5 * step >= time {
+                    add_range(&mut self.rotors_after, &p);
+                }
+            }
+        }
+        let reference = [r.reference.x[0], r.reference.y[0], r.reference.z[0]];
+        self.max_tracking_error = self.max_tracking_error.max(dist(&r.state.pos, &reference));
+        let ground = *self
+            .ground
+            .get_or_insert(0f64.min(r.state.pos[2]).min(self.goal_z));
+        let z = r.state.pos[2];
+        if self.crash_time.is_none() && (z < ground - self.tolerance || z.is_nan()) {
+            self.crash_time = Some(r.t);
+        }
+        self.last = Some(*r);
+    }
+}
+
 impl Summary {
     /// The summary of `run`, a flight of `scenario`.
     pub fn new(scenario: &Scenario, run: &SimRun) -> Self {
-        let last = run.records.last().copied();
+        let mut stats = Stats::new(scenario);
+        for r in &run.records {
+            stats.push(r);
+        }
+        Summary::from_stats(scenario, run, stats)
+    }
+
+    /// The summary from the accumulated `stats` of every record (`run.records` may hold a
+    /// part of them only).
+    pub fn from_stats(scenario: &Scenario, run: &SimRun, stats: Stats) -> Self {
+        let last = stats.last;
         let final_position = last.map(|r| r.state.pos).unwrap_or([f64::NAN; 3]);
         let e = dist(&final_position, &scenario.goal);
-        let max_tracking_error = run
-            .records
-            .iter()
-            .map(|r| {
-                dist(
-                    &r.state.pos,
-                    &[r.reference.x[0], r.reference.y[0], r.reference.z[0]],
-                )
-            })
-            .fold(0.0, f64::max);
-        let start_z = run.records.first().map_or(0.0, |r| r.state.pos[2]);
-        let ground = 0f64.min(start_z).min(scenario.goal[2]);
-        let crash_time = run
-            .records
-            .iter()
-            .find(|r| r.state.pos[2] < ground - scenario.goal_tolerance || r.state.pos[2].is_nan())
-            .map(|r| r.t);
-        // The final record's control is not applied: leave it out of the ranges.
-        let applied = &run.records[..run.records.len().saturating_sub(1)];
+        let max_tracking_error = stats.max_tracking_error;
+        let ground = stats.ground.unwrap_or(0f64.min(scenario.goal[2]));
+        let crash_time = stats.crash_time;
         let final_loss = last.map(|r| r.loss).unwrap_or([0.0; 4]);
-        let rotors = rotor_ranges(applied, final_loss);
+        let with_loss = |mut r: [RotorSummary; 4]| {
+            for (s, &l) in r.iter_mut().zip(&final_loss) {
+                s.final_loss = l;
+            }
+            r
+        };
+        let rotors = with_loss(stats.rotors);
         let thrust_min = rotors.iter().map(|r| r.min).fold(f64::INFINITY, f64::min);
         let thrust_max = rotors
             .iter()
             .map(|r| r.max)
             .fold(f64::NEG_INFINITY, f64::max);
+        let rotors_after = with_loss(stats.rotors_after);
         let replan = run.replan.as_ref().map(|o| ReplanSummary {
             time: o.time,
             tf: o.result.as_ref().ok().map(|p| p.tf),
@@ -140,10 +221,7 @@ impl Summary {
             start_yaw: o.mission.start.yaw,
             margin: o.mission.limits.margin,
             loss: o.mission.limits.loss,
-            rotors_after: rotor_ranges(
-                &applied[applied.partition_point(|r| r.t < o.time)..],
-                final_loss,
-            ),
+            rotors_after,
         });
         let c = &scenario.config;
         Summary {
@@ -237,28 +315,6 @@ impl Summary {
         }
         s
     }
-}
-
-fn rotor_ranges(records: &[super::Record], final_loss: [f64; 4]) -> [RotorSummary; 4] {
-    let mut rotors = [0u8, 1, 2, 3].map(|i| RotorSummary {
-        rotor: i + 1,
-        min: f64::INFINITY,
-        max: f64::NEG_INFINITY,
-        command_min: f64::INFINITY,
-        command_max: f64::NEG_INFINITY,
-        saturated_steps: 0,
-        final_loss: final_loss[i as usize],
-    });
-    for r in records {
-        for (i, s) in rotors.iter_mut().enumerate() {
-            s.min = s.min.min(r.rotors.thrust[i]);
-            s.max = s.max.max(r.rotors.thrust[i]);
-            s.command_min = s.command_min.min(r.rotors.command[i]);
-            s.command_max = s.command_max.max(r.rotors.command[i]);
-            s.saturated_steps += r.rotors.saturated[i] as usize;
-        }
-    }
-    rotors
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {

@@ -101,9 +101,11 @@ impl From<SimError> for ScenarioError {
     }
 }
 
-/// The most steps a run may take (`duration / step`): a run keeps every step's record, so
-/// this bounds its memory (about 0.5 KB a step). Scenarios beyond it are refused.
-pub const MAX_STEPS: usize = 1_000_000;
+/// The most steps a run may take (`duration / step`). `quadplan simulate` streams the log
+/// ([`Scenario::run_streaming`]), so its memory does not grow with the steps, but the log does
+/// (about 0.7 KB a step: 140 MB at the limit); [`Scenario::run`] keeps every record (about
+/// 0.5 KB each). Scenarios beyond it are refused.
+pub const MAX_STEPS: usize = 200_000;
 
 /// A scenario ready to fly: the simulator's configuration and the planned reference.
 #[derive(Clone, Debug)]
@@ -209,6 +211,64 @@ impl Scenario {
             goal_tolerance: run.goal_tolerance,
             paper: f.paper.unwrap_or_default(),
         })
+    }
+
+    /// Flies the scenario, handing every record to `sink` as it is made and keeping at most
+    /// `2 keep` of them in the returned run (every `stride`-th, the stride doubling as the run
+    /// grows; the last record always), so the memory does not grow with the steps; the
+    /// summary counts every record. `progress(step, estimated_total)` after each step.
+    pub fn run_streaming(
+        &self,
+        mut progress: impl FnMut(usize, usize),
+        sink: &mut dyn FnMut(&crate::sim::Record) -> std::io::Result<()>,
+        keep: usize,
+    ) -> Result<ScenarioOutcome, ScenarioError> {
+        let keep = keep.max(2);
+        let mut sim = Simulator::new(self.config.clone())?;
+        let h = self.config.step;
+        let mut stats = super::summary::Stats::new(self);
+        let mut kept = Vec::with_capacity(2 * keep + 1);
+        let mut stride = 1usize;
+        let mut steps = 0usize;
+        let io = |e: std::io::Error| ScenarioError(format!("cannot write the log: {e}"));
+        loop {
+            let end = match self.duration {
+                Some(d) => d,
+                None => sim.reference_end(&self.reference) + self.hold,
+            };
+            let total = (end / h).round() as usize;
+            if steps >= total.min(MAX_STEPS) {
+                break;
+            }
+            let r = sim.step(&self.reference)?;
+            sink(&r).map_err(io)?;
+            stats.push(&r);
+            if steps % stride == 0 {
+                kept.push(r);
+                if kept.len() >= 2 * keep {
+                    // Every other kept record, and twice the stride from now on.
+                    let mut i = 0;
+                    kept.retain(|_| {
+                        i += 1;
+                        (i - 1) % 2 == 0
+                    });
+                    stride *= 2;
+                }
+            }
+            steps += 1;
+            progress(steps, total);
+        }
+        let run = sim.finish(&self.reference, Vec::new());
+        let last = run.records[0];
+        sink(&last).map_err(io)?;
+        stats.push(&last);
+        kept.push(last);
+        let run = crate::sim::SimRun {
+            records: kept,
+            replan: run.replan,
+        };
+        let summary = Summary::from_stats(self, &run, stats);
+        Ok(ScenarioOutcome { run, summary })
     }
 
     /// Flies the scenario; `progress(step, estimated_total)` after each step.
