@@ -243,7 +243,7 @@ impl Scenario {
             let r = sim.step(&self.reference)?;
             sink(&r).map_err(io)?;
             stats.push(&r);
-            if steps % stride == 0 {
+            if steps.is_multiple_of(stride) {
                 kept.push(r);
                 if kept.len() >= 2 * keep {
                     // Every other kept record, and twice the stride from now on.
