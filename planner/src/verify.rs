@@ -1104,7 +1104,8 @@ pub fn infeasible_below(mission: &Mission, t: f64, below: bool) -> Minimality {
                 None => return Minimality::Shown,
             },
         };
-        let Some(p) = plan_at(mission, tf) else {
+        // A witness is about the mission only if the polynomials meet its boundary states.
+        let Some(p) = plan_at(mission, tf).filter(|p| boundary_mismatch(p).is_none()) else {
             return Minimality::NoWitness { tf };
         };
         match witness(&p, hint) {
