@@ -576,7 +576,8 @@ fn simulate_crash_reported_below_ground() {
 
 #[test]
 fn simulate_memory_bounded_streams_the_log() {
-    let s = quadplan::sim::Scenario::from_toml(quadplan::sim::cmd::V_E_REPLAN_TOML, "v-e").unwrap();
+    let s = quadplan::sim::Scenario::from_toml(quadplan::cli::simulate::V_E_REPLAN_TOML, "v-e")
+        .unwrap();
     let full = s.run(|_, _| {}).unwrap();
     let mut rows = 0usize;
     let mut last_t = f64::NEG_INFINITY;

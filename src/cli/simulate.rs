@@ -82,9 +82,9 @@ fn fly_to(
         std::fs::File::create(&csv).map_err(|e| format!("cannot create {}: {e}", csv.display()))?,
     );
     let cannot = |e: std::io::Error| format!("cannot write {}: {e}", csv.display());
-    writeln!(f, "{}", super::CSV_HEADER).map_err(cannot)?;
+    writeln!(f, "{}", crate::sim::CSV_HEADER).map_err(cannot)?;
     let bar = progress_bar(scenario, progress);
-    let mut sink = |r: &super::Record| super::write_csv_row(&mut f, r);
+    let mut sink = |r: &crate::sim::Record| crate::sim::write_csv_row(&mut f, r);
     let outcome = scenario
         .run_streaming(
             |k, n| {
