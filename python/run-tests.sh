@@ -24,7 +24,9 @@ py="$venv/bin/python"
 
 cd "$repo/python"
 status=0
-"$py" -m pytest tests -q "$@" || status=$?
+# -P: not the source folder (python/quadplan has no compiled extension) but the installed
+# package is imported, as a user gets it.
+"$py" -P -m pytest tests -q "$@" || status=$?
 # pytest: 0 all passed, 1 some failed, 2 interrupted, 3 internal error, 4 usage error,
 # 5 no tests collected (a failure here: the suite must run).
 if [ "$status" -ne 0 ]; then

@@ -266,29 +266,35 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             up[k] = fa <= fb;
             bound[k] = if up[k] { fa } else { fb };
         }
+        // (Indices through iterators and `get`: no panic path.)
         for _ in 0..pieces {
-            let mut next: Option<usize> = None;
-            for i in 0..pieces {
+            let mut next: Option<(usize, f64)> = None;
+            for (i, (&bi, &di)) in bound.iter().zip(done.iter()).enumerate().take(pieces) {
                 let better = match next {
                     None => true,
-                    Some(k) => bound[i] < bound[k],
+                    Some((_, bk)) => bi < bk,
                 };
-                if !done[i] && better {
-                    next = Some(i);
+                if !di && better {
+                    next = Some((i, bi));
                 }
             }
-            let Some(k) = next else {
+            let Some((k, bk)) = next else {
                 break;
             };
-            done[k] = true;
-            if bound[k] >= best.0 {
+            let (Some(dk), Some(&upk), Some(&pa), Some(&pb)) =
+                (done.get_mut(k), up.get(k), pts.get(k), pts.get(k + 1))
+            else {
+                break;
+            };
+            *dk = true;
+            if bk >= best.0 {
                 break;
             }
             let mut at = At::new();
-            let found = if up[k] {
-                feasible_set::search_up::<K, NT, NA>(&f, pts[k], pts[k + 1], &mut at)
+            let found = if upk {
+                feasible_set::search_up::<K, NT, NA>(&f, pa, pb, &mut at)
             } else {
-                feasible_set::search_down::<K, NT, NA>(&f, pts[k + 1], pts[k], &mut at)
+                feasible_set::search_down::<K, NT, NA>(&f, pb, pa, &mut at)
             };
             match found {
                 Walk::Found(s) => {

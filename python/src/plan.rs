@@ -312,7 +312,7 @@ impl PyPlan {
         let legs = state
             .chunks(LEG_LEN)
             .enumerate()
-            .map(|(i, s)| decode(route.route().leg(i).0, s))
+            .map(|(i, s)| decode(route.route().leg(i)?.0, s))
             .collect::<Option<Vec<Leg>>>()
             .ok_or_else(corrupt)?;
         Ok(PyPlan {
