@@ -157,8 +157,8 @@ fn under_5_9_the_endpoint_thrusts_do_not_depend_on_tf() {
     let c = thrust_coefficients(&sy, Pair::D59);
     for ci in &c {
         // tau = 0: only s^0.
-        for p in 1..5 {
-            assert!(ci[0][p].is_zero());
+        for (p, c0p) in ci[0].iter().enumerate().take(5).skip(1) {
+            assert!(c0p.is_zero(), "s^{p} at tau = 0");
         }
         // tau = 1: sum over j of each s^p (p >= 1) vanishes identically.
         for p in 1..5 {

@@ -40,8 +40,7 @@ fn random_missions_against_dense_evaluation() {
         );
         // Generated extrema equal the dense ones.
         let d = dense_extrema(&p, 10_000);
-        for i in 0..4 {
-            let (e, de) = (&p.extrema[i], &d[i]);
+        for (i, (e, de)) in p.extrema.iter().zip(&d).enumerate() {
             let err = (e.max - de.2).abs().max((e.min - de.0).abs());
             worst_ext = worst_ext.max(err);
             assert!(
