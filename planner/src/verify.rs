@@ -510,15 +510,7 @@ impl Functions {
         let s3 = s2.mul(s);
         let s4 = s2.mul(s2);
         let g = Iv::point(v.gravity);
-        let thrust = Iv::point(v.thrust_max);
-        let two_t = Iv::point(2.0).mul(thrust);
-        // 1/u_kmax of (7).
-        let w = [
-            Iv::point(v.mass).div(Iv::point(4.0).mul(thrust)),
-            Iv::point(v.inertia[0]).div(Iv::point(v.arm).mul(two_t)),
-            Iv::point(v.inertia[1]).div(Iv::point(v.arm).mul(two_t)),
-            Iv::point(v.inertia[2]).div(Iv::point(v.yaw_moment).mul(two_t)),
-        ];
+        let w = inverse_input_bounds(v);
         let (z, x, y, yaw) = (
             IPoly::from_tau(&plan.z),
             IPoly::from_tau(&plan.x),
@@ -1187,20 +1179,25 @@ pub fn check_no_plan(mission: &Mission, e: &PlanError) -> NoPlanCheck {
 
 /// Under 5/9 and the hover model the thrusts at the ends do not depend on `t_f`: (23) from the
 /// boundary state, `T_i = (z'' + g)/u1max + (S x''''/(g u2max) - S y''''/(g u3max) + S yaw''/u4max)/2`.
+/// `1 / u_kmax` of (7), `k = 1..4`, in interval arithmetic.
+fn inverse_input_bounds(v: &crate::Vehicle) -> [Iv; 4] {
+    let thrust = Iv::point(v.thrust_max);
+    let two_t = Iv::point(2.0).mul(thrust);
+    [
+        Iv::point(v.mass).div(Iv::point(4.0).mul(thrust)),
+        Iv::point(v.inertia[0]).div(Iv::point(v.arm).mul(two_t)),
+        Iv::point(v.inertia[1]).div(Iv::point(v.arm).mul(two_t)),
+        Iv::point(v.inertia[2]).div(Iv::point(v.yaw_moment).mul(two_t)),
+    ]
+}
+
 fn boundary_thrust_violated(m: &Mission) -> bool {
     if m.model != Model::Hover || m.degrees != crate::Degrees::D5_9 {
         return false;
     }
     let v = &m.vehicle;
     let g = Iv::point(v.gravity);
-    let thrust = Iv::point(v.thrust_max);
-    let two_t = Iv::point(2.0).mul(thrust);
-    let w = [
-        Iv::point(v.mass).div(Iv::point(4.0).mul(thrust)),
-        Iv::point(v.inertia[0]).div(Iv::point(v.arm).mul(two_t)),
-        Iv::point(v.inertia[1]).div(Iv::point(v.arm).mul(two_t)),
-        Iv::point(v.inertia[2]).div(Iv::point(v.yaw_moment).mul(two_t)),
-    ];
+    let w = inverse_input_bounds(v);
     [&m.start, &m.goal].iter().any(|s| {
         let n1 = Iv::point(s.z[2]).add(g).mul(w[0]);
         let n2 = Iv::point(s.x[4]).div(g).mul(w[1]);
