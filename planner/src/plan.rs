@@ -133,7 +133,11 @@ impl Plan {
 
     /// The nominal pitch and roll `(theta*, phi*)` of (30) at `t` (hover model).
     pub fn angles(&self, t: f64) -> (f64, f64) {
-        let f = self.flat(t);
+        self.angles_of(&self.flat(t))
+    }
+
+    /// The nominal pitch and roll (30) of flat outputs `f` already evaluated.
+    pub(crate) fn angles_of(&self, f: &FlatSample) -> (f64, f64) {
         let g = self.mission.vehicle.gravity;
         match self.mission.model {
             Model::Hover => (f.x[2] / g, -f.y[2] / g),

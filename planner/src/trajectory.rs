@@ -102,7 +102,7 @@ impl Sample {
     pub fn of(plan: &Plan, local: f64, t: f64) -> Self {
         let f: FlatSample = plan.flat(local);
         let thrust = nominal_thrusts(&plan.mission.vehicle, plan.mission.model, &f);
-        let (pitch, roll) = plan.angles(local);
+        let (pitch, roll) = plan.angles_of(&f);
         Sample {
             t,
             x: f.x,
