@@ -11,6 +11,7 @@
 //! `cargo run -p planner-gen -- --out DIR` writes the same file for reading.
 
 pub mod angles;
+pub mod bernstein;
 pub mod energy;
 pub mod hermite;
 pub mod kernel;
@@ -19,6 +20,11 @@ pub mod small_angle;
 
 use proc_macro2::TokenStream;
 use quote::quote;
+
+/// An unsuffixed integer literal (array sizes and indices in the emitted code).
+pub(crate) fn lit(n: usize) -> proc_macro2::Literal {
+    proc_macro2::Literal::usize_unsuffixed(n)
+}
 
 /// Name of the generated file in `OUT_DIR`.
 pub const FILE_NAME: &str = "generated.rs";
