@@ -2,7 +2,6 @@
 // IEEE TAES 48(4) 2012, eq. (17)-(18), (23), (25)-(40), (47), derived exactly with codegen.
 // Do not edit: `cargo build` regenerates it; `cargo run -p planner-gen -- --out DIR` dumps it.
 
-pub use crate::poly::{extrema, ladder};
 /// Constraint kernel of degrees 3/7 (z, yaw / x, y).
 pub mod d37 {
     use crate::FlatState;
@@ -250,8 +249,8 @@ pub mod d37 {
         ]
     }
     /// Extrema over tau in [0, 1] of a thrust cubic: its derivative's quadratic roots in closed form.
-    pub fn extrema(p: &[f64; 4]) -> super::extrema::Extremum {
-        super::extrema::extrema_cubic(p)
+    pub fn extrema(p: &[f64; 4]) -> crate::poly::extrema::Extremum {
+        crate::poly::extrema::extrema_cubic(p)
     }
 }
 /// Constraint kernel of degrees 5/9 (z, yaw / x, y).
@@ -687,8 +686,8 @@ pub mod d59 {
         ]
     }
     /// Extrema over tau in [0, 1] of a thrust quintic: its derivative's quartic roots in closed form.
-    pub fn extrema(p: &[f64; 6]) -> super::extrema::Extremum {
-        super::extrema::extrema_quintic(p)
+    pub fn extrema(p: &[f64; 6]) -> crate::poly::extrema::Extremum {
+        crate::poly::extrema::extrema_quintic(p)
     }
 }
 /// The energy index (33)-(38): `J(t_f)` as a Laurent polynomial in `t_f`.
@@ -1211,8 +1210,8 @@ pub mod angles {
             ]
         }
         /// Extrema over tau in [0, 1] of an angle quintic (31): the closed-form quartic roots of its derivative.
-        pub fn angle_extrema(p: &[f64; 6]) -> super::super::extrema::Extremum {
-            super::super::extrema::extrema_quintic(p)
+        pub fn angle_extrema(p: &[f64; 6]) -> crate::poly::extrema::Extremum {
+            crate::poly::extrema::extrema_quintic(p)
         }
     }
     /// Pitch and roll (30) for degrees 5/9.
@@ -1376,8 +1375,8 @@ pub mod angles {
             ]
         }
         /// Extrema over tau in [0, 1] of an angle septic (31): the roots of its degree-6 derivative by the derivative ladder.
-        pub fn angle_extrema(p: &[f64; 8]) -> super::super::extrema::Extremum {
-            super::super::ladder::extrema_septic(p)
+        pub fn angle_extrema(p: &[f64; 8]) -> crate::poly::extrema::Extremum {
+            crate::poly::ladder::extrema_septic(p)
         }
     }
 }
@@ -5704,7 +5703,7 @@ pub mod sa37 {
         p: &[f64; 6],
         d: &[f64; 2],
         n: &[f64; 6],
-    ) -> super::extrema::Extremum {
+    ) -> crate::poly::extrema::Extremum {
         let r = super::bern5::unit_roots(n);
         let v0 = t_at(p, d, 0.0);
         let v1 = t_at(p, d, 1.0);
@@ -5816,7 +5815,7 @@ pub mod sa37 {
                 lo = (v, x);
             }
         }
-        super::extrema::Extremum {
+        crate::poly::extrema::Extremum {
             min: lo.0,
             at_min: lo.1,
             max: hi.0,
@@ -7085,7 +7084,7 @@ pub mod sa59 {
         p: &[f64; 13],
         d: &[f64; 4],
         n: &[f64; 15],
-    ) -> super::extrema::Extremum {
+    ) -> crate::poly::extrema::Extremum {
         let r = super::bern14::unit_roots(n);
         let v0 = t_at(p, d, 0.0);
         let v1 = t_at(p, d, 1.0);
@@ -7377,11 +7376,193 @@ pub mod sa59 {
                 lo = (v, x);
             }
         }
-        super::extrema::Extremum {
+        crate::poly::extrema::Extremum {
             min: lo.0,
             at_min: lo.1,
             max: hi.0,
             at_max: hi.1,
         }
+    }
+}
+use crate::poly::extrema::Extremum;
+use crate::FlatState;
+/// Degrees 3/7: the generated modules behind the runtime's interface.
+impl crate::kernel::DegreePair for crate::kernel::D37 {
+    type Thrust = [f64; 4];
+    type ThrustS = [[f64; 5]; 4];
+    type Angle = [f64; 6];
+    type AngleS = [[f64; 5]; 6];
+    type SaCoeffs = sa37::SaCoeffs;
+    type SaD = [f64; 2];
+    type SaP = [f64; 6];
+    type SaN = [f64; 6];
+    #[inline]
+    fn thrust_coeffs(
+        start: &FlatState,
+        goal: &FlatState,
+        w: &[f64; 6],
+    ) -> [[[f64; 5]; 4]; 4] {
+        d37::thrust_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn thrust_at(c: &[[[f64; 5]; 4]; 4], s: f64) -> [[f64; 4]; 4] {
+        d37::thrust_at(c, s)
+    }
+    #[inline]
+    fn thrust_extrema(p: &[f64; 4]) -> Extremum {
+        d37::extrema(p)
+    }
+    #[inline]
+    fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {
+        d37::flat_coeffs(start, goal, tf)
+    }
+    #[inline]
+    fn angle_coeffs(
+        start: &FlatState,
+        goal: &FlatState,
+        w: &[f64; 6],
+    ) -> [[[f64; 5]; 6]; 2] {
+        angles::d37::angle_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn angle_at(a: &[[[f64; 5]; 6]; 2], s: f64) -> [[f64; 6]; 2] {
+        angles::d37::angle_at(a, s)
+    }
+    #[inline]
+    fn angle_extrema(p: &[f64; 6]) -> Extremum {
+        angles::d37::angle_extrema(p)
+    }
+    #[inline]
+    fn energy_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [f64; 9] {
+        energy::d37::energy_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn energy_at(e: &[f64; 9], tf: f64) -> f64 {
+        energy::d37::energy_at(e, tf)
+    }
+    #[inline]
+    fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> sa37::SaCoeffs {
+        sa37::sa_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn sa_at(
+        c: &sa37::SaCoeffs,
+        s: f64,
+        w: &[f64; 6],
+    ) -> ([f64; 2], [[f64; 6]; 4], [[f64; 6]; 4]) {
+        let pc = sa37::sa_pieces(c, s);
+        let (p, n) = sa37::sa_at(&pc, s, w);
+        (pc.d, p, n)
+    }
+    #[inline]
+    fn sa_witness(
+        c: &sa37::SaCoeffs,
+        tau: f64,
+        w: &[f64; 6],
+    ) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {
+        sa37::sa_witness(&sa37::sa_atoms(c, tau), w)
+    }
+    #[inline]
+    fn sa_thrust(p: &[f64; 6], d: &[f64; 2], x: f64) -> f64 {
+        sa37::t_at(p, d, x)
+    }
+    #[inline]
+    fn sa_extrema(p: &[f64; 6], d: &[f64; 2], n: &[f64; 6]) -> Extremum {
+        sa37::sa_extrema(p, d, n)
+    }
+    #[inline]
+    fn sa_d_min(d: &[f64; 2]) -> (f64, f64) {
+        let v1 = d[0] + d[1];
+        if v1 < d[0] { (v1, 1.0) } else { (d[0], 0.0) }
+    }
+}
+/// Degrees 5/9: the generated modules behind the runtime's interface.
+impl crate::kernel::DegreePair for crate::kernel::D59 {
+    type Thrust = [f64; 6];
+    type ThrustS = [[f64; 5]; 6];
+    type Angle = [f64; 8];
+    type AngleS = [[f64; 5]; 8];
+    type SaCoeffs = sa59::SaCoeffs;
+    type SaD = [f64; 4];
+    type SaP = [f64; 13];
+    type SaN = [f64; 15];
+    #[inline]
+    fn thrust_coeffs(
+        start: &FlatState,
+        goal: &FlatState,
+        w: &[f64; 6],
+    ) -> [[[f64; 5]; 6]; 4] {
+        d59::thrust_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn thrust_at(c: &[[[f64; 5]; 6]; 4], s: f64) -> [[f64; 6]; 4] {
+        d59::thrust_at(c, s)
+    }
+    #[inline]
+    fn thrust_extrema(p: &[f64; 6]) -> Extremum {
+        d59::extrema(p)
+    }
+    #[inline]
+    fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {
+        d59::flat_coeffs(start, goal, tf)
+    }
+    #[inline]
+    fn angle_coeffs(
+        start: &FlatState,
+        goal: &FlatState,
+        w: &[f64; 6],
+    ) -> [[[f64; 5]; 8]; 2] {
+        angles::d59::angle_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn angle_at(a: &[[[f64; 5]; 8]; 2], s: f64) -> [[f64; 8]; 2] {
+        angles::d59::angle_at(a, s)
+    }
+    #[inline]
+    fn angle_extrema(p: &[f64; 8]) -> Extremum {
+        angles::d59::angle_extrema(p)
+    }
+    #[inline]
+    fn energy_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [f64; 9] {
+        energy::d59::energy_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn energy_at(e: &[f64; 9], tf: f64) -> f64 {
+        energy::d59::energy_at(e, tf)
+    }
+    #[inline]
+    fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> sa59::SaCoeffs {
+        sa59::sa_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn sa_at(
+        c: &sa59::SaCoeffs,
+        s: f64,
+        w: &[f64; 6],
+    ) -> ([f64; 4], [[f64; 13]; 4], [[f64; 15]; 4]) {
+        let pc = sa59::sa_pieces(c, s);
+        let (p, n) = sa59::sa_at(&pc, s, w);
+        (pc.d, p, n)
+    }
+    #[inline]
+    fn sa_witness(
+        c: &sa59::SaCoeffs,
+        tau: f64,
+        w: &[f64; 6],
+    ) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {
+        sa59::sa_witness(&sa59::sa_atoms(c, tau), w)
+    }
+    #[inline]
+    fn sa_thrust(p: &[f64; 13], d: &[f64; 4], x: f64) -> f64 {
+        sa59::t_at(p, d, x)
+    }
+    #[inline]
+    fn sa_extrema(p: &[f64; 13], d: &[f64; 4], n: &[f64; 15]) -> Extremum {
+        sa59::sa_extrema(p, d, n)
+    }
+    #[inline]
+    fn sa_d_min(d: &[f64; 4]) -> (f64, f64) {
+        let e = crate::poly::extrema::extrema_cubic(d);
+        (e.min, e.at_min)
     }
 }

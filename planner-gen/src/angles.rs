@@ -134,11 +134,11 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
     let at = emit_at(pair, &a);
     let (ext, ext_doc) = match pair {
         Pair::D59 => (
-            quote! { super::super::ladder::extrema_septic(p) },
+            quote! { crate::poly::ladder::extrema_septic(p) },
             " Extrema over tau in [0, 1] of an angle septic (31): the roots of its degree-6 derivative by the derivative ladder.",
         ),
         Pair::D37 => (
-            quote! { super::super::extrema::extrema_quintic(p) },
+            quote! { crate::poly::extrema::extrema_quintic(p) },
             " Extrema over tau in [0, 1] of an angle quintic (31): the closed-form quartic roots of its derivative.",
         ),
     };
@@ -152,7 +152,7 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
             #coeffs
             #at
             #[doc = #ext_doc]
-            pub fn angle_extrema(p: &[f64; #n]) -> super::super::extrema::Extremum {
+            pub fn angle_extrema(p: &[f64; #n]) -> crate::poly::extrema::Extremum {
                 #ext
             }
         }

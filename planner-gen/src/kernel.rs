@@ -169,8 +169,8 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
     let at = emit_thrust_at(pair, &c);
     let flat = emit_flat_coeffs(sy, pair);
     let ext = match pair {
-        Pair::D59 => quote! { super::extrema::extrema_quintic(p) },
-        Pair::D37 => quote! { super::extrema::extrema_cubic(p) },
+        Pair::D59 => quote! { crate::poly::extrema::extrema_quintic(p) },
+        Pair::D37 => quote! { crate::poly::extrema::extrema_cubic(p) },
     };
     let doc = format!(
         " Constraint kernel of degrees {} (z, yaw / x, y).",
@@ -190,7 +190,7 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
             #at
             #flat
             #[doc = #ext_doc]
-            pub fn extrema(p: &[f64; #nt]) -> super::extrema::Extremum {
+            pub fn extrema(p: &[f64; #nt]) -> crate::poly::extrema::Extremum {
                 #ext
             }
         }

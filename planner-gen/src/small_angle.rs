@@ -697,7 +697,7 @@ fn emit_sa_extrema(shape: Shape) -> TokenStream {
         }
         /// Extrema over tau in [0, 1] of `T = P / D^3` (requires `D > 0` there): the ends and
         /// every real root of `N` (`dT/dtau = N / D^4`).
-        pub fn sa_extrema(p: &[f64; #npl], d: &[f64; #ndl], n: &[f64; #nnl]) -> super::extrema::Extremum {
+        pub fn sa_extrema(p: &[f64; #npl], d: &[f64; #ndl], n: &[f64; #nnl]) -> crate::poly::extrema::Extremum {
             let r = super::#m::unit_roots(n);
             let v0 = t_at(p, d, 0.0);
             let v1 = t_at(p, d, 1.0);
@@ -706,7 +706,7 @@ fn emit_sa_extrema(shape: Shape) -> TokenStream {
             if v1 > hi.0 { hi = (v1, 1.0); }
             if v1 < lo.0 { lo = (v1, 1.0); }
             #(#cands)*
-            super::extrema::Extremum { min: lo.0, at_min: lo.1, max: hi.0, at_max: hi.1 }
+            crate::poly::extrema::Extremum { min: lo.0, at_min: lo.1, max: hi.0, at_max: hi.1 }
         }
     }
 }

@@ -18,7 +18,12 @@ fn generated_file_parses_and_has_no_loops() {
     for f in ["thrust_coeffs", "thrust_at", "flat_coeffs", "extrema"] {
         assert!(text.contains(&format!("pub fn {f}")), "{f} missing");
     }
-    assert!(text.contains("pub use crate::poly::{extrema, ladder};"));
+    // It calls into the runtime (`crate::poly`, `crate::kernel`) and re-exports nothing of it.
+    assert!(
+        !text.contains("pub use"),
+        "the generated code re-exports an item"
+    );
+    assert!(text.contains("impl crate::kernel::DegreePair for crate::kernel::D59"));
 }
 
 /// The hand-written root finders the generated code calls (`planner::poly`) are

@@ -7,55 +7,10 @@
 //! `tau` are exact: the closed-form quartic roots of the derivative under 3/7 (degree 5), the
 //! derivative ladder under 5/9 (degree 7, see the generated `ladder` module).
 
-use crate::build::weights;
 use crate::error::{Constraint, End, PlanError, Side};
-use crate::generated::{code, Extremum, D37, D59};
-use crate::kernel::NS;
-use crate::validate;
-use crate::{Degrees, FlatState, Mission};
-
-/// `a[k][j][p]`: coefficient of `tau^j s^p` in `s^2 theta*` (k = 0) and `s^2 phi*` (k = 1).
-pub(crate) type AngleCoeffs<const NA: usize> = [[[f64; NS]; NA]; 2];
-
-/// What the generated code provides for the angles of one degree pair.
-pub(crate) trait AngleKernel<const NA: usize> {
-    /// The prepared coefficients.
-    fn angle_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> AngleCoeffs<NA>;
-    /// `theta*` and `phi*` in `tau` at `s`.
-    fn angle_at(a: &AngleCoeffs<NA>, s: f64) -> [[f64; NA]; 2];
-    /// Exact extrema over `tau` in `[0, 1]`.
-    fn angle_extrema(p: &[f64; NA]) -> Extremum;
-}
-
-impl AngleKernel<8> for D59 {
-    #[inline]
-    fn angle_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> AngleCoeffs<8> {
-        code::angles::d59::angle_coeffs(start, goal, w)
-    }
-    #[inline]
-    fn angle_at(a: &AngleCoeffs<8>, s: f64) -> [[f64; 8]; 2] {
-        code::angles::d59::angle_at(a, s)
-    }
-    #[inline]
-    fn angle_extrema(p: &[f64; 8]) -> Extremum {
-        code::angles::d59::angle_extrema(p)
-    }
-}
-
-impl AngleKernel<6> for D37 {
-    #[inline]
-    fn angle_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> AngleCoeffs<6> {
-        code::angles::d37::angle_coeffs(start, goal, w)
-    }
-    #[inline]
-    fn angle_at(a: &AngleCoeffs<6>, s: f64) -> [[f64; 6]; 2] {
-        code::angles::d37::angle_at(a, s)
-    }
-    #[inline]
-    fn angle_extrema(p: &[f64; 6]) -> Extremum {
-        code::angles::d37::angle_extrema(p)
-    }
-}
+use crate::kernel::{weights, AngleCoeffs, ByPair, DegreePair, PairMake, PairVisit, PerPair};
+use crate::poly::extrema::Extremum;
+use crate::{validate, Mission};
 
 /// `[pitch_max, roll_max]`, `+inf` where no bound is given.
 pub(crate) fn bounds(m: &Mission) -> [f64; 2] {
@@ -110,10 +65,16 @@ pub struct AngleExtrema {
     pub t_max: f64,
 }
 
-#[allow(clippy::large_enum_variant)]
-enum Prepared {
-    D59(AngleCoeffs<8>),
-    D37(AngleCoeffs<6>),
+/// The prepared angle coefficients of one degree pair.
+struct Prepared;
+impl PerPair for Prepared {
+    type Of<K: DegreePair> = AngleCoeffs<K>;
+}
+
+/// The prepared angle coefficients of `m` (of the move relative to the start).
+pub(crate) fn prepare<K: DegreePair>(m: &Mission) -> AngleCoeffs<K> {
+    let (start, goal) = m.relative_ends();
+    K::angle_coeffs(&start, &goal, &weights(m))
 }
 
 /// A mission's prepared pitch and roll (30), for their exact extrema (31) at any `t_f`
@@ -126,7 +87,7 @@ enum Prepared {
 /// assert!(pitch.max > 0.0 && roll.min < 0.0); // x and y increase
 /// ```
 pub struct AngleConstraints {
-    inner: Prepared,
+    inner: ByPair<Prepared>,
 }
 
 fn to_extrema(e: &Extremum, tf: f64) -> AngleExtrema {
@@ -138,41 +99,41 @@ fn to_extrema(e: &Extremum, tf: f64) -> AngleExtrema {
     }
 }
 
+struct Prepare<'a>(&'a Mission);
+impl PairMake<Prepared> for Prepare<'_> {
+    fn make<K: DegreePair>(self) -> AngleCoeffs<K> {
+        prepare::<K>(self.0)
+    }
+}
+
+/// `[pitch, roll]` extrema over `[0, tf]` at `s = 1/tf`.
+struct ExtremaAt(f64);
+impl PairVisit<Prepared> for ExtremaAt {
+    type Output = [AngleExtrema; 2];
+    fn visit<K: DegreePair>(self, a: &AngleCoeffs<K>) -> [AngleExtrema; 2] {
+        let tf = self.0;
+        let t = K::angle_at(a, 1.0 / tf);
+        [
+            to_extrema(&K::angle_extrema(&t[0]), tf),
+            to_extrema(&K::angle_extrema(&t[1]), tf),
+        ]
+    }
+}
+
 impl AngleConstraints {
     /// Validate `mission` (as [`crate::evaluate_at`]) and prepare its angles.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
-        crate::hover_model_only(
+        validate::hover_model_only(
             mission,
             "the pitch and roll bounds (32) under the small-angle model (5)",
         )?;
-        let w = weights(mission);
-        let (start, goal) = mission.relative_ends();
-        let inner = match mission.degrees {
-            Degrees::D5_9 => Prepared::D59(D59::angle_coeffs(&start, &goal, &w)),
-            Degrees::D3_7 => Prepared::D37(D37::angle_coeffs(&start, &goal, &w)),
-        };
+        let inner = ByPair::new(mission.degrees, Prepare(mission));
         Ok(AngleConstraints { inner })
     }
 
     /// `[pitch, roll]` extrema over `[0, tf]`.
     pub fn extrema_at(&self, tf: f64) -> [AngleExtrema; 2] {
-        let s = 1.0 / tf;
-        match &self.inner {
-            Prepared::D59(a) => {
-                let t = D59::angle_at(a, s);
-                [
-                    to_extrema(&D59::angle_extrema(&t[0]), tf),
-                    to_extrema(&D59::angle_extrema(&t[1]), tf),
-                ]
-            }
-            Prepared::D37(a) => {
-                let t = D37::angle_at(a, s);
-                [
-                    to_extrema(&D37::angle_extrema(&t[0]), tf),
-                    to_extrema(&D37::angle_extrema(&t[1]), tf),
-                ]
-            }
-        }
+        self.inner.visit(ExtremaAt(tf))
     }
 }

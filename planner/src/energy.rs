@@ -22,57 +22,14 @@
 
 use core::fmt;
 
-use crate::build::weights;
+use crate::build::energy_coeffs;
 use crate::error::{Constraint, PlanError};
-use crate::feasible_set::{self, At, FullKernel};
-use crate::generated::{code, D37, D59};
+use crate::feasible_set::{self, At};
+use crate::kernel::{with_pair, DegreePair, PairFn, NE};
 use crate::plan::Plan;
+use crate::poly::ladder::unit_roots_octic;
 use crate::search::Walk;
-use crate::{validate, Degrees, FlatState, Mission};
-
-/// Number of Laurent coefficients of `J`.
-pub const NE: usize = 9;
-
-/// What the generated code provides for the energy index of one degree pair.
-pub(crate) trait EnergyKernel {
-    /// `e[p]`, the coefficient of `t_f^(1-p)` in `J`.
-    fn energy_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [f64; NE];
-    /// `J(t_f)`.
-    fn energy_at(e: &[f64; NE], tf: f64) -> f64;
-}
-
-impl EnergyKernel for D59 {
-    #[inline]
-    fn energy_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [f64; NE] {
-        code::energy::d59::energy_coeffs(start, goal, w)
-    }
-    #[inline]
-    fn energy_at(e: &[f64; NE], tf: f64) -> f64 {
-        code::energy::d59::energy_at(e, tf)
-    }
-}
-
-impl EnergyKernel for D37 {
-    #[inline]
-    fn energy_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [f64; NE] {
-        code::energy::d37::energy_coeffs(start, goal, w)
-    }
-    #[inline]
-    fn energy_at(e: &[f64; NE], tf: f64) -> f64 {
-        code::energy::d37::energy_at(e, tf)
-    }
-}
-
-/// `J(t_f)` of `m` by the generated primitive (37).
-pub(crate) fn energy_of<K: EnergyKernel>(m: &Mission, tf: f64) -> f64 {
-    K::energy_at(&energy_coeffs::<K>(m), tf)
-}
-
-/// The Laurent coefficients of `J` (of the move relative to the start).
-pub(crate) fn energy_coeffs<K: EnergyKernel>(m: &Mission) -> [f64; NE] {
-    let (start, goal) = m.relative_ends();
-    K::energy_coeffs(&start, &goal, &weights(m))
-}
+use crate::{validate, Degrees, Mission};
 
 /// A mission's energy index (34) as a function of `t_f` (hover model), from the generated
 /// primitive (38).
@@ -92,24 +49,29 @@ impl EnergyIndex {
     /// Validate `mission` (input checks only: the bounds do not matter here) and prepare `J`.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         input_checks(mission)?;
-        let w = weights(mission);
-        let (start, goal) = mission.relative_ends();
-        let e = match mission.degrees {
-            Degrees::D5_9 => D59::energy_coeffs(&start, &goal, &w),
-            Degrees::D3_7 => D37::energy_coeffs(&start, &goal, &w),
-        };
+        struct Coeffs<'a>(&'a Mission);
+        impl PairFn for Coeffs<'_> {
+            type Output = [f64; NE];
+            fn call<K: DegreePair>(self) -> [f64; NE] {
+                energy_coeffs::<K>(self.0)
+            }
+        }
         Ok(EnergyIndex {
-            e,
+            e: with_pair(mission.degrees, Coeffs(mission)),
             degrees: mission.degrees,
         })
     }
 
     /// `J(t_f) = E(t_f) - E(t_0)` (37).
     pub fn at(&self, tf: f64) -> f64 {
-        match self.degrees {
-            Degrees::D5_9 => D59::energy_at(&self.e, tf),
-            Degrees::D3_7 => D37::energy_at(&self.e, tf),
+        struct At<'a>(&'a [f64; NE], f64);
+        impl PairFn for At<'_> {
+            type Output = f64;
+            fn call<K: DegreePair>(self) -> f64 {
+                K::energy_at(self.0, self.1)
+            }
         }
+        with_pair(self.degrees, At(&self.e, tf))
     }
 
     /// The Laurent coefficients: `J(t_f) = sum_p coeffs[p] t_f^(1-p)`.
@@ -125,7 +87,7 @@ fn input_checks(m: &Mission) -> Result<(), PlanError> {
         Ok(())
         | Err(PlanError::HoverImpossible { .. })
         | Err(PlanError::BoundaryViolation { .. }) => {
-            crate::hover_model_only(m, "the energy optimum under the small-angle model (5)")
+            validate::hover_model_only(m, "the energy optimum under the small-angle model (5)")
         }
         Err(e) => Err(e),
     }
@@ -133,7 +95,7 @@ fn input_checks(m: &Mission) -> Result<(), PlanError> {
 
 /// `f(s) = alpha / s + (1 - alpha) J(s)`.
 #[inline]
-fn objective<K: EnergyKernel>(e: &[f64; NE], alpha: f64, s: f64) -> f64 {
+fn objective<K: DegreePair>(e: &[f64; NE], alpha: f64, s: f64) -> f64 {
     let tf = 1.0 / s;
     let j = K::energy_at(e, tf);
     if alpha == 0.0 {
@@ -217,7 +179,7 @@ fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], 
     }
     // At most 8 candidates; the previous one is carried, not indexed (no panic path).
     let mut last = f64::NEG_INFINITY;
-    for r in code::ladder::unit_roots_octic(&d) {
+    for r in unit_roots_octic(&d) {
         let x = lo + r * h;
         if r > 0.0 && r < 1.0 && (n == 0 || x > last) {
             if let Some(slot) = out.get_mut(n) {
@@ -232,13 +194,10 @@ fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], 
 
 /// Global minimum of the weighted objective (40) (`alpha = 0`: energy (39)) over the
 /// feasible `t_f`: see the module's method.
-pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-    alpha: f64,
-) -> Result<Plan, PlanError> {
+pub(crate) fn plan<K: DegreePair>(m: &Mission, alpha: f64) -> Result<Plan, PlanError> {
     crate::angles::check_boundary(m)?;
-    let f = feasible_set::prepare::<K, NT, NA>(m);
-    let (top, top_eval) = feasible_set::largest_feasible::<K, NT, NA>(m, &f)?;
+    let f = feasible_set::prepare::<K>(m);
+    let (top, top_eval) = feasible_set::largest_feasible::<K>(m, &f)?;
     let lo = 1.0 / m.horizon;
     let e = energy_coeffs::<K>(m);
     let mut best = (objective::<K>(&e, alpha, top), top, top_eval);
@@ -292,15 +251,15 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             }
             let mut at = At::new();
             let found = if upk {
-                feasible_set::search_up::<K, NT, NA>(&f, pa, pb, &mut at)
+                feasible_set::search_up::<K>(&f, pa, pb, &mut at)
             } else {
-                feasible_set::search_down::<K, NT, NA>(&f, pb, pa, &mut at)
+                feasible_set::search_down::<K>(&f, pb, pa, &mut at)
             };
             match found {
                 Walk::Found(s) => {
                     let v = objective::<K>(&e, alpha, s);
                     if v < best.0 {
-                        best = (v, s, at.take_eval::<K>(&f));
+                        best = (v, s, at.take_eval(&f));
                     }
                 }
                 Walk::Empty => {}
@@ -308,7 +267,7 @@ pub(crate) fn plan<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             }
         }
     }
-    Ok(feasible_set::assemble_with::<K, NT, NA>(m, best.1, &best.2))
+    Ok(feasible_set::assemble_with::<K>(m, best.1, &best.2))
 }
 
 /// A constraint that a plan violates, and by how much.
@@ -370,15 +329,17 @@ impl fmt::Display for EnergyOptimum {
 /// ```
 pub fn unconstrained_energy_optimum(mission: &Mission) -> Result<EnergyOptimum, PlanError> {
     input_checks(mission)?;
-    match mission.degrees {
-        Degrees::D5_9 => unconstrained::<D59, 6, 8>(mission),
-        Degrees::D3_7 => unconstrained::<D37, 4, 6>(mission),
+    struct Unconstrained<'a>(&'a Mission);
+    impl PairFn for Unconstrained<'_> {
+        type Output = Result<EnergyOptimum, PlanError>;
+        fn call<K: DegreePair>(self) -> Self::Output {
+            unconstrained::<K>(self.0)
+        }
     }
+    with_pair(mission.degrees, Unconstrained(mission))
 }
 
-fn unconstrained<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-) -> Result<EnergyOptimum, PlanError> {
+fn unconstrained<K: DegreePair>(m: &Mission) -> Result<EnergyOptimum, PlanError> {
     let e = energy_coeffs::<K>(m);
     // s^2 J'(s) = sum_p (p - 1) e_p s^p: -e_0 at s = 0, and its leading coefficient
     // (p - 1) e_p > 0 (e_p is the integral of a square) when J depends on s at all.
@@ -401,9 +362,9 @@ fn unconstrained<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
             best = (v, s);
         }
     }
-    let f = feasible_set::prepare::<K, NT, NA>(m);
-    let ev = feasible_set::eval::<K, NT, NA>(&f, best.1);
-    let plan = feasible_set::assemble_with::<K, NT, NA>(m, best.1, &ev);
+    let f = feasible_set::prepare::<K>(m);
+    let ev = feasible_set::eval::<K>(&f, best.1);
+    let plan = feasible_set::assemble_with::<K>(m, best.1, &ev);
     let b = &plan.binding;
     let violation = {
         let w = &ev.worst;

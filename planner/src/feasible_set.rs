@@ -13,11 +13,10 @@
 //! * [`search_down`] / [`search_up`]: the largest / smallest feasible `s` in `[lo, hi]` (the
 //!   energy objectives' pieces).
 
-use crate::angles::{self, AngleCoeffs, AngleKernel};
+use crate::angles;
 use crate::build;
-use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
-use crate::kernel::{Kernel, ThrustCoeffs, NS};
+use crate::kernel::{fill, AngleCoeffs, Coeffs, DegreePair, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::poly::extrema::Extremum;
 use crate::search::{
@@ -26,49 +25,33 @@ use crate::search::{
 };
 use crate::thrust_bounds::{self, Prepared};
 use crate::Mission;
-use core::marker::PhantomData;
 
 /// A mission's prepared constraints: thrusts, and pitch and roll.
-pub(crate) struct Feasible<const NT: usize, const NA: usize> {
+pub(crate) struct Feasible<K: DegreePair> {
     /// Thrust constraints (29)/(47).
-    pub p: Prepared<NT>,
+    pub p: Prepared<K>,
     /// Pitch and roll (30).
-    pub a: AngleCoeffs<NA>,
+    pub a: AngleCoeffs<K>,
     /// `[pitch_max, roll_max]`, `+inf` when unbounded.
     pub amax: [f64; 2],
 }
 
-impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
+impl<K: DegreePair> Feasible<K> {
     fn angles_bounded(&self) -> bool {
         self.amax[0].is_finite() || self.amax[1].is_finite()
     }
 }
 
-/// Every kernel the feasible set needs.
-pub(crate) trait FullKernel<const NT: usize, const NA: usize>:
-    Kernel<NT> + AngleKernel<NA> + EnergyKernel
-{
-}
-impl<K: Kernel<NT> + AngleKernel<NA> + EnergyKernel, const NT: usize, const NA: usize>
-    FullKernel<NT, NA> for K
-{
-}
-
-pub(crate) fn prepare<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-) -> Feasible<NT, NA> {
+pub(crate) fn prepare<K: DegreePair>(m: &Mission) -> Feasible<K> {
     let amax = angles::bounds(m);
     // The angle coefficients only when an angle is bounded (they are not used otherwise).
     let a = if amax[0].is_finite() || amax[1].is_finite() {
-        {
-            let (start, goal) = m.relative_ends();
-            K::angle_coeffs(&start, &goal, &build::weights(m))
-        }
+        angles::prepare::<K>(m)
     } else {
-        [[[0.0; NS]; NA]; 2]
+        [K::AngleS::ZERO; 2]
     };
     Feasible {
-        p: build::prepare::<K, NT>(m),
+        p: thrust_bounds::prepare::<K>(m),
         a,
         amax,
     }
@@ -90,11 +73,8 @@ pub(crate) struct Eval {
     pub worst: Worst,
 }
 
-pub(crate) fn eval<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    s: f64,
-) -> Eval {
-    let family = Family::<K, NT, NA>::of(f);
+pub(crate) fn eval<K: DegreePair>(f: &Feasible<K>, s: f64) -> Eval {
+    let family = Family::<K>::of(f);
     let mut at = family.at(s);
     family.evaluate(&mut at)
 }
@@ -109,11 +89,7 @@ pub(crate) struct Worst {
     pub bound: f64,
 }
 
-fn worst<const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    thrust: &[Extremum; 4],
-    angle: &[Extremum; 2],
-) -> Worst {
+fn worst<K: DegreePair>(f: &Feasible<K>, thrust: &[Extremum; 4], angle: &[Extremum; 2]) -> Worst {
     let (constraint, violation, tau) = thrust_bounds::worst(f.p.lower, &f.p.upper, thrust);
     let (value, bound) = match constraint {
         Constraint::Thrust { rotor, side } => {
@@ -168,8 +144,8 @@ fn worst<const NT: usize, const NA: usize>(
 }
 
 /// `sign * (T_i(tau, s) - bound)` in powers of `s`.
-fn thrust_witness<const NT: usize>(
-    c: &ThrustCoeffs<NT>,
+fn thrust_witness<K: DegreePair>(
+    c: &ThrustCoeffs<K>,
     i: usize,
     tau: f64,
     bound: f64,
@@ -179,8 +155,8 @@ fn thrust_witness<const NT: usize>(
     let mut q = [0.0; NS];
     for (p, qp) in q.iter_mut().enumerate() {
         let mut acc = 0.0;
-        for j in (0..NT).rev() {
-            acc = acc * tau + c[i][j][p];
+        for cj in c[i].as_ref().iter().rev() {
+            acc = acc * tau + cj[p];
         }
         *qp = sign * acc;
     }
@@ -189,8 +165,8 @@ fn thrust_witness<const NT: usize>(
 }
 
 /// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll).
-fn angle_witness<const NA: usize>(
-    a: &AngleCoeffs<NA>,
+fn angle_witness<K: DegreePair>(
+    a: &AngleCoeffs<K>,
     k: usize,
     tau: f64,
     bound: f64,
@@ -200,8 +176,8 @@ fn angle_witness<const NA: usize>(
     let mut q = [0.0; NS];
     for (p, qp) in q.iter_mut().enumerate() {
         let mut acc = 0.0;
-        for j in (0..NA).rev() {
-            acc = acc * tau + a[k][j][p];
+        for aj in a[k].as_ref().iter().rev() {
+            acc = acc * tau + aj[p];
         }
         *qp = sign * acc;
     }
@@ -224,7 +200,7 @@ const NO_WITNESS: Witness = Witness {
     tau: 0.0,
 };
 
-impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
+impl<K: DegreePair> Feasible<K> {
     /// `(sign, B)`: the witness fails against the tightened bound where `sign * v > B`.
     fn tight(&self, w: &Witness) -> (f64, f64) {
         match (w.idx as usize, w.upper) {
@@ -240,29 +216,27 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
         if idx < 4 {
-            thrust_witness(&self.p.c, idx, w.tau, sign * b, sign)
+            thrust_witness::<K>(&self.p.c, idx, w.tau, sign * b, sign)
         } else {
-            angle_witness(&self.a, idx - 4, w.tau, b, sign)
+            angle_witness::<K>(&self.a, idx - 4, w.tau, b, sign)
         }
     }
 }
 
-/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
-fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
+/// `(p, p', p'')` at `x` for a polynomial of the pair's size.
+fn eval2<C: Coeffs<f64>>(c: &C, x: f64) -> (f64, f64, f64) {
     let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
-    let mut j = N;
-    while j > 0 {
-        j -= 1;
+    for &cj in c.as_ref().iter().rev() {
         dd = dd * x + 2.0 * d;
         d = d * x + p;
-        p = p * x + c[j];
+        p = p * x + cj;
     }
     (p, d, dd)
 }
 
 /// Move `tau` towards a local maximum (`upper`) or minimum of `c` on [0, 1] by two guarded
 /// Newton steps on the derivative; returns the point and the value there.
-fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
+fn refine<C: Coeffs<f64>>(c: &C, tau: f64, upper: bool) -> (f64, f64) {
     let sign = if upper { 1.0 } else { -1.0 };
     let (mut x, (mut v, mut d, mut dd)) = (tau, eval2(c, tau));
     for _ in 0..2 {
@@ -279,7 +253,7 @@ fn refine<const N: usize>(c: &[f64; N], tau: f64, upper: bool) -> (f64, f64) {
 }
 
 /// `((tau, max), (tau, min))` of `c` on [0, 1], from a 9-point grid refined by Newton.
-fn grid_extremes<const N: usize>(c: &[f64; N]) -> ((f64, f64), (f64, f64)) {
+fn grid_extremes<C: Coeffs<f64>>(c: &C) -> ((f64, f64), (f64, f64)) {
     let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
     for k in 0..=8 {
         let x = k as f64 / 8.0;
@@ -295,28 +269,27 @@ fn grid_extremes<const N: usize>(c: &[f64; N]) -> ((f64, f64), (f64, f64)) {
 }
 
 /// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
-pub(crate) struct Family<'a, K, const NT: usize, const NA: usize> {
-    f: &'a Feasible<NT, NA>,
-    k: PhantomData<K>,
+pub(crate) struct Family<'a, K: DegreePair> {
+    f: &'a Feasible<K>,
 }
 
-impl<'a, K, const NT: usize, const NA: usize> Family<'a, K, NT, NA> {
-    pub(crate) fn of(f: &'a Feasible<NT, NA>) -> Self {
-        Family { f, k: PhantomData }
+impl<'a, K: DegreePair> Family<'a, K> {
+    pub(crate) fn of(f: &'a Feasible<K>) -> Self {
+        Family { f }
     }
 }
 
 /// The thrusts and angles in `tau` at one `s` (computed when first needed), and the exact
 /// extrema once checked.
-pub(crate) struct At<const NT: usize, const NA: usize> {
+pub(crate) struct At<K: DegreePair> {
     s: f64,
-    t: Option<[[f64; NT]; 4]>,
-    a: Option<[[f64; NA]; 2]>,
+    t: Option<[K::Thrust; 4]>,
+    a: Option<[K::Angle; 2]>,
     /// The exact extrema, after [`Constraints::check`].
     pub eval: Option<Eval>,
 }
 
-impl<const NT: usize, const NA: usize> At<NT, NA> {
+impl<K: DegreePair> At<K> {
     /// Nothing evaluated yet.
     pub(crate) fn new() -> Self {
         At {
@@ -328,27 +301,27 @@ impl<const NT: usize, const NA: usize> At<NT, NA> {
     }
 
     /// The exact extrema at the walk's answer (computed there if the walk did not).
-    pub(crate) fn take_eval<K: FullKernel<NT, NA>>(&mut self, f: &Feasible<NT, NA>) -> Eval {
+    pub(crate) fn take_eval(&mut self, f: &Feasible<K>) -> Eval {
         match self.eval.take() {
             Some(e) => e,
-            None => eval::<K, NT, NA>(f, self.s),
+            None => eval(f, self.s),
         }
     }
 }
 
-impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, NA> {
-    fn thrusts<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NT]; 4] {
+impl<K: DegreePair> Family<'_, K> {
+    fn thrusts<'b>(&self, at: &'b mut At<K>) -> &'b [K::Thrust; 4] {
         at.t.get_or_insert_with(|| K::thrust_at(&self.f.p.c, at.s))
     }
-    fn angles<'b>(&self, at: &'b mut At<NT, NA>) -> &'b [[f64; NA]; 2] {
+    fn angles<'b>(&self, at: &'b mut At<K>) -> &'b [K::Angle; 2] {
         at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
     }
 
     /// The exact extrema of every constraint at `at.s`.
     #[inline]
-    fn evaluate(&self, at: &mut At<NT, NA>) -> Eval {
+    fn evaluate(&self, at: &mut At<K>) -> Eval {
         let t = self.thrusts(at);
-        let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
+        let thrust = core::array::from_fn(|i| K::thrust_extrema(&t[i]));
         let f = self.f;
         let angle = if f.angles_bounded() {
             let a = self.angles(at);
@@ -372,14 +345,12 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, 
     }
 }
 
-impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
-    for Family<'_, K, NT, NA>
-{
+impl<K: DegreePair> Constraints for Family<'_, K> {
     type Witness = Witness;
-    type At = At<NT, NA>;
+    type At = At<K>;
 
     #[inline]
-    fn at(&self, s: f64) -> At<NT, NA> {
+    fn at(&self, s: f64) -> At<K> {
         At {
             s,
             t: None,
@@ -389,7 +360,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     }
 
     #[inline]
-    fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
+    fn refine(&self, at: &mut At<K>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
         let (tau, v) = if idx < 4 {
             refine(&self.thrusts(at)[idx & 3], w.tau, w.upper)
@@ -401,7 +372,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
         (sign * v - b > REFUTE).then_some(w)
     }
 
-    fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
+    fn step(&self, _at: &mut At<K>, w: &Witness, s: f64, end: f64) -> Step {
         match nearest_root(&self.f.quartic(w), s, end) {
             Some(r) => Step::To(r),
             None => Step::Never,
@@ -409,7 +380,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     }
 
     #[inline]
-    fn check(&self, at: &mut At<NT, NA>, _s: f64, out: &mut Carry<Witness>) -> bool {
+    fn check(&self, at: &mut At<K>, _s: f64, out: &mut Carry<Witness>) -> bool {
         let f = self.f;
         let e = self.evaluate(at);
         let feasible = e.worst.violation <= 0.0;
@@ -457,16 +428,16 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             if angle && !f.amax[(idx - 4) & 1].is_finite() {
                 continue;
             }
-            // `get`: j runs to NA or NT by the kind of constraint (no panic path).
+            // `get`: j runs to the angle's or the thrust's length by the kind of constraint (no panic path).
             let coef = |j: usize, p: usize| {
                 let row = if angle {
-                    f.a[(idx - 4) & 1].get(j)
+                    f.a[(idx - 4) & 1].as_ref().get(j)
                 } else {
-                    f.p.c[idx & 3].get(j)
+                    f.p.c[idx & 3].as_ref().get(j)
                 };
                 row.and_then(|r| r.get(p)).copied().unwrap_or(0.0)
             };
-            let nj = if angle { NA } else { NT };
+            let nj = if angle { K::Angle::LEN } else { K::Thrust::LEN };
             let base = if angle { 2 } else { 0 };
             let mut top = 0;
             for pw in 1..NS {
@@ -481,13 +452,13 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                 continue;
             }
             let (hi, lo) = if angle {
-                grid_extremes(&core::array::from_fn::<f64, NA, _>(|j| coef(j, top)))
-            } else if NT <= 4 {
+                grid_extremes(&fill::<K::Angle>(|j| coef(j, top)))
+            } else if K::Thrust::LEN <= 4 {
                 // A cubic: its closed-form extrema are cheaper than a grid.
-                let e = K::extrema(&core::array::from_fn(|j| coef(j, top)));
+                let e = K::thrust_extrema(&fill::<K::Thrust>(|j| coef(j, top)));
                 ((e.at_max, e.max), (e.at_min, e.min))
             } else {
-                grid_extremes(&core::array::from_fn::<f64, NT, _>(|j| coef(j, top)))
+                grid_extremes(&fill::<K::Thrust>(|j| coef(j, top)))
             };
             let upper_finite = angle || f.p.upper[idx].is_finite();
             for (ok, upper, (tau, val)) in [
@@ -561,32 +532,24 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
 }
 
 /// The largest feasible `s` in `[lo, hi]`, walking down from `hi` (`at`: the extrema there).
-pub(crate) fn search_down<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
+pub(crate) fn search_down<K: DegreePair>(
+    f: &Feasible<K>,
     hi: f64,
     lo: f64,
-    at: &mut At<NT, NA>,
+    at: &mut At<K>,
 ) -> Walk {
-    let family = Family::<K, NT, NA>::of(f);
+    let family = Family::<K>::of(f);
     search::walk(&family, hi, lo, Carry::empty(NO_WITNESS), at)
 }
 
 /// The smallest feasible `s` in `[lo, hi]`, walking up from `lo` (`at`: the extrema there).
-pub(crate) fn search_up<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    f: &Feasible<NT, NA>,
-    lo: f64,
-    hi: f64,
-    at: &mut At<NT, NA>,
-) -> Walk {
-    let family = Family::<K, NT, NA>::of(f);
+pub(crate) fn search_up<K: DegreePair>(f: &Feasible<K>, lo: f64, hi: f64, at: &mut At<K>) -> Walk {
+    let family = Family::<K>::of(f);
     search::walk(&family, lo, hi, Carry::empty(NO_WITNESS), at)
 }
 
-fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-    f: &Feasible<NT, NA>,
-) -> PlanError {
-    let w = eval::<K, NT, NA>(f, 1.0 / m.horizon).worst;
+fn no_feasible<K: DegreePair>(m: &Mission, f: &Feasible<K>) -> PlanError {
+    let w = eval::<K>(f, 1.0 / m.horizon).worst;
     PlanError::NoFeasibleTime {
         horizon: m.horizon,
         constraint: w.constraint,
@@ -597,46 +560,36 @@ fn no_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 /// The largest feasible `s` (the minimal time) under every constraint, and the exact
 /// extrema there.
 #[inline]
-pub(crate) fn largest_feasible<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
+pub(crate) fn largest_feasible<K: DegreePair>(
     m: &Mission,
-    f: &Feasible<NT, NA>,
+    f: &Feasible<K>,
 ) -> Result<(f64, Eval), PlanError> {
     let mut at = At::new();
-    match search::largest(&Family::<K, NT, NA>::of(f), 1.0 / m.horizon, &mut at) {
-        Largest::Found(s) => Ok((s, at.take_eval::<K>(f))),
+    match search::largest(&Family::<K>::of(f), 1.0 / m.horizon, &mut at) {
+        Largest::Found(s) => Ok((s, at.take_eval(f))),
         Largest::NoMotion => Err(PlanError::NoMotion),
-        Largest::Infeasible => Err(no_feasible::<K, NT, NA>(m, f)),
+        Largest::Infeasible => Err(no_feasible::<K>(m, f)),
         Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
     }
 }
 
 /// Minimal time under thrust and angle bounds (32)/(47).
-pub(crate) fn min_time<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-) -> Result<Plan, PlanError> {
+pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     angles::check_boundary(m)?;
-    let f = prepare::<K, NT, NA>(m);
-    let (s, e) = largest_feasible::<K, NT, NA>(m, &f)?;
-    Ok(assemble_with::<K, NT, NA>(m, s, &e))
+    let f = prepare::<K>(m);
+    let (s, e) = largest_feasible::<K>(m, &f)?;
+    Ok(assemble_with::<K>(m, s, &e))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
 /// and the energy index `J(t_f)` of (34) by the generated primitive (37) (as
 /// [`crate::EnergyIndex::at`]).
-pub(crate) fn assemble<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-    f: &Feasible<NT, NA>,
-    s: f64,
-) -> Plan {
-    assemble_with::<K, NT, NA>(m, s, &eval::<K, NT, NA>(f, s))
+pub(crate) fn assemble<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64) -> Plan {
+    assemble_with::<K>(m, s, &eval::<K>(f, s))
 }
 
 /// [`assemble`] with the extrema at `s` known.
-pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-    s: f64,
-    e: &Eval,
-) -> Plan {
+pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, s: f64, e: &Eval) -> Plan {
     let tf = 1.0 / s;
     let w = &e.worst;
     let binding = Binding {
@@ -645,16 +598,12 @@ pub(crate) fn assemble_with<K: FullKernel<NT, NA>, const NT: usize, const NA: us
         value: w.value,
         bound: w.bound,
     };
-    let energy = crate::energy::energy_of::<K>(m, tf);
-    let flat = build::flat_coeffs::<K, NT>(m, tf);
-    build::plan_from(m, tf, &flat, &e.thrust, binding, energy)
+    let energy = build::energy_of::<K>(m, tf);
+    build::plan_from::<K>(m, tf, &e.thrust, binding, energy)
 }
 
 /// The plan at `s`, bounds not enforced.
-pub(crate) fn at<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
-    m: &Mission,
-    s: f64,
-) -> Plan {
-    let f = prepare::<K, NT, NA>(m);
-    assemble::<K, NT, NA>(m, &f, s)
+pub(crate) fn at<K: DegreePair>(m: &Mission, s: f64) -> Plan {
+    let f = prepare::<K>(m);
+    assemble::<K>(m, &f, s)
 }

@@ -61,6 +61,8 @@ pub use thrust::{nominal_inputs, nominal_thrusts, thrusts_from_inputs, SIGNS};
 pub use trajectory::{Sample, SampleTimes, Samples, TimePoly, TimePolys};
 pub use vehicle::Vehicle;
 
+use kernel::{with_pair, ByPair, DegreePair, PairFn, PairMake, PairVisit, PerPair};
+
 /// Plan `mission` for its objective: the global minimum over the feasible `t_f` of the
 /// time (29)/(32), the energy index (39), or `alpha t_f + (1 - alpha) J` (40) (see the
 /// module `energy` for the method). `energy` in the result is the exact `J` at its `t_f`.
@@ -74,14 +76,18 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 
 fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
-    hover_model_only(
+    validate::hover_model_only(
         mission,
         "the energy objectives (39)-(40) under the small-angle model (5)",
     )?;
-    match mission.degrees {
-        Degrees::D5_9 => energy::plan::<generated::D59, 6, 8>(mission, alpha),
-        Degrees::D3_7 => energy::plan::<generated::D37, 4, 6>(mission, alpha),
+    struct Weighted<'a>(&'a Mission, f64);
+    impl PairFn for Weighted<'_> {
+        type Output = Result<Plan, PlanError>;
+        fn call<K: DegreePair>(self) -> Self::Output {
+            energy::plan::<K>(self.0, self.1)
+        }
     }
+    with_pair(mission.degrees, Weighted(mission, alpha))
 }
 
 /// The smallest `t_f` in `(0, horizon]` for which every rotor's thrust stays within its
@@ -94,18 +100,22 @@ fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
     let angles = mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some();
-    if mission.model == Model::SmallAngle {
-        if angles {
-            return Err(PlanError::Unsupported {
-                feature: "the pitch and roll bounds (32) under the small-angle model (5)",
-            });
+    if mission.model == Model::SmallAngle && angles {
+        return Err(PlanError::Unsupported {
+            feature: "the pitch and roll bounds (32) under the small-angle model (5)",
+        });
+    }
+    struct MinTime<'a>(&'a Mission);
+    impl PairFn for MinTime<'_> {
+        type Output = Result<Plan, PlanError>;
+        fn call<K: DegreePair>(self) -> Self::Output {
+            match self.0.model {
+                Model::SmallAngle => small_angle::min_time::<K>(self.0),
+                Model::Hover => feasible_set::min_time::<K>(self.0),
+            }
         }
-        return small_angle::min_time(mission);
     }
-    match mission.degrees {
-        Degrees::D5_9 => feasible_set::min_time::<generated::D59, 6, 8>(mission),
-        Degrees::D3_7 => feasible_set::min_time::<generated::D37, 4, 6>(mission),
-    }
+    with_pair(mission.degrees, MinTime(mission))
 }
 
 /// The plan for `mission` at the given duration `tf`, without optimising: its thrust
@@ -121,21 +131,17 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
             requirement: "finite and > 0",
         });
     }
-    if mission.model == Model::SmallAngle {
-        return small_angle::at(mission, 1.0 / tf);
+    struct At<'a>(&'a Mission, f64);
+    impl PairFn for At<'_> {
+        type Output = Result<Plan, PlanError>;
+        fn call<K: DegreePair>(self) -> Self::Output {
+            match self.0.model {
+                Model::SmallAngle => small_angle::at::<K>(self.0, self.1),
+                Model::Hover => Ok(feasible_set::at::<K>(self.0, self.1)),
+            }
+        }
     }
-    match mission.degrees {
-        Degrees::D5_9 => Ok(feasible_set::at::<generated::D59, 6, 8>(mission, 1.0 / tf)),
-        Degrees::D3_7 => Ok(feasible_set::at::<generated::D37, 4, 6>(mission, 1.0 / tf)),
-    }
-}
-
-/// The energy objectives and the angle bounds are planned under the hover model (6) only.
-fn hover_model_only(mission: &Mission, what: &'static str) -> Result<(), PlanError> {
-    if mission.model == Model::SmallAngle {
-        return Err(PlanError::Unsupported { feature: what });
-    }
-    Ok(())
+    with_pair(mission.degrees, At(mission, 1.0 / tf))
 }
 
 /// A mission's prepared thrust constraints (the part that depends on the mission alone),
@@ -148,41 +154,61 @@ fn hover_model_only(mission: &Mission, what: &'static str) -> Result<(), PlanErr
 /// assert!((e[1].max - 0.9).abs() < 1e-4); // rotor 2 binds at its upper bound
 /// ```
 pub struct ThrustConstraints {
-    inner: Prepared,
+    inner: ByPair<Prepared>,
+}
+
+/// The prepared thrust constraints of one degree pair, under either model.
+struct Prepared;
+impl PerPair for Prepared {
+    type Of<K: DegreePair> = Thrusts<K>;
 }
 
 #[allow(clippy::large_enum_variant)]
-enum Prepared {
-    D59(thrust_bounds::Prepared<6>),
-    D37(thrust_bounds::Prepared<4>),
-    SmallAngle(small_angle::Prepared),
+enum Thrusts<K: DegreePair> {
+    Hover(thrust_bounds::Prepared<K>),
+    SmallAngle(small_angle::Prepared<K>),
 }
 
 impl ThrustConstraints {
     /// Validate `mission` and prepare its constraints.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
+        struct Prepare<'a>(&'a Mission);
+        impl PairMake<Prepared> for Prepare<'_> {
+            fn make<K: DegreePair>(self) -> Thrusts<K> {
+                Thrusts::Hover(thrust_bounds::prepare::<K>(self.0))
+            }
+        }
         if mission.model == Model::SmallAngle {
-            let inner = Prepared::SmallAngle(small_angle::prepare(mission)?);
+            // The precondition of (5) first (an error, not data).
+            small_angle::check_ends(mission)?;
+            struct PrepareSa<'a>(&'a Mission);
+            impl PairMake<Prepared> for PrepareSa<'_> {
+                fn make<K: DegreePair>(self) -> Thrusts<K> {
+                    Thrusts::SmallAngle(small_angle::prepare_checked::<K>(self.0))
+                }
+            }
+            let inner = ByPair::new(mission.degrees, PrepareSa(mission));
             return Ok(ThrustConstraints { inner });
         }
-        let inner = match mission.degrees {
-            Degrees::D5_9 => Prepared::D59(build::prepare::<generated::D59, 6>(mission)),
-            Degrees::D3_7 => Prepared::D37(build::prepare::<generated::D37, 4>(mission)),
-        };
+        let inner = ByPair::new(mission.degrees, Prepare(mission));
         Ok(ThrustConstraints { inner })
     }
 
     /// Every rotor's exact thrust extrema over `[0, tf]` (times in s). Under the small-angle
     /// model (5), all NaN where the collective thrust `F1'' + g` is not positive.
     pub fn extrema_at(&self, tf: f64) -> [RotorExtrema; 4] {
-        let s = 1.0 / tf;
-        let e = match &self.inner {
-            Prepared::D59(p) => thrust_bounds::all_extrema::<generated::D59, 6>(p, s),
-            Prepared::D37(p) => thrust_bounds::all_extrema::<generated::D37, 4>(p, s),
-            Prepared::SmallAngle(p) => small_angle::extrema_at(p, s),
-        };
-        build::rotor_extrema(&e, tf)
+        struct ExtremaAt(f64);
+        impl PairVisit<Prepared> for ExtremaAt {
+            type Output = [poly::extrema::Extremum; 4];
+            fn visit<K: DegreePair>(self, p: &Thrusts<K>) -> Self::Output {
+                match p {
+                    Thrusts::Hover(p) => thrust_bounds::all_extrema::<K>(p, self.0),
+                    Thrusts::SmallAngle(p) => small_angle::extrema_at::<K>(p, self.0),
+                }
+            }
+        }
+        build::rotor_extrema(&self.inner.visit(ExtremaAt(1.0 / tf)), tf)
     }
 }
 

@@ -33,8 +33,8 @@
 // `!(x >= y)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::generated::unit_roots_quartic;
 use crate::kernel::NS;
+use crate::poly::roots::unit_roots_quartic;
 
 /// The most witnesses a walk carries (every side of every constraint of a family).
 pub const MAX_W: usize = 12;

@@ -48,9 +48,12 @@
 // `!(x > 0.0)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::build;
 use crate::error::{Constraint, PlanError, Side};
-use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
+use crate::generated::{bern8, GAUSS_LEGENDRE};
+use crate::kernel::{weights, Coeffs, DegreePair, ND1, ND3, NW};
 use crate::plan::{Binding, Plan};
+use crate::poly::extrema::Extremum;
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
@@ -59,15 +62,12 @@ use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
 pub(crate) const GUARD: f64 = 1e-10;
 /// The walk's tightening under (5): [`GUARD`] and the search's own.
 const TIGHTEN: f64 = GUARD + crate::search::TIGHTEN;
-use crate::thrust_bounds::worst;
-use crate::{Degrees, Mission};
+use crate::thrust_bounds::{self, worst};
+use crate::Mission;
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
 /// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
 pub const D_MIN_REL: f64 = 1e-9;
-
-/// Degree of the witness polynomials in `s`.
-const NW: usize = 9;
 
 fn horner_s(q: &[f64; NW], x: f64) -> f64 {
     let mut acc = 0.0;
@@ -132,9 +132,9 @@ fn largest_root_below(q: &[f64; NW], scale: f64) -> f64 {
     r
 }
 
-fn horner_s7(q: &[f64; 7], x: f64) -> f64 {
+fn horner_s7(q: &[f64; ND3], x: f64) -> f64 {
     let mut acc = 0.0;
-    let mut j = 7;
+    let mut j = ND3;
     while j > 0 {
         j -= 1;
         acc = acc * x + q[j];
@@ -175,7 +175,7 @@ fn largest_root_scaled(q: &[f64; NW], scale: f64) -> f64 {
 }
 
 /// `D_MIN - D(tau, s)` as a witness polynomial in `s` (degree 2, padded).
-fn d_witness(d1: &[f64; 3], d_min: f64) -> [f64; NW] {
+fn d_witness(d1: &[f64; ND1], d_min: f64) -> [f64; NW] {
     let mut q = [0.0; NW];
     q[0] = d_min - d1[0];
     q[1] = -d1[1];
@@ -184,7 +184,7 @@ fn d_witness(d1: &[f64; 3], d_min: f64) -> [f64; NW] {
 }
 
 /// `sign (P(tau, s) - bound D(tau, s)^3)` in `s`.
-fn thrust_witness(p: &[f64; NW], d3: &[f64; 7], bound: f64, sign: f64) -> [f64; NW] {
+fn thrust_witness(p: &[f64; NW], d3: &[f64; ND3], bound: f64, sign: f64) -> [f64; NW] {
     let mut q = [0.0; NW];
     for k in 0..NW {
         let b = if k < 7 { d3[k] } else { 0.0 };
@@ -294,490 +294,457 @@ pub(crate) struct Witness {
     tau: f64,
 }
 
-macro_rules! small_angle_pair {
-    ($m:ident, $code:ident, $kernel:ty, $nk:literal, $dmin:expr) => {
-        /// One degree pair's small-angle planner.
-        pub(crate) mod $m {
-            use super::*;
-            use $code::{SaCoeffs, ND, NN, NP};
-
-            /// A mission's prepared constraints.
-            pub(crate) struct Prepared {
-                pub c: SaCoeffs,
-                pub w: [f64; 6],
-                pub lower: f64,
-                pub upper: [f64; 4],
-                pub d_min: f64,
-            }
-
-            /// Everything at one `s`.
-            pub(crate) struct At {
-                pub d: [f64; ND],
-                pub p: [[f64; NP]; 4],
-                pub n: [[f64; NN]; 4],
-            }
-
-            pub(crate) fn prepare(m: &Mission) -> Prepared {
-                let l = &m.limits;
-                let mut upper = [f64::INFINITY; 4];
-                for (i, u) in upper.iter_mut().enumerate() {
-                    if !l.skip_upper[i] {
-                        *u = l.thrust_bounds(i).1;
-                    }
-                }
-                let w = crate::build::weights(m);
-                Prepared {
-                    c: {
-                        let (start, goal) = m.relative_ends();
-                        $code::sa_coeffs(&start, &goal, &w)
-                    },
-                    w,
-                    lower: l.margin,
-                    upper,
-                    d_min: D_MIN_REL * m.vehicle.gravity,
-                }
-            }
-
-            pub(crate) fn at(p: &Prepared, s: f64) -> At {
-                let pc = $code::sa_pieces(&p.c, s);
-                let (pp, n) = $code::sa_at(&pc, s, &p.w);
-                At { d: pc.d, p: pp, n }
-            }
-
-            /// Smallest `D` over tau in [0, 1] and where.
-            pub(crate) fn d_min(a: &At) -> (f64, f64) {
-                let f: fn(&[f64; ND]) -> (f64, f64) = $dmin;
-                f(&a.d)
-            }
-
-            pub(crate) fn extrema(a: &At) -> [Extremum; 4] {
-                core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]))
-            }
-
-            /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
-            fn witness_polys(p: &Prepared, tau: f64) -> ([[f64; NW]; 4], [f64; 7], [f64; 3]) {
-                let a = $code::sa_atoms(&p.c, tau);
-                $code::sa_witness(&a, &p.w)
-            }
-
-            /// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
-            /// the start's witnesses, and the thrust witnesses that still fail there.
-            ///
-            /// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
-            /// positive is positive beyond its largest root. Per candidate (the `D` bound,
-            /// each rotor and side), the grid point with the smallest root bound is kept; only
-            /// the candidate with the smallest bound overall gets its largest root isolated
-            /// (any one certifies `(root, inf)`). Every other thrust candidate that still
-            /// fails at `s_0` is handed to the sweep's first step.
-            fn start(p: &Prepared) -> Option<(f64, Carry<Witness>)> {
-                // Every grid point's candidates and `D^3`; per candidate the grid point with
-                // the smallest root bound.
-                let mut d3s = [[0.0; 7]; START_GRID];
-                let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
-                    let (pw, d3, d1) = witness_polys(p, start_tau(g));
-                    d3s[g] = d3;
-                    start_candidates(p, &pw, &d3, &d1)
-                });
-                let mut best = [(f64::INFINITY, 0usize); 9];
-                for (g, cands) in grid.iter().enumerate() {
-                    for (k, q) in cands.iter().enumerate() {
-                        if let Some(l) = asymptotic_log_bound(q) {
-                            if l < best[k].0 {
-                                best[k] = (l, g);
-                            }
-                        }
-                    }
-                }
-                // The candidate with the smallest bound that checks out.
-                let (s0, _) = loop {
-                    let mut first = 0;
-                    for k in 1..9 {
-                        if best[k].0 < best[first].0 {
-                            first = k;
-                        }
-                    }
-                    let (l, g0) = best[first];
-                    if !(l < f64::INFINITY) {
-                        return None;
-                    }
-                    let q = grid.get(g0).and_then(|row| row.get(first))?;
-                    match bound_from_log(q, l) {
-                        Some(b) => break (largest_root_below(q, b), first),
-                        None => best[first].0 = f64::INFINITY,
-                    }
-                };
-                // Carry, per rotor and side, the grid point violating the bound most at s0,
-                // with its witness polynomial (positive at s0: it certifies the first step).
-                let none = Witness {
-                    rotor: 0,
-                    upper: true,
-                    tau: 0.0,
-                };
-                let mut carry = [none; 8];
-                let mut qs = [[0.0; NW]; 8];
-                let mut n = 0;
-                for k in 1..9 {
-                    let mut top = (0.0, 0usize);
-                    for g in 0..START_GRID {
-                        let d3 = horner_s7(&d3s[g], s0);
-                        let q = horner_s(&grid[g][k], s0);
-                        if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
-                            top = (q / d3, g);
-                        }
-                    }
-                    // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
-                    if let (true, Some(c), Some(qn)) =
-                        (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n))
-                    {
-                        *c = Witness {
-                            rotor: (k - 1) / 2,
-                            upper: k % 2 == 0,
-                            tau: start_tau(top.1),
-                        };
-                        *qn = grid[top.1][k];
-                        n += 1;
-                    }
-                }
-                // The carried witnesses come with their grid polynomials, positive at s0: they
-                // certify the first step as they are (refined from the next step on).
-                let mut s1 = s0;
-                for q in qs.iter().take(n) {
-                    s1 = s1.min(largest_root_below(q, s0));
-                }
-                if s1 >= s0 {
-                    s1 = s0 * (1.0 - 1e-15);
-                }
-                let mut c = Carry::empty(none);
-                for w in carry.iter().take(n) {
-                    c.push(*w);
-                }
-                Some((s1, c))
-            }
-
-            /// `(N, N')` of `n` at `x`.
-            fn eval_n(n: &[f64; NN], x: f64) -> (f64, f64) {
-                let (mut v, mut d) = (0.0, 0.0);
-                let mut j = NN;
-                while j > 0 {
-                    j -= 1;
-                    d = d * x + v;
-                    v = v * x + n[j];
-                }
-                (v, d)
-            }
-
-            /// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
-            /// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
-            /// `D > 0`); returns the point and `T_i` there.
-            fn refine(a: &At, w: &Witness) -> (f64, f64) {
-                let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
-                let sign = if w.upper { 1.0 } else { -1.0 };
-                let mut x = w.tau;
-                let mut v = $code::t_at(pi, &a.d, x);
-                for _ in 0..2 {
-                    let (f, df) = eval_n(ni, x);
-                    // Towards the extremum where the curvature has the right sign.
-                    if sign * df < 0.0 {
-                        let y = x - f / df;
-                        let y = if y > 1.0 {
-                            1.0
-                        } else if y > 0.0 {
-                            y
-                        } else {
-                            0.0
-                        };
-                        let vy = $code::t_at(pi, &a.d, y);
-                        if sign * vy > sign * v {
-                            x = y;
-                            v = vy;
-                        }
-                    }
-                }
-                (x, v)
-            }
-
-            /// The witnesses of the D bound and of every thrust bound at one tau.
-            fn start_candidates(
-                p: &Prepared,
-                pw: &[[f64; NW]; 4],
-                d3: &[f64; 7],
-                d1: &[f64; 3],
-            ) -> [[f64; NW]; 9] {
-                let mut cands = [[0.0; NW]; 9];
-                cands[0] = d_witness(d1, p.d_min);
-                for i in 0..4 {
-                    cands[1 + 2 * i] = thrust_witness(&pw[i], d3, p.lower + TIGHTEN, -1.0);
-                    cands[2 + 2 * i] = if p.upper[i].is_finite() {
-                        thrust_witness(&pw[i], d3, p.upper[i] - TIGHTEN, 1.0)
-                    } else {
-                        [0.0; NW]
-                    };
-                }
-                cands
-            }
-
-            /// True if no thrust depends on `s` (start and goal at rest at the same point).
-            fn no_motion(p: &Prepared) -> bool {
-                let (pw, d3, _) = witness_polys(p, 0.5);
-                let (pa, _, _) = witness_polys(p, 0.25);
-                let flat = |q: &[f64; NW], d: &[f64; 7]| {
-                    // P / D^3 constant in s: P proportional to D^3.
-                    let r = if d[0] != 0.0 { q[0] / d[0] } else { 0.0 };
-                    (1..NW).all(|k| {
-                        let dk = if k < 7 { d[k] } else { 0.0 };
-                        (q[k] - r * dk).abs() <= 1e-14 * (1.0 + q[0].abs())
-                    })
-                };
-                let (_, d3a, _) = witness_polys(p, 0.25);
-                (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
-            }
-
-            /// The thrust bounds under (5) and the precondition `D > 0` as a family for the
-            /// certified search ([`crate::search`]).
-            pub(crate) struct Family<'a>(pub &'a Prepared);
-
-            /// Everything at one `s`, the witness polynomials of the last `tau` used
-            /// (witnesses often share it), and the exact extrema once checked.
-            pub(crate) struct AtS {
-                pub a: At,
-                cached: Option<(f64, [[f64; NW]; 4], [f64; 7])>,
-                pub ext: Option<[Extremum; 4]>,
-            }
-
-            impl AtS {
-                /// Nothing evaluated yet.
-                fn empty() -> Self {
-                    let a = At {
-                        d: [0.0; ND],
-                        p: [[0.0; NP]; 4],
-                        n: [[0.0; NN]; 4],
-                    };
-                    AtS {
-                        a,
-                        cached: None,
-                        ext: None,
-                    }
-                }
-            }
-
-            impl Family<'_> {
-                fn bound(&self, w: &Witness) -> (f64, f64) {
-                    if w.upper {
-                        (self.0.upper[w.rotor & 3] - TIGHTEN, 1.0)
-                    } else {
-                        (self.0.lower + TIGHTEN, -1.0)
-                    }
-                }
-            }
-
-            impl Constraints for Family<'_> {
-                type Witness = Witness;
-                type At = AtS;
-
-                fn at(&self, s: f64) -> AtS {
-                    AtS {
-                        a: at(self.0, s),
-                        cached: None,
-                        ext: None,
-                    }
-                }
-
-                /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
-                fn singular(&self, at: &mut AtS, s: f64, _end: f64) -> Option<Step> {
-                    let (dm, tdm) = d_min(&at.a);
-                    if dm < self.0.d_min {
-                        let (_, _, d1) = witness_polys(self.0, tdm);
-                        return Some(Step::To(largest_root_below(
-                            &d_witness(&d1, self.0.d_min),
-                            s,
-                        )));
-                    }
-                    None
-                }
-
-                fn refine(&self, at: &mut AtS, w: &Witness) -> Option<Witness> {
-                    let (tau, v) = refine(&at.a, w);
-                    let (b, sign) = self.bound(w);
-                    (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
-                }
-
-                /// A witness whose sign at `s` is lost in rounding refutes nothing.
-                fn step(&self, at: &mut AtS, w: &Witness, s: f64, _end: f64) -> Step {
-                    let (pw, d3) = match at.cached {
-                        Some((t, pw, d3)) if t == w.tau => (pw, d3),
-                        _ => {
-                            let (pw, d3, _) = witness_polys(self.0, w.tau);
-                            at.cached = Some((w.tau, pw, d3));
-                            (pw, d3)
-                        }
-                    };
-                    let (b, sign) = self.bound(w);
-                    let r = largest_root_below(&thrust_witness(&pw[w.rotor & 3], &d3, b, sign), s);
-                    if r < s {
-                        Step::To(r)
-                    } else {
-                        Step::Stay
-                    }
-                }
-
-                fn check(&self, at: &mut AtS, _s: f64, out: &mut Carry<Witness>) -> bool {
-                    let p = self.0;
-                    let ext = extrema(&at.a);
-                    let (_, v, _) = worst(p.lower, &p.upper, &ext);
-                    at.ext = Some(ext);
-                    if v <= -0.5 * GUARD {
-                        return true;
-                    }
-                    for (i, e) in ext.iter().enumerate() {
-                        for (upper, tau, val) in [(true, e.at_max, e.max), (false, e.at_min, e.min)]
-                        {
-                            let w = Witness {
-                                rotor: i,
-                                upper,
-                                tau,
-                            };
-                            let (b, sign) = self.bound(&w);
-                            if sign * (val - b) > 0.0 {
-                                out.push(w);
-                            }
-                        }
-                    }
-                    false
-                }
-
-                fn start(&self) -> Start<Witness> {
-                    match start(self.0) {
-                        Some((s1, carry)) => Start::At(s1, carry),
-                        None if no_motion(self.0) => Start::NoMotion,
-                        None => Start::Unresolved,
-                    }
-                }
-            }
-
-            /// The plan at `s`, or the precondition's error.
-            pub(crate) fn assemble(m: &Mission, p: &Prepared, s: f64) -> Result<Plan, PlanError> {
-                let a = at(p, s);
-                let (dm, _) = d_min(&a);
-                if !(dm > 0.0) {
-                    return Err(PlanError::CollectiveThrustNotPositive {
-                        tf: 1.0 / s,
-                        value: dm,
-                    });
-                }
-                let ext = extrema(&a);
-                Ok(assemble_at(m, p, s, &a, &ext))
-            }
-
-            /// The plan at `s` from everything computed there (`D > 0` checked).
-            fn assemble_at(m: &Mission, p: &Prepared, s: f64, a: &At, ext: &[Extremum; 4]) -> Plan {
-                let tf = 1.0 / s;
-                let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, &ext);
-                let (value, bound) = match constraint {
-                    Constraint::Thrust { rotor, side } => {
-                        let r = usize::from(rotor & 3);
-                        let e = &ext[r];
-                        match side {
-                            Side::Lower => (e.min, p.lower),
-                            Side::Upper => (e.max, p.upper[r]),
-                        }
-                    }
-                    _ => (slack_neg, 0.0),
-                };
-                // J = t_f int_0^1 sum_i T_i^2 dtau (34), by Gauss-Legendre quadrature.
-                let mut j = 0.0;
-                for &(x, wq) in GAUSS_LEGENDRE.iter() {
-                    for pi in &a.p {
-                        let t = $code::t_at(pi, &a.d, x);
-                        j += wq * t * t;
-                    }
-                }
-                let f = crate::build::flat_coeffs::<$kernel, $nk>(m, tf);
-                crate::build::plan_from(
-                    m,
-                    tf,
-                    &f,
-                    &ext,
-                    Binding {
-                        constraint,
-                        time: at_tau * tf,
-                        value,
-                        bound,
-                    },
-                    j * tf,
-                )
-            }
-
-            pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
-                let p = prepare(m);
-                let s_min = 1.0 / m.horizon;
-                let mut last = AtS::empty();
-                match largest(&Family(&p), s_min, &mut last) {
-                    Largest::Found(s) => match last.ext {
-                        Some(ext) => Ok(assemble_at(m, &p, s, &last.a, &ext)),
-                        None => assemble(m, &p, s),
-                    },
-                    Largest::NoMotion => Err(PlanError::NoMotion),
-                    Largest::Infeasible => {
-                        let a = at(&p, s_min);
-                        let (dm, _) = d_min(&a);
-                        if !(dm > 0.0) {
-                            return Err(PlanError::CollectiveThrustNotPositive {
-                                tf: m.horizon,
-                                value: dm,
-                            });
-                        }
-                        let ext = extrema(&a);
-                        let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
-                        Err(PlanError::NoFeasibleTime {
-                            horizon: m.horizon,
-                            constraint,
-                            violation,
-                        })
-                    }
-                    Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
-                }
-            }
-
-            /// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
-            pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
-                let a = at(p, s);
-                let (dm, _) = d_min(&a);
-                if !(dm > 0.0) {
-                    let nan = Extremum {
-                        min: f64::NAN,
-                        at_min: f64::NAN,
-                        max: f64::NAN,
-                        at_max: f64::NAN,
-                    };
-                    return [nan; 4];
-                }
-                extrema(&a)
-            }
-        }
-    };
+/// A mission's prepared constraints under (5).
+pub(crate) struct Prepared<K: DegreePair> {
+    pub c: K::SaCoeffs,
+    pub w: [f64; 6],
+    pub lower: f64,
+    pub upper: [f64; 4],
+    pub d_min: f64,
 }
 
-/// Minimum of the cubic `D` (5/9) on [0, 1].
-fn d_min_cubic(d: &[f64; 4]) -> (f64, f64) {
-    let e = extrema_cubic(d);
-    (e.min, e.at_min)
+/// Everything at one `s`.
+pub(crate) struct At<K: DegreePair> {
+    pub d: K::SaD,
+    pub p: [K::SaP; 4],
+    pub n: [K::SaN; 4],
 }
 
-/// Minimum of the linear `D` (3/7) on [0, 1].
-fn d_min_linear(d: &[f64; 2]) -> (f64, f64) {
-    let v1 = d[0] + d[1];
-    if v1 < d[0] {
-        (v1, 1.0)
-    } else {
-        (d[0], 0.0)
+/// The prepared constraints of `m` under (5) (its ends checked: [`check_ends`]).
+pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
+    let (lower, upper) = thrust_bounds::bounds(m);
+    let w = weights(m);
+    let (start, goal) = m.relative_ends();
+    Prepared {
+        c: K::sa_coeffs(&start, &goal, &w),
+        w,
+        lower,
+        upper,
+        d_min: D_MIN_REL * m.vehicle.gravity,
     }
 }
 
-small_angle_pair!(p59, sa59, crate::generated::D59, 6, d_min_cubic);
-small_angle_pair!(p37, sa37, crate::generated::D37, 4, d_min_linear);
+fn at_s<K: DegreePair>(p: &Prepared<K>, s: f64) -> At<K> {
+    let (d, pp, n) = K::sa_at(&p.c, s, &p.w);
+    At { d, p: pp, n }
+}
+
+/// Smallest `D` over tau in [0, 1] and where.
+fn d_min<K: DegreePair>(a: &At<K>) -> (f64, f64) {
+    K::sa_d_min(&a.d)
+}
+
+fn extrema<K: DegreePair>(a: &At<K>) -> [Extremum; 4] {
+    core::array::from_fn(|i| K::sa_extrema(&a.p[i], &a.d, &a.n[i]))
+}
+
+/// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
+fn witness_polys<K: DegreePair>(
+    p: &Prepared<K>,
+    tau: f64,
+) -> ([[f64; NW]; 4], [f64; ND3], [f64; ND1]) {
+    K::sa_witness(&p.c, tau, &p.w)
+}
+
+/// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
+/// the start's witnesses, and the thrust witnesses that still fail there.
+///
+/// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
+/// positive is positive beyond its largest root. Per candidate (the `D` bound,
+/// each rotor and side), the grid point with the smallest root bound is kept; only
+/// the candidate with the smallest bound overall gets its largest root isolated
+/// (any one certifies `(root, inf)`). Every other thrust candidate that still
+/// fails at `s_0` is handed to the sweep's first step.
+// `k` indexes a candidate in every grid row.
+#[allow(clippy::needless_range_loop)]
+fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
+    // Every grid point's candidates and `D^3`; per candidate the grid point with
+    // the smallest root bound.
+    let mut d3s = [[0.0; 7]; START_GRID];
+    let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
+        let (pw, d3, d1) = witness_polys(p, start_tau(g));
+        d3s[g] = d3;
+        start_candidates(p, &pw, &d3, &d1)
+    });
+    let mut best = [(f64::INFINITY, 0usize); 9];
+    for (g, cands) in grid.iter().enumerate() {
+        for (k, q) in cands.iter().enumerate() {
+            if let Some(l) = asymptotic_log_bound(q) {
+                if l < best[k].0 {
+                    best[k] = (l, g);
+                }
+            }
+        }
+    }
+    // The candidate with the smallest bound that checks out.
+    let (s0, _) = loop {
+        let mut first = 0;
+        for k in 1..9 {
+            if best[k].0 < best[first].0 {
+                first = k;
+            }
+        }
+        let (l, g0) = best[first];
+        if !(l < f64::INFINITY) {
+            return None;
+        }
+        let q = grid.get(g0).and_then(|row| row.get(first))?;
+        match bound_from_log(q, l) {
+            Some(b) => break (largest_root_below(q, b), first),
+            None => best[first].0 = f64::INFINITY,
+        }
+    };
+    // Carry, per rotor and side, the grid point violating the bound most at s0,
+    // with its witness polynomial (positive at s0: it certifies the first step).
+    let none = Witness {
+        rotor: 0,
+        upper: true,
+        tau: 0.0,
+    };
+    let mut carry = [none; 8];
+    let mut qs = [[0.0; NW]; 8];
+    let mut n = 0;
+    for k in 1..9 {
+        let mut top = (0.0, 0usize);
+        for g in 0..START_GRID {
+            let d3 = horner_s7(&d3s[g], s0);
+            let q = horner_s(&grid[g][k], s0);
+            if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
+                top = (q / d3, g);
+            }
+        }
+        // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
+        if let (true, Some(c), Some(qn)) = (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n)) {
+            *c = Witness {
+                rotor: (k - 1) / 2,
+                upper: k % 2 == 0,
+                tau: start_tau(top.1),
+            };
+            *qn = grid[top.1][k];
+            n += 1;
+        }
+    }
+    // The carried witnesses come with their grid polynomials, positive at s0: they
+    // certify the first step as they are (refined from the next step on).
+    let mut s1 = s0;
+    for q in qs.iter().take(n) {
+        s1 = s1.min(largest_root_below(q, s0));
+    }
+    if s1 >= s0 {
+        s1 = s0 * (1.0 - 1e-15);
+    }
+    let mut c = Carry::empty(none);
+    for w in carry.iter().take(n) {
+        c.push(*w);
+    }
+    Some((s1, c))
+}
+
+/// `(N, N')` of `n` at `x`.
+fn eval_n<C: Coeffs<f64>>(n: &C, x: f64) -> (f64, f64) {
+    let (mut v, mut d) = (0.0, 0.0);
+    for &nj in n.as_ref().iter().rev() {
+        d = d * x + v;
+        v = v * x + nj;
+    }
+    (v, d)
+}
+
+/// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
+/// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
+/// `D > 0`); returns the point and `T_i` there.
+fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
+    let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
+    let sign = if w.upper { 1.0 } else { -1.0 };
+    let mut x = w.tau;
+    let mut v = K::sa_thrust(pi, &a.d, x);
+    for _ in 0..2 {
+        let (f, df) = eval_n(ni, x);
+        // Towards the extremum where the curvature has the right sign.
+        if sign * df < 0.0 {
+            let y = x - f / df;
+            let y = if y > 1.0 {
+                1.0
+            } else if y > 0.0 {
+                y
+            } else {
+                0.0
+            };
+            let vy = K::sa_thrust(pi, &a.d, y);
+            if sign * vy > sign * v {
+                x = y;
+                v = vy;
+            }
+        }
+    }
+    (x, v)
+}
+
+/// The witnesses of the D bound and of every thrust bound at one tau.
+fn start_candidates<K: DegreePair>(
+    p: &Prepared<K>,
+    pw: &[[f64; NW]; 4],
+    d3: &[f64; 7],
+    d1: &[f64; 3],
+) -> [[f64; NW]; 9] {
+    let mut cands = [[0.0; NW]; 9];
+    cands[0] = d_witness(d1, p.d_min);
+    for i in 0..4 {
+        cands[1 + 2 * i] = thrust_witness(&pw[i], d3, p.lower + TIGHTEN, -1.0);
+        cands[2 + 2 * i] = if p.upper[i].is_finite() {
+            thrust_witness(&pw[i], d3, p.upper[i] - TIGHTEN, 1.0)
+        } else {
+            [0.0; NW]
+        };
+    }
+    cands
+}
+
+/// True if no thrust depends on `s` (start and goal at rest at the same point).
+fn no_motion<K: DegreePair>(p: &Prepared<K>) -> bool {
+    let (pw, d3, _) = witness_polys(p, 0.5);
+    let (pa, _, _) = witness_polys(p, 0.25);
+    let flat = |q: &[f64; NW], d: &[f64; 7]| {
+        // P / D^3 constant in s: P proportional to D^3.
+        let r = if d[0] != 0.0 { q[0] / d[0] } else { 0.0 };
+        (1..NW).all(|k| {
+            let dk = if k < 7 { d[k] } else { 0.0 };
+            (q[k] - r * dk).abs() <= 1e-14 * (1.0 + q[0].abs())
+        })
+    };
+    let (_, d3a, _) = witness_polys(p, 0.25);
+    (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
+}
+
+/// The thrust bounds under (5) and the precondition `D > 0` as a family for the
+/// certified search ([`crate::search`]).
+struct Family<'a, K: DegreePair>(&'a Prepared<K>);
+
+/// Everything at one `s`, the witness polynomials of the last `tau` used
+/// (witnesses often share it), and the exact extrema once checked.
+struct AtS<K: DegreePair> {
+    a: At<K>,
+    cached: Option<(f64, [[f64; NW]; 4], [f64; 7])>,
+    ext: Option<[Extremum; 4]>,
+}
+
+impl<K: DegreePair> AtS<K> {
+    /// Nothing evaluated yet.
+    fn empty() -> Self {
+        let a = At {
+            d: K::SaD::ZERO,
+            p: [K::SaP::ZERO; 4],
+            n: [K::SaN::ZERO; 4],
+        };
+        AtS {
+            a,
+            cached: None,
+            ext: None,
+        }
+    }
+}
+
+impl<K: DegreePair> Family<'_, K> {
+    fn bound(&self, w: &Witness) -> (f64, f64) {
+        if w.upper {
+            (self.0.upper[w.rotor & 3] - TIGHTEN, 1.0)
+        } else {
+            (self.0.lower + TIGHTEN, -1.0)
+        }
+    }
+}
+
+impl<K: DegreePair> Constraints for Family<'_, K> {
+    type Witness = Witness;
+    type At = AtS<K>;
+
+    fn at(&self, s: f64) -> AtS<K> {
+        AtS {
+            a: at_s(self.0, s),
+            cached: None,
+            ext: None,
+        }
+    }
+
+    /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
+    fn singular(&self, at: &mut AtS<K>, s: f64, _end: f64) -> Option<Step> {
+        let (dm, tdm) = d_min(&at.a);
+        if dm < self.0.d_min {
+            let (_, _, d1) = witness_polys(self.0, tdm);
+            return Some(Step::To(largest_root_below(
+                &d_witness(&d1, self.0.d_min),
+                s,
+            )));
+        }
+        None
+    }
+
+    fn refine(&self, at: &mut AtS<K>, w: &Witness) -> Option<Witness> {
+        let (tau, v) = refine(&at.a, w);
+        let (b, sign) = self.bound(w);
+        (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
+    }
+
+    /// A witness whose sign at `s` is lost in rounding refutes nothing.
+    fn step(&self, at: &mut AtS<K>, w: &Witness, s: f64, _end: f64) -> Step {
+        let (pw, d3) = match at.cached {
+            Some((t, pw, d3)) if t == w.tau => (pw, d3),
+            _ => {
+                let (pw, d3, _) = witness_polys(self.0, w.tau);
+                at.cached = Some((w.tau, pw, d3));
+                (pw, d3)
+            }
+        };
+        let (b, sign) = self.bound(w);
+        let r = largest_root_below(&thrust_witness(&pw[w.rotor & 3], &d3, b, sign), s);
+        if r < s {
+            Step::To(r)
+        } else {
+            Step::Stay
+        }
+    }
+
+    fn check(&self, at: &mut AtS<K>, _s: f64, out: &mut Carry<Witness>) -> bool {
+        let p = self.0;
+        let ext = extrema(&at.a);
+        let (_, v, _) = worst(p.lower, &p.upper, &ext);
+        at.ext = Some(ext);
+        if v <= -0.5 * GUARD {
+            return true;
+        }
+        for (i, e) in ext.iter().enumerate() {
+            for (upper, tau, val) in [(true, e.at_max, e.max), (false, e.at_min, e.min)] {
+                let w = Witness {
+                    rotor: i,
+                    upper,
+                    tau,
+                };
+                let (b, sign) = self.bound(&w);
+                if sign * (val - b) > 0.0 {
+                    out.push(w);
+                }
+            }
+        }
+        false
+    }
+
+    fn start(&self) -> Start<Witness> {
+        match start(self.0) {
+            Some((s1, carry)) => Start::At(s1, carry),
+            None if no_motion(self.0) => Start::NoMotion,
+            None => Start::Unresolved,
+        }
+    }
+}
+
+/// The plan at `s`, or the precondition's error.
+fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan, PlanError> {
+    let a = at_s(p, s);
+    let (dm, _) = d_min(&a);
+    if !(dm > 0.0) {
+        return Err(PlanError::CollectiveThrustNotPositive {
+            tf: 1.0 / s,
+            value: dm,
+        });
+    }
+    let ext = extrema(&a);
+    Ok(assemble_at(m, p, s, &a, &ext))
+}
+
+/// The plan at `s` from everything computed there (`D > 0` checked).
+fn assemble_at<K: DegreePair>(
+    m: &Mission,
+    p: &Prepared<K>,
+    s: f64,
+    a: &At<K>,
+    ext: &[Extremum; 4],
+) -> Plan {
+    let tf = 1.0 / s;
+    let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, ext);
+    let (value, bound) = match constraint {
+        Constraint::Thrust { rotor, side } => {
+            let r = usize::from(rotor & 3);
+            let e = &ext[r];
+            match side {
+                Side::Lower => (e.min, p.lower),
+                Side::Upper => (e.max, p.upper[r]),
+            }
+        }
+        _ => (slack_neg, 0.0),
+    };
+    // J = t_f int_0^1 sum_i T_i^2 dtau (34), by Gauss-Legendre quadrature.
+    let mut j = 0.0;
+    for &(x, wq) in GAUSS_LEGENDRE.iter() {
+        for pi in &a.p {
+            let t = K::sa_thrust(pi, &a.d, x);
+            j += wq * t * t;
+        }
+    }
+    build::plan_from::<K>(
+        m,
+        tf,
+        ext,
+        Binding {
+            constraint,
+            time: at_tau * tf,
+            value,
+            bound,
+        },
+        j * tf,
+    )
+}
+
+/// Minimal-time plan under (5) (mission already validated).
+pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
+    check_ends(m)?;
+    let p = prepare_checked::<K>(m);
+    let s_min = 1.0 / m.horizon;
+    let mut last = AtS::empty();
+    match largest(&Family(&p), s_min, &mut last) {
+        Largest::Found(s) => match last.ext {
+            Some(ext) => Ok(assemble_at(m, &p, s, &last.a, &ext)),
+            None => assemble(m, &p, s),
+        },
+        Largest::NoMotion => Err(PlanError::NoMotion),
+        Largest::Infeasible => {
+            let a = at_s(&p, s_min);
+            let (dm, _) = d_min(&a);
+            if !(dm > 0.0) {
+                return Err(PlanError::CollectiveThrustNotPositive {
+                    tf: m.horizon,
+                    value: dm,
+                });
+            }
+            let ext = extrema(&a);
+            let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+            Err(PlanError::NoFeasibleTime {
+                horizon: m.horizon,
+                constraint,
+                violation,
+            })
+        }
+        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    }
+}
+
+/// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
+pub(crate) fn extrema_at<K: DegreePair>(p: &Prepared<K>, s: f64) -> [Extremum; 4] {
+    let a = at_s(p, s);
+    let (dm, _) = d_min(&a);
+    if !(dm > 0.0) {
+        let nan = Extremum {
+            min: f64::NAN,
+            at_min: f64::NAN,
+            max: f64::NAN,
+            at_max: f64::NAN,
+        };
+        return [nan; 4];
+    }
+    extrema(&a)
+}
 
 /// The collective thrust at the ends is `start.z[2] + g` and `goal.z[2] + g`, whatever `t_f`.
-fn check_ends(m: &Mission) -> Result<(), PlanError> {
+pub(crate) fn check_ends(m: &Mission) -> Result<(), PlanError> {
     let g = m.vehicle.gravity;
     for (field, v) in [("start.z", m.start.z[2]), ("goal.z", m.goal.z[2])] {
         if !(v + g > D_MIN_REL * g) {
@@ -792,50 +759,17 @@ fn check_ends(m: &Mission) -> Result<(), PlanError> {
     Ok(())
 }
 
-/// Minimal-time plan under (5) (mission already validated).
-pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
-    check_ends(m)?;
-    match m.degrees {
-        Degrees::D5_9 => p59::min_time(m),
-        Degrees::D3_7 => p37::min_time(m),
-    }
-}
-
 /// The plan at `t_f = 1/s` under (5), bounds not enforced; `D > 0` is.
-pub(crate) fn at(m: &Mission, s: f64) -> Result<Plan, PlanError> {
+pub(crate) fn at<K: DegreePair>(m: &Mission, s: f64) -> Result<Plan, PlanError> {
     check_ends(m)?;
-    match m.degrees {
-        Degrees::D5_9 => p59::assemble(m, &p59::prepare(m), s),
-        Degrees::D3_7 => p37::assemble(m, &p37::prepare(m), s),
-    }
-}
-
-/// Prepared constraints under (5), for [`crate::ThrustConstraints`].
-#[allow(clippy::large_enum_variant)]
-pub(crate) enum Prepared {
-    D59(p59::Prepared),
-    D37(p37::Prepared),
-}
-
-pub(crate) fn prepare(m: &Mission) -> Result<Prepared, PlanError> {
-    check_ends(m)?;
-    Ok(match m.degrees {
-        Degrees::D5_9 => Prepared::D59(p59::prepare(m)),
-        Degrees::D3_7 => Prepared::D37(p37::prepare(m)),
-    })
-}
-
-pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
-    match p {
-        Prepared::D59(p) => p59::extrema_at(p, s),
-        Prepared::D37(p) => p37::extrema_at(p, s),
-    }
+    assemble(m, &prepare_checked::<K>(m), s)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Model;
+    use crate::kernel::D59;
+    use crate::{Degrees, Model};
 
     /// The witness polynomials in `s` (at one tau) agree with the tau-polynomials at one `s`.
     #[test]
@@ -845,18 +779,17 @@ mod tests {
         m.model = Model::SmallAngle;
         m.start.z[1] = 0.7;
         m.start.x[3] = -0.4;
-        let p = p59::prepare(&m);
+        let p = prepare_checked::<D59>(&m);
         for &tau in &[0.0, 0.3327, 0.81, 1.0] {
-            let a = sa59::sa_atoms(&p.c, tau);
-            let (pw, d3, _) = sa59::sa_witness(&a, &p.w);
+            let (pw, d3, _) = witness_polys(&p, tau);
             for &s in &[0.1, 0.1453, 0.2, 0.5] {
-                let at = p59::at(&p, s);
+                let at = at_s(&p, s);
                 let mut dd3 = 0.0;
                 for k in (0..7).rev() {
                     dd3 = dd3 * s + d3[k];
                 }
                 for i in 0..4 {
-                    let t = sa59::t_at(&at.p[i], &at.d, tau);
+                    let t = D59::sa_thrust(&at.p[i], &at.d, tau);
                     let tw = horner_s(&pw[i], s) / dd3;
                     assert!((t - tw).abs() < 1e-9 * (1.0 + t.abs()), "{t} {tw}");
                 }

@@ -4,28 +4,50 @@
 //! [`crate::search`], with these constraints as part of the family in `feasible_set`.
 
 use crate::error::{Constraint, Side};
-use crate::kernel::{Kernel, ThrustCoeffs};
+use crate::kernel::{weights, DegreePair, ThrustCoeffs};
 use crate::poly::extrema::Extremum;
+use crate::Mission;
 
 /// A mission's prepared constraints for one degree pair.
-pub(crate) struct Prepared<const NT: usize> {
-    pub c: ThrustCoeffs<NT>,
+pub(crate) struct Prepared<K: DegreePair> {
+    pub c: ThrustCoeffs<K>,
     pub lower: f64,
     /// Upper bound per rotor; `+inf` when left out.
     pub upper: [f64; 4],
 }
 
-/// Value of the worst violation at `s` (positive: violated) and the extrema.
-pub(crate) fn all_extrema<K: Kernel<NT>, const NT: usize>(
-    p: &Prepared<NT>,
-    s: f64,
-) -> [Extremum; 4] {
+/// The lower bound `rho` and each rotor's upper bound `1 - delta_i - rho` (47), `+inf` where
+/// `ignore_upper` leaves it out.
+pub(crate) fn bounds(m: &Mission) -> (f64, [f64; 4]) {
+    let l = &m.limits;
+    let mut upper = [f64::INFINITY; 4];
+    for (i, u) in upper.iter_mut().enumerate() {
+        if !l.skip_upper[i] {
+            *u = l.thrust_bounds(i).1;
+        }
+    }
+    (l.margin, upper)
+}
+
+/// The prepared thrust constraints of `m` (of the move relative to the start).
+pub(crate) fn prepare<K: DegreePair>(m: &Mission) -> Prepared<K> {
+    let (lower, upper) = bounds(m);
+    let (start, goal) = m.relative_ends();
+    Prepared {
+        c: K::thrust_coeffs(&start, &goal, &weights(m)),
+        lower,
+        upper,
+    }
+}
+
+/// Every rotor's exact thrust extrema over `tau` at `s`.
+pub(crate) fn all_extrema<K: DegreePair>(p: &Prepared<K>, s: f64) -> [Extremum; 4] {
     let t = K::thrust_at(&p.c, s);
     [
-        K::extrema(&t[0]),
-        K::extrema(&t[1]),
-        K::extrema(&t[2]),
-        K::extrema(&t[3]),
+        K::thrust_extrema(&t[0]),
+        K::thrust_extrema(&t[1]),
+        K::thrust_extrema(&t[2]),
+        K::thrust_extrema(&t[3]),
     ]
 }
 

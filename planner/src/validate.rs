@@ -210,3 +210,11 @@ pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
     }
     Ok(())
 }
+
+/// The energy objectives and the angle bounds are planned under the hover model (6) only.
+pub(crate) fn hover_model_only(mission: &Mission, what: &'static str) -> Result<(), PlanError> {
+    if mission.model == Model::SmallAngle {
+        return Err(PlanError::Unsupported { feature: what });
+    }
+    Ok(())
+}
