@@ -11,12 +11,12 @@
 //! quartic roots of its derivative) and 7 under 5/9 (extrema from the degree-6 derivative,
 //! isolated through the derivative ladder of the runtime, `planner::poly::ladder`).
 
-use codegen::{q, Graph, NodeId, Poly};
+use codegen::{q, Graph, Poly};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use crate::emit::{array_literal, inputs, lower, sparse_horner};
 use crate::hermite::time_derivative;
-use crate::kernel::{array_literal, inputs, lower};
 use crate::model::{Pair, Syms};
 
 /// Number of coefficients in `tau` of `theta*` for `pair`: `2 k_xy`.
@@ -92,19 +92,7 @@ fn emit_at(pair: Pair, a: &[Vec<[Poly; 5]>]) -> TokenStream {
     let mut outs = Vec::new();
     for (k, ak) in a.iter().enumerate() {
         for (j, aj) in ak.iter().enumerate() {
-            let mut acc: Option<NodeId> = None;
-            for p in (0..5).rev() {
-                if let Some(x) = acc {
-                    acc = Some(g.mul(x, s));
-                }
-                if !aj[p].is_zero() {
-                    let t = g.input(&format!("a[{k}][{j}][{p}]"));
-                    acc = Some(match acc {
-                        Some(x) => g.add(x, t),
-                        None => t,
-                    });
-                }
-            }
+            let acc = sparse_horner(&mut g, aj, s, |p| format!("a[{k}][{j}][{p}]"));
             let v = match acc {
                 Some(x) => g.mul(x, is2),
                 None => g.constant(0.0),

@@ -13,7 +13,7 @@ use codegen::{q, Graph, Poly, Q};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use crate::kernel::{inputs, lower};
+use crate::emit::{inputs, lower};
 use crate::model::{weighted_inputs, Pair, Syms};
 
 /// Number of Laurent coefficients of `J`: `e_p` multiplies `s^(p-1) = t_f^(1-p)`, `p = 0..=8`.

@@ -1,42 +1,12 @@
 //! Emission of one degree pair's kernel: the prepared thrust coefficients, their evaluation
 //! at one `s = 1/t_f`, the flat outputs' coefficients, and the extrema.
 
-use std::collections::HashMap;
-
-use codegen::{Graph, NodeId, Poly, Var};
+use codegen::{Graph, Poly, Var};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use crate::emit::{array_literal, inputs, lower, sparse_horner};
 use crate::model::{collect_tau_s, powers_in_range, thrusts, Pair, Syms};
-
-/// Input nodes for every symbol of `sy` (by its Rust expression).
-pub(crate) fn inputs(
-    g: &mut Graph,
-    sy: &Syms,
-    vars: impl IntoIterator<Item = Var>,
-) -> HashMap<Var, NodeId> {
-    vars.into_iter()
-        .map(|v| (v, g.input(&sy.rust_expr(v))))
-        .collect()
-}
-
-pub(crate) fn lower(g: &mut Graph, p: &Poly, map: &HashMap<Var, NodeId>, horner: &[Var]) -> NodeId {
-    let f = |v: Var| map[&v];
-    g.poly(p, &f, horner)
-}
-
-/// Nested array literal of `dims` from a flat list of expressions.
-pub(crate) fn array_literal(exprs: &[TokenStream], dims: &[usize]) -> TokenStream {
-    if dims.len() == 1 {
-        return quote! { [#(#exprs),*] };
-    }
-    let inner: usize = dims[1..].iter().product();
-    let parts: Vec<TokenStream> = exprs
-        .chunks(inner)
-        .map(|c| array_literal(c, &dims[1..]))
-        .collect();
-    quote! { [#(#parts),*] }
-}
 
 /// The symbolic thrust coefficients `c[i][j][p]` of `pair`.
 pub fn thrust_coefficients(sy: &Syms, pair: Pair) -> Vec<Vec<[Poly; 5]>> {
@@ -93,20 +63,7 @@ fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
     let mut outs = Vec::new();
     for (i, ci) in c.iter().enumerate() {
         for (j, cj) in ci.iter().enumerate() {
-            // sum_p c[i][j][p] s^p over the symbolically nonzero p, in Horner form.
-            let mut acc: Option<NodeId> = None;
-            for p in (0..5).rev() {
-                if let Some(a) = acc {
-                    acc = Some(g.mul(a, s_node));
-                }
-                if !cj[p].is_zero() {
-                    let term = g.input(&format!("c[{i}][{j}][{p}]"));
-                    acc = Some(match acc {
-                        Some(a) => g.add(a, term),
-                        None => term,
-                    });
-                }
-            }
+            let acc = sparse_horner(&mut g, cj, s_node, |p| format!("c[{i}][{j}][{p}]"));
             outs.push(acc.unwrap_or_else(|| g.constant(0.0)));
         }
     }

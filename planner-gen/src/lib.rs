@@ -12,11 +12,13 @@
 
 pub mod angles;
 pub mod bernstein;
+pub mod emit;
 pub mod energy;
 pub mod hermite;
 pub mod kernel;
 pub mod model;
 pub mod pair;
+pub mod quadrature;
 pub mod small_angle;
 
 use proc_macro2::TokenStream;

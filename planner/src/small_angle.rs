@@ -357,6 +357,7 @@ fn witness_polys<K: DegreePair>(
 /// fails at `s_0` is handed to the sweep's first step.
 // `k` indexes a candidate in every grid row.
 #[allow(clippy::needless_range_loop)]
+#[inline(never)]
 fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     // Every grid point's candidates and `D^3`; per candidate the grid point with
     // the smallest root bound.
@@ -364,7 +365,7 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
         let (pw, d3, d1) = witness_polys(p, start_tau(g));
         d3s[g] = d3;
-        start_candidates(p, &pw, &d3, &d1)
+        start_candidates((p.d_min, p.lower, &p.upper), &pw, &d3, &d1)
     });
     let mut best = [(f64::INFINITY, 0usize); 9];
     for (g, cands) in grid.iter().enumerate() {
@@ -481,18 +482,19 @@ fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
 }
 
 /// The witnesses of the D bound and of every thrust bound at one tau.
-fn start_candidates<K: DegreePair>(
-    p: &Prepared<K>,
+#[inline(always)]
+fn start_candidates(
+    (d_min, lower, upper): (f64, f64, &[f64; 4]),
     pw: &[[f64; NW]; 4],
-    d3: &[f64; 7],
-    d1: &[f64; 3],
+    d3: &[f64; ND3],
+    d1: &[f64; ND1],
 ) -> [[f64; NW]; 9] {
     let mut cands = [[0.0; NW]; 9];
-    cands[0] = d_witness(d1, p.d_min);
+    cands[0] = d_witness(d1, d_min);
     for i in 0..4 {
-        cands[1 + 2 * i] = thrust_witness(&pw[i], d3, p.lower + TIGHTEN, -1.0);
-        cands[2 + 2 * i] = if p.upper[i].is_finite() {
-            thrust_witness(&pw[i], d3, p.upper[i] - TIGHTEN, 1.0)
+        cands[1 + 2 * i] = thrust_witness(&pw[i], d3, lower + TIGHTEN, -1.0);
+        cands[2 + 2 * i] = if upper[i].is_finite() {
+            thrust_witness(&pw[i], d3, upper[i] - TIGHTEN, 1.0)
         } else {
             [0.0; NW]
         };

@@ -12,42 +12,21 @@ use planner::{
     Objective, Plan, ThrustConstraints,
 };
 
-/// The nodes and weights of n-point Gauss-Legendre quadrature on [-1, 1] (Newton on P_n).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                x -= p1 / dp;
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
-/// J = int_0^tf sum_i T_i(t)^2 dt (34) by composite 8-point Gauss-Legendre over `n` pieces
-/// (exact for the degree-10 integrand up to rounding), from the thrusts (23) of the flat
-/// outputs' derivatives.
+/// J = int_0^tf sum_i T_i(t)^2 dt (34) by composite 8-point Gauss-Legendre (planner-gen's rule
+/// on [0, 1]) over `n` pieces (exact for the degree-10 integrand up to rounding), from the
+/// thrusts (23) of the flat outputs' derivatives.
 fn quadrature(p: &Plan, n: usize) -> f64 {
-    let gl = gauss_legendre(8);
+    let gl = planner_gen::quadrature::gauss_legendre(8);
     let h = p.tf / n as f64;
     let f = |t: f64| p.thrust(t).iter().map(|x| x * x).sum::<f64>();
     let mut acc = 0.0;
     for k in 0..n {
-        let mid = (k as f64 + 0.5) * h;
+        let start = k as f64 * h;
         for &(x, w) in &gl {
-            acc += w * f(mid + 0.5 * h * x);
+            acc += w * f(start + h * x);
         }
     }
-    acc * 0.5 * h
+    acc * h
 }
 
 #[test]
