@@ -118,6 +118,26 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     with_pair(mission.degrees, MinTime(mission))
 }
 
+/// The input checks of [`plan`], [`plan_min_time`] and [`evaluate_at`], on their own: every
+/// number finite and in its documented range, no boundary derivative the degrees cannot
+/// carry, hover possible with each rotor's loss (46)/(47), and (under 5/9 and the hover model)
+/// the boundary thrusts inside their bounds. The error names the field, the value and the
+/// bound.
+///
+/// ```
+/// use planner::{validate, Degrees, Mission};
+/// let mut m = Mission::table_i(Degrees::D3_7);
+/// assert!(validate(&m).is_ok());
+/// m.vehicle.mass = -1.0;
+/// assert_eq!(
+///     validate(&m).unwrap_err().to_string(),
+///     "invalid vehicle.mass = -1: must be finite and > 0"
+/// );
+/// ```
+pub fn validate(mission: &Mission) -> Result<(), PlanError> {
+    validate::mission(mission)
+}
+
 /// The plan for `mission` at the given duration `tf`, without optimising: its thrust
 /// extrema, binding (closest) constraint among thrusts and bounded angles, and energy. Input checks as for [`plan`]; the
 /// bounds themselves are not enforced (a plan that violates them is returned as it is).

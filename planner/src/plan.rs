@@ -17,6 +17,85 @@ pub struct TauPoly {
 }
 
 impl TauPoly {
+    /// The zero polynomial with `len` coefficients in use (at most [`MAX_COEFFS`]).
+    pub const fn zero(len: usize) -> Self {
+        let len = if len < MAX_COEFFS { len } else { MAX_COEFFS };
+        TauPoly {
+            c: [0.0; MAX_COEFFS],
+            len,
+        }
+    }
+
+    /// Value at `tau`, by Horner's rule.
+    #[inline]
+    pub fn eval(&self, tau: f64) -> f64 {
+        let mut acc = 0.0;
+        for &cj in self.c.iter().take(self.len).rev() {
+            acc = acc * tau + cj;
+        }
+        acc
+    }
+
+    /// The derivative with respect to `tau`.
+    pub fn derivative(&self) -> TauPoly {
+        let mut d = TauPoly::zero(self.len.saturating_sub(1));
+        let n = d.len;
+        for (j, (dj, &cj)) in
+            d.c.iter_mut()
+                .zip(self.c.iter().skip(1))
+                .enumerate()
+                .take(n)
+        {
+            *dj = cj * (j + 1) as f64;
+        }
+        d
+    }
+
+    /// The `r`-th derivative with respect to **time** `t = tau t_f`, still as a polynomial
+    /// in `tau`: `d^r F / dt^r = t_f^-r d^r F / dtau^r`.
+    pub fn time_derivative(&self, r: usize, tf: f64) -> TauPoly {
+        let mut p = *self;
+        let inv = 1.0 / tf;
+        for _ in 0..r {
+            p = p.derivative();
+            let n = p.len;
+            for c in p.c.iter_mut().take(n) {
+                *c *= inv;
+            }
+        }
+        p
+    }
+
+    /// `self + a * other`.
+    pub fn add_scaled(&mut self, a: f64, other: &TauPoly) {
+        if other.len > self.len {
+            self.len = other.len;
+        }
+        for (s, o) in self.c.iter_mut().zip(other.c.iter().take(other.len)) {
+            *s += a * o;
+        }
+    }
+
+    /// The product `self * other`; `None` when it does not fit in [`MAX_COEFFS`].
+    pub fn mul(&self, other: &TauPoly) -> Option<TauPoly> {
+        if self.len == 0 || other.len == 0 {
+            return Some(TauPoly::zero(0));
+        }
+        let len = self.len + other.len - 1;
+        if len > MAX_COEFFS {
+            return None;
+        }
+        let mut p = TauPoly::zero(len);
+        for (i, &a) in self.c.iter().take(self.len).enumerate() {
+            for (j, &b) in other.c.iter().take(other.len).enumerate() {
+                if let Some(x) = p.c.get_mut(i + j) {
+                    *x += a * b;
+                }
+            }
+        }
+        Some(p)
+    }
+
     /// Value and derivatives `0..=4` with respect to **t** at `tau`, for duration `tf`.
     pub fn derivatives(&self, tau: f64, tf: f64) -> [f64; 5] {
         let mut out = [0.0; 5];

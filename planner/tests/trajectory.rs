@@ -415,3 +415,32 @@ fn a_route_without_waypoints_is_the_plan() {
     plan_route(&route, FixedLegs::Enforce, &mut legs).unwrap();
     assert_eq!(legs[0].plan, evaluate_at(&m, 9.0).unwrap());
 }
+
+/// `TauPoly`'s algebra: Horner, the derivative in tau and in t, products (checked by hand).
+#[test]
+fn tau_poly_horner_derivative_product() {
+    // p = 1 + 2 tau + 3 tau^2
+    let mut p = planner::TauPoly::zero(3);
+    p.c[..3].copy_from_slice(&[1.0, 2.0, 3.0]);
+    assert_eq!(p.eval(2.0), 17.0);
+    let d = p.derivative();
+    assert_eq!(d.len, 2);
+    assert_eq!(d.eval(2.0), 14.0);
+    // d/dt with t = tau tf: (2 + 6 tau) / tf
+    assert!((p.time_derivative(1, 4.0).eval(0.5) - 5.0 / 4.0).abs() < 1e-15);
+    let q = p.mul(&d).unwrap();
+    assert_eq!(q.eval(2.0), 17.0 * 14.0);
+    let mut s = d;
+    s.add_scaled(2.0, &p);
+    assert_eq!((s.len, s.eval(2.0)), (3, 14.0 + 34.0));
+    // Degree 9 times degree 1 does not fit.
+    assert!(planner::TauPoly::zero(10).mul(&d).is_none());
+    // The derivatives in t agree with `derivatives`.
+    let v = p.derivatives(0.3, 2.0);
+    for (r, &vr) in v.iter().enumerate() {
+        assert!(
+            (p.time_derivative(r, 2.0).eval(0.3) - vr).abs() < 1e-15,
+            "{r}"
+        );
+    }
+}

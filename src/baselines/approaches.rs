@@ -20,9 +20,9 @@ use super::flat::FlatReference;
 use super::grid::{min_max, Grid};
 use super::model5::{Model5Trajectory, SmallAngleModel};
 use super::model6::HoverModel;
-use super::poly::{Poly, CAP};
 use super::roots::unit_interval_roots;
 use super::solver::{self, Evaluation, Solution};
+use planner::{TauPoly, MAX_COEFFS};
 
 /// Largest number of grid points per evaluation (`horizon / step`).
 pub const MAX_GRID_POINTS: f64 = 1e9;
@@ -204,8 +204,8 @@ pub struct Model6NumericRoots {
 /// Extrema of `p` over `[0, 1]`: at the ends and at the real roots of `p'` in `[0, 1]`.
 /// `None` when the root finder fails.
 #[inline]
-fn poly_extrema(p: &Poly) -> Option<(f64, f64)> {
-    let mut roots = [0.0; CAP];
+fn poly_extrema(p: &TauPoly) -> Option<(f64, f64)> {
+    let mut roots = [0.0; MAX_COEFFS];
     let n = unit_interval_roots(&p.derivative(), &mut roots)?;
     let (a, b) = (p.eval(0.0), p.eval(1.0));
     let (mut lo, mut hi) = (a.min(b), a.max(b));

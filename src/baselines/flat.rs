@@ -3,7 +3,7 @@
 use planner::{Degrees, Mission};
 
 use super::hermite::HermiteBasis;
-use super::poly::Poly;
+use planner::TauPoly;
 
 /// What a mission fixes of its reference trajectories: the boundary-value bases of its
 /// degrees and the boundary derivatives. Built once per mission.
@@ -18,17 +18,17 @@ pub struct FlatReference {
 }
 
 /// The reference polynomials of z, x, y, yaw in `tau` for one `t_f`; derivatives with
-/// respect to time are `Poly::time_derivative`.
+/// respect to time are `TauPoly::time_derivative`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FlatPolys {
     /// `F1 = z`, degree 3 or 5.
-    pub z: Poly,
+    pub z: TauPoly,
     /// `F2 = x`, degree 7 or 9.
-    pub x: Poly,
+    pub x: TauPoly,
     /// `F3 = y`, degree 7 or 9.
-    pub y: Poly,
+    pub y: TauPoly,
     /// `F4 = yaw`, degree 3 or 5.
-    pub yaw: Poly,
+    pub yaw: TauPoly,
 }
 
 impl FlatReference {

@@ -1,7 +1,7 @@
 //! The uniform time grid on which the sampled approaches of Table I check the constraints,
 //! and the chunked Horner evaluation they use on it.
 
-use super::poly::Poly;
+use planner::TauPoly;
 
 /// The paper's simulation step (§V: ODE1, fixed step 0.01 s), the default grid step.
 pub const PAPER_STEP: f64 = 0.01;
@@ -64,7 +64,7 @@ pub const CHUNK: usize = 8;
 
 /// The first `L` coefficients of `p` (zeros beyond its length), for a fixed-length Horner.
 #[inline(always)]
-pub fn fixed<const L: usize>(p: &Poly) -> [f64; L] {
+pub fn fixed<const L: usize>(p: &TauPoly) -> [f64; L] {
     let mut c = [0.0; L];
     for (m, v) in c.iter_mut().enumerate() {
         *v = if m < p.len { p.c[m] } else { 0.0 };
@@ -158,7 +158,7 @@ impl MinMax {
 /// Smallest and largest value of each of `W` polynomials of `L` coefficients over the grid.
 #[inline]
 pub fn min_max<const W: usize, const L: usize>(
-    polys: &[Poly; W],
+    polys: &[TauPoly; W],
     grid: GridPoints,
 ) -> ([f64; W], [f64; W]) {
     let c: [[f64; L]; W] = core::array::from_fn(|w| fixed(&polys[w]));
@@ -192,9 +192,9 @@ mod tests {
 
     #[test]
     fn chunked_min_max() {
-        let mut a = Poly::zero(3);
+        let mut a = TauPoly::zero(3);
         a.c[..3].copy_from_slice(&[0.0, 1.0, -1.0]); // tau - tau^2, max 1/4 at 1/2
-        let mut b = Poly::zero(2);
+        let mut b = TauPoly::zero(2);
         b.c[..2].copy_from_slice(&[1.0, -2.0]);
         let (lo, hi) = min_max::<2, 3>(&[a, b], Grid { step: 0.5 }.points(1.0));
         assert_eq!(lo, [0.0, -1.0]);

@@ -13,10 +13,10 @@
 //! not depend on the mission's numbers: [`HermiteBasis::new`] expands it into monomial
 //! coefficients once per mission, in f64 (binomial coefficients over `j!`).
 
-use super::poly::{Poly, CAP};
+use planner::{TauPoly, MAX_COEFFS};
 
 /// Largest `k` of (17)/(18): degree 9 carries derivatives 0..=4.
-pub const MAX_K: usize = (CAP - 2) / 2;
+pub const MAX_K: usize = (MAX_COEFFS - 2) / 2;
 
 /// The basis `H0_j`, `H1_j`, `j = 0..=k`, for degree `2k+1`, as monomials in `tau`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,9 +24,9 @@ pub struct HermiteBasis {
     /// Highest derivative imposed at each end.
     pub k: usize,
     /// `start[j] = H0_j`: derivative `j` at `tau = 0`.
-    pub start: [Poly; MAX_K + 1],
+    pub start: [TauPoly; MAX_K + 1],
     /// `goal[j] = H1_j`: derivative `j` at `tau = 1`.
-    pub goal: [Poly; MAX_K + 1],
+    pub goal: [TauPoly; MAX_K + 1],
 }
 
 impl HermiteBasis {
@@ -34,8 +34,8 @@ impl HermiteBasis {
     pub fn new(k: usize) -> Self {
         let k = k.min(MAX_K);
         let n = 2 * k + 2;
-        let mut start = [Poly::zero(0); MAX_K + 1];
-        let mut goal = [Poly::zero(0); MAX_K + 1];
+        let mut start = [TauPoly::zero(0); MAX_K + 1];
+        let mut goal = [TauPoly::zero(0); MAX_K + 1];
         let c = |a: usize, b: usize| PASCAL[a][b] as f64;
         let alt = |i: usize| if i & 1 == 0 { 1.0 } else { -1.0 };
         let mut fact = 1.0;
@@ -43,8 +43,8 @@ impl HermiteBasis {
             if j > 0 {
                 fact *= j as f64;
             }
-            let mut h0 = Poly::zero(n);
-            let mut h1 = Poly::zero(n);
+            let mut h0 = TauPoly::zero(n);
+            let mut h1 = TauPoly::zero(n);
             for m in 0..=(k - j) {
                 let w = c(k + m, m) / fact;
                 // H0_j: tau^(j+m) (1 - tau)^(k+1)
@@ -65,8 +65,8 @@ impl HermiteBasis {
     /// The reference polynomial in `tau` for duration `tf`, from the boundary time
     /// derivatives `start[0..=k]`, `goal[0..=k]` (entries beyond `k` are ignored).
     #[inline]
-    pub fn reference(&self, start: &[f64], goal: &[f64], tf: f64) -> Poly {
-        let mut p = Poly::zero(2 * self.k + 2);
+    pub fn reference(&self, start: &[f64], goal: &[f64], tf: f64) -> TauPoly {
+        let mut p = TauPoly::zero(2 * self.k + 2);
         let mut scale = 1.0; // tf^j
         for j in 0..=self.k {
             let a = start.get(j).copied().unwrap_or(0.0) * scale;
@@ -81,11 +81,11 @@ impl HermiteBasis {
     }
 }
 
-/// Binomial coefficients `C(n, r)`, `n < CAP + 2`.
-const PASCAL: [[u64; CAP + 2]; CAP + 2] = {
-    let mut t = [[0u64; CAP + 2]; CAP + 2];
+/// Binomial coefficients `C(n, r)`, `n < MAX_COEFFS + 2`.
+const PASCAL: [[u64; MAX_COEFFS + 2]; MAX_COEFFS + 2] = {
+    let mut t = [[0u64; MAX_COEFFS + 2]; MAX_COEFFS + 2];
     let mut n = 0;
-    while n < CAP + 2 {
+    while n < MAX_COEFFS + 2 {
         t[n][0] = 1;
         let mut r = 1;
         while r <= n {

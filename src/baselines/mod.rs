@@ -27,7 +27,6 @@ pub mod grid;
 pub mod hermite;
 pub mod model5;
 pub mod model6;
-pub mod poly;
 pub mod roots;
 pub mod solver;
 pub mod table1;

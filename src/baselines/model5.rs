@@ -11,7 +11,7 @@ use planner::{Degrees, Vehicle, SIGNS};
 
 use super::flat::FlatPolys;
 use super::grid::{fixed, for_each_chunk, horner_chunk, GridPoints, MinMax, CHUNK};
-use super::poly::Poly;
+use planner::TauPoly;
 
 /// The flat-output derivatives that (19)-(21) need at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -112,16 +112,16 @@ pub struct Model5Extrema {
 pub struct Model5Trajectory {
     degrees: Degrees,
     /// `[F1'', F1^(3), F1^(4), F4'']` in `tau`.
-    pub z_yaw: [Poly; 4],
+    pub z_yaw: [TauPoly; 4],
     /// `[F2'', F2^(3), F2^(4), F3'', F3^(3), F3^(4)]` in `tau`.
-    pub xy: [Poly; 6],
+    pub xy: [TauPoly; 6],
 }
 
 impl Model5Trajectory {
     /// The derivative polynomials of reference `f` of duration `tf`.
     #[inline]
     pub fn new(degrees: Degrees, f: &FlatPolys, tf: f64) -> Self {
-        let d = |p: &Poly, r| p.time_derivative(r, tf);
+        let d = |p: &TauPoly, r| p.time_derivative(r, tf);
         Model5Trajectory {
             degrees,
             z_yaw: [d(&f.z, 2), d(&f.z, 3), d(&f.z, 4), d(&f.yaw, 2)],
@@ -288,7 +288,7 @@ mod tests {
             let tr = Model5Trajectory::new(deg, &f, tf);
             let model = SmallAngleModel::new(&m.vehicle);
             for &tau in &[0.0, 0.21, 0.5, 0.9, 1.0] {
-                let d = |p: &Poly| -> [f64; 5] {
+                let d = |p: &TauPoly| -> [f64; 5] {
                     core::array::from_fn(|r| p.time_derivative(r, tf).eval(tau))
                 };
                 let s = FlatSample {

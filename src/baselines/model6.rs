@@ -7,7 +7,7 @@
 use planner::{Vehicle, SIGNS};
 
 use super::flat::FlatPolys;
-use super::poly::Poly;
+use planner::TauPoly;
 
 /// The constants of (28) and (23) for one vehicle.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,14 +33,14 @@ impl HoverModel {
 
     /// The four nominal thrusts `T_i(tau)` (23) with (28), for reference `f` of duration `tf`.
     #[inline]
-    pub fn thrust_polys(&self, f: &FlatPolys, tf: f64) -> [Poly; 4] {
+    pub fn thrust_polys(&self, f: &FlatPolys, tf: f64) -> [TauPoly; 4] {
         let inputs = [
             f.z.time_derivative(2, tf),
             f.x.time_derivative(4, tf),
             f.y.time_derivative(4, tf),
             f.yaw.time_derivative(2, tf),
         ];
-        let mut t = [Poly::zero(1); 4];
+        let mut t = [TauPoly::zero(1); 4];
         for (i, ti) in t.iter_mut().enumerate() {
             ti.c[0] = self.hover;
             let s = SIGNS[i];
@@ -55,7 +55,7 @@ impl HoverModel {
     /// The nominal pitch and roll of (30) under the hovering assumption:
     /// `theta* = F2'' / g`, `phi* = -F3'' / g`.
     #[inline]
-    pub fn angle_polys(&self, f: &FlatPolys, tf: f64) -> [Poly; 2] {
+    pub fn angle_polys(&self, f: &FlatPolys, tf: f64) -> [TauPoly; 2] {
         let mut th = f.x.time_derivative(2, tf);
         let mut ph = f.y.time_derivative(2, tf);
         for c in &mut th.c[..th.len] {
@@ -83,7 +83,7 @@ mod tests {
         let f = FlatReference::new(&m).at(tf);
         let t = HoverModel::new(&m.vehicle).thrust_polys(&f, tf);
         for &tau in &[0.0, 0.13, 0.5, 0.77, 1.0] {
-            let d = |p: &Poly| {
+            let d = |p: &TauPoly| {
                 let mut o = [0.0; 5];
                 for (r, v) in o.iter_mut().enumerate() {
                     *v = p.time_derivative(r, tf).eval(tau);

@@ -9,7 +9,7 @@
 
 use nalgebra::{Complex, SMatrix, Schur};
 
-use super::poly::{Poly, CAP};
+use planner::{TauPoly, MAX_COEFFS};
 
 /// Iteration budget of the QR iteration; beyond it the polynomial is reported unsolved.
 pub const MAX_QR_ITERATIONS: usize = 1000;
@@ -26,7 +26,7 @@ pub const REAL_TOL: f64 = 1e-6;
 
 /// The real roots of `p` in `[0, 1]`, written to `out`; returns how many. `None` when the
 /// QR iteration did not converge within [`MAX_QR_ITERATIONS`] or `p` is not finite.
-pub fn unit_interval_roots(p: &Poly, out: &mut [f64; CAP]) -> Option<usize> {
+pub fn unit_interval_roots(p: &TauPoly, out: &mut [f64; MAX_COEFFS]) -> Option<usize> {
     let c = &p.c[..p.len];
     let mut amax = 0.0f64;
     for &v in c {
@@ -42,7 +42,7 @@ pub fn unit_interval_roots(p: &Poly, out: &mut [f64; CAP]) -> Option<usize> {
     while n > 0 && c[n].abs() <= DEGREE_TOL * amax {
         n -= 1;
     }
-    let mut monic = [0.0; CAP];
+    let mut monic = [0.0; MAX_COEFFS];
     for j in 0..n {
         monic[j] = c[j] / c[n];
     }
@@ -65,7 +65,7 @@ pub fn unit_interval_roots(p: &Poly, out: &mut [f64; CAP]) -> Option<usize> {
 macro_rules! companion {
     ($name:ident, $n:literal) => {
         #[allow(clippy::reversed_empty_ranges)] // no subdiagonal when $n = 1
-        fn $name(monic: &[f64; CAP], out: &mut [f64; CAP]) -> Option<usize> {
+        fn $name(monic: &[f64; MAX_COEFFS], out: &mut [f64; MAX_COEFFS]) -> Option<usize> {
             let mut m = SMatrix::<f64, $n, $n>::zeros();
             for i in 1..$n {
                 m[(i, i - 1)] = 1.0;
@@ -89,7 +89,7 @@ companion!(companion_7, 7);
 companion!(companion_8, 8);
 companion!(companion_9, 9);
 
-fn keep_unit_real(eig: &[Complex<f64>], out: &mut [f64; CAP]) -> usize {
+fn keep_unit_real(eig: &[Complex<f64>], out: &mut [f64; MAX_COEFFS]) -> usize {
     let mut count = 0;
     for z in eig {
         if z.im.abs() <= REAL_TOL * (1.0 + z.re.abs()) && (-1e-12..=1.0 + 1e-12).contains(&z.re) {
@@ -104,11 +104,11 @@ fn keep_unit_real(eig: &[Complex<f64>], out: &mut [f64; CAP]) -> usize {
 mod tests {
     use super::*;
 
-    fn from_roots(r: &[f64], lead: f64) -> Poly {
-        let mut p = Poly::zero(1);
+    fn from_roots(r: &[f64], lead: f64) -> TauPoly {
+        let mut p = TauPoly::zero(1);
         p.c[0] = lead;
         for &x in r {
-            let mut f = Poly::zero(2);
+            let mut f = TauPoly::zero(2);
             f.c[0] = -x;
             f.c[1] = 1.0;
             p = p.mul(&f).unwrap();
@@ -119,7 +119,7 @@ mod tests {
     #[test]
     fn finds_the_roots_in_the_unit_interval() {
         let p = from_roots(&[0.1, 0.5, 0.9, 1.7, -0.3, 0.25], -3.0);
-        let mut out = [0.0; CAP];
+        let mut out = [0.0; MAX_COEFFS];
         let n = unit_interval_roots(&p, &mut out).unwrap();
         let mut r = out[..n].to_vec();
         r.sort_by(f64::total_cmp);
@@ -134,7 +134,7 @@ mod tests {
         // (tau^2 + 1)(tau - 0.4), with a rounding-level leading term.
         let mut p = from_roots(&[0.4], 1.0)
             .mul(&{
-                let mut q = Poly::zero(3);
+                let mut q = TauPoly::zero(3);
                 q.c[0] = 1.0;
                 q.c[2] = 1.0;
                 q
@@ -142,11 +142,11 @@ mod tests {
             .unwrap();
         p.len = 5;
         p.c[4] = 1e-18;
-        let mut out = [0.0; CAP];
+        let mut out = [0.0; MAX_COEFFS];
         assert_eq!(unit_interval_roots(&p, &mut out), Some(1));
         assert!((out[0] - 0.4).abs() < 1e-12);
-        assert_eq!(unit_interval_roots(&Poly::zero(3), &mut out), Some(0));
-        let mut nan = Poly::zero(2);
+        assert_eq!(unit_interval_roots(&TauPoly::zero(3), &mut out), Some(0));
+        let mut nan = TauPoly::zero(2);
         nan.c[1] = f64::NAN;
         assert_eq!(unit_interval_roots(&nan, &mut out), None);
     }
