@@ -4,10 +4,10 @@
 //! [`DegreePair`] is implemented by the generated code (`planner-gen`'s `pair` emitter) for
 //! [`D59`] and [`D37`]. Its array sizes are associated types, in the style of nalgebra's
 //! type-level dimensions (`type Thrust = [f64; 6]` under 5/9), so that the runtime is written
-//! once, generic over the pair, on stable Rust (no `generic_const_exprs`). [`with_pair`] is the
-//! only place that turns a [`Degrees`] into one of the types; [`ByPair`] holds prepared data of
-//! either pair for the public types that keep it ([`crate::ThrustConstraints`],
-//! [`crate::AngleConstraints`]).
+//! once, generic over the pair, on stable Rust (no `generic_const_exprs`). [`ByPair::new`] is
+//! the only place that turns a [`Degrees`] into one of the types: [`with_pair`] calls a generic
+//! function through it, and [`ByPair`] holds prepared data of either pair for the public
+//! types that keep it ([`crate::ThrustConstraints`], [`crate::AngleConstraints`]).
 
 use crate::poly::extrema::Extremum;
 use crate::{Degrees, FlatState, Mission};
@@ -172,17 +172,31 @@ pub(crate) enum ByPair<F: PerPair> {
     D37(F::Of<D37>),
 }
 
-/// The one dispatch on the degree pair: `f` for the type of `d`.
+/// Calls `f` for the type of the degree pair `d` (through [`ByPair::new`], the one place that
+/// matches on [`Degrees`]).
 #[inline]
 pub(crate) fn with_pair<F: PairFn>(d: Degrees, f: F) -> F::Output {
-    match d {
-        Degrees::D5_9 => f.call::<D59>(),
-        Degrees::D3_7 => f.call::<D37>(),
+    struct Tag;
+    impl PerPair for Tag {
+        type Of<K: DegreePair> = ();
     }
+    struct Unit;
+    impl PairMake<Tag> for Unit {
+        fn make<K: DegreePair>(self) {}
+    }
+    struct Call<F>(F);
+    impl<F: PairFn> PairVisit<Tag> for Call<F> {
+        type Output = F::Output;
+        fn visit<K: DegreePair>(self, _: &()) -> F::Output {
+            self.0.call::<K>()
+        }
+    }
+    ByPair::<Tag>::new(d, Unit).visit(Call(f))
 }
 
 impl<F: PerPair> ByPair<F> {
-    /// `make`'s data for the pair of `d` (the same table as [`with_pair`]).
+    /// `make`'s data for the pair of `d`: the one dispatch from the run-time [`Degrees`] to
+    /// the type of its pair.
     #[inline]
     pub(crate) fn new<M: PairMake<F>>(d: Degrees, make: M) -> Self {
         match d {

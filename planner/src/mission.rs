@@ -75,6 +75,19 @@ pub struct FlatState {
     pub yaw: [f64; 3],
 }
 
+/// The flat outputs and their time derivatives `0..=4` at one instant.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct FlatSample {
+    /// x and its derivatives.
+    pub x: [f64; 5],
+    /// y and its derivatives.
+    pub y: [f64; 5],
+    /// z and its derivatives.
+    pub z: [f64; 5],
+    /// yaw and its derivatives.
+    pub yaw: [f64; 5],
+}
+
 impl FlatState {
     /// At rest at the given position and yaw.
     pub const fn at_rest(x: f64, y: f64, z: f64, yaw: f64) -> Self {

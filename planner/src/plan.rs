@@ -1,7 +1,7 @@
 //! The planner's answer: the reference trajectory (17)/(18) at the chosen `t_f`.
 
 use crate::error::Constraint;
-use crate::{Mission, Model};
+use crate::{FlatSample, Mission, Model};
 
 /// Highest number of coefficients of a reference polynomial (degree 9).
 pub const MAX_COEFFS: usize = 10;
@@ -123,19 +123,6 @@ impl TauPoly {
         }
         out
     }
-}
-
-/// The flat outputs and their time derivatives `0..=4` at one instant.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct FlatSample {
-    /// x and its derivatives.
-    pub x: [f64; 5],
-    /// y and its derivatives.
-    pub y: [f64; 5],
-    /// z and its derivatives.
-    pub z: [f64; 5],
-    /// yaw and its derivatives.
-    pub yaw: [f64; 5],
 }
 
 /// One rotor's normalised thrust extrema over `[0, t_f]`, exact (not sampled).

@@ -1,7 +1,6 @@
 //! The nominal normalised thrusts (23) from the flat outputs, under model (6) or (5).
 
-use crate::plan::FlatSample;
-use crate::{Model, Vehicle};
+use crate::{FlatSample, Model, Vehicle};
 
 /// Signs of `(u2, u3, u4)` in `T_i` of (23); each of them enters with weight 1/2.
 pub const SIGNS: [[f64; 3]; 4] = [
