@@ -92,3 +92,40 @@ fn validate_ten_thousand_missions_finds_nothing_wrong() {
     // The exit status still says that something is open.
     assert_eq!(code == 0, v["not_minimal"] == 0);
 }
+
+/// `validate --jsonl`: the missions of stdin, as mission lines or as the failure records of
+/// `--json` (the reproducers of a run can be re-checked as they are); a bad line is refused
+/// with its line number.
+#[test]
+fn validate_jsonl_certifies_the_missions_of_stdin() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let run = |input: &str| {
+        let mut child = Command::new(BIN)
+            .args(["validate", "--jsonl", "--json"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("run quadplan");
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(input.as_bytes())
+            .unwrap();
+        child.wait_with_output().unwrap()
+    };
+    let mission = r#"{"goal": {"x": [20], "z": [4]}}"#;
+    let record = format!(r#"{{"kind": "not_minimal", "index": 3, "mission": {mission}}}"#);
+    let out = run(&format!("{mission}\n\n{record}\n"));
+    let v: Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(v["missions"], 2, "{v}");
+    assert_eq!(v["planned"], 2, "{v}");
+    assert!(v.get("seed").is_none(), "{v}");
+    assert_eq!(out.status.code(), Some(0), "{v}");
+    let out = run(&format!("{mission}\n{{\"goal\": 3}}\n"));
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("line 2"), "{err}");
+}

@@ -19,6 +19,7 @@ use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
+use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
@@ -167,46 +168,51 @@ fn worst<const NT: usize, const NA: usize>(
     w
 }
 
-/// `sign * (T_i(tau, s) - bound)` in powers of `s`.
+/// `sign * (T_i(tau, s) - bound)` in powers of `s`, and the magnitudes its coefficients were
+/// summed from (see [`search::witness_step`]).
 fn thrust_witness<const NT: usize>(
     c: &ThrustCoeffs<NT>,
     i: usize,
     tau: f64,
     bound: f64,
     sign: f64,
-) -> [f64; NS] {
-    let i = i & 3;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for j in (0..NT).rev() {
-            acc = acc * tau + c[i][j][p];
-        }
-        *qp = sign * acc;
-    }
+) -> ([f64; NS], [f64; NS]) {
+    let (mut q, mut mag) = in_s(&c[i & 3], tau, sign);
     q[0] -= sign * bound;
-    q
+    mag[0] += libm::fabs(bound);
+    (q, mag)
 }
 
-/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll).
+/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll), and
+/// its coefficients' magnitudes.
 fn angle_witness<const NA: usize>(
     a: &AngleCoeffs<NA>,
     k: usize,
     tau: f64,
     bound: f64,
     sign: f64,
-) -> [f64; NS] {
-    let k = k & 1;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for j in (0..NA).rev() {
-            acc = acc * tau + a[k][j][p];
-        }
-        *qp = sign * acc;
-    }
+) -> ([f64; NS], [f64; NS]) {
+    let (mut q, mut mag) = in_s(&a[k & 1], tau, sign);
     q[2] -= bound;
-    q
+    mag[2] += libm::fabs(bound);
+    (q, mag)
+}
+
+/// `sign * sum_j c[j][p] tau^j` for every power `p` of `s`, and `sum_j |c[j][p]| tau^j`.
+fn in_s<const N: usize>(c: &[[f64; NS]; N], tau: f64, sign: f64) -> ([f64; NS], [f64; NS]) {
+    let mut q = [0.0; NS];
+    let mut mag = [0.0; NS];
+    let t = libm::fabs(tau);
+    for p in 0..NS {
+        let (mut acc, mut abs) = (0.0, 0.0);
+        for j in (0..N).rev() {
+            acc = acc * tau + c[j][p];
+            abs = abs * t + libm::fabs(c[j][p]);
+        }
+        q[p] = sign * acc;
+        mag[p] = abs;
+    }
+    (q, mag)
 }
 
 /// A constraint found violated at a known `tau`, carried to the next step of a search:
@@ -235,8 +241,9 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
         }
     }
 
-    /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`.
-    fn quartic(&self, w: &Witness) -> [f64; NS] {
+    /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`, and
+    /// the magnitudes its coefficients were summed from.
+    fn quartic(&self, w: &Witness) -> ([f64; NS], [f64; NS]) {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
         if idx < 4 {
@@ -245,19 +252,6 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
             angle_witness(&self.a, idx - 4, w.tau, b, sign)
         }
     }
-}
-
-/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
-fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
-    let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
-    let mut j = N;
-    while j > 0 {
-        j -= 1;
-        dd = dd * x + 2.0 * d;
-        d = d * x + p;
-        p = p * x + c[j];
-    }
-    (p, d, dd)
 }
 
 /// Move `tau` towards a local maximum (`upper`) or minimum of `c` on [0, 1] by two guarded
@@ -402,10 +396,8 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     }
 
     fn step(&self, _at: &mut At<NT, NA>, w: &Witness, s: f64, end: f64) -> Step {
-        match nearest_root(&self.f.quartic(w), s, end) {
-            Some(r) => Step::To(r),
-            None => Step::Never,
-        }
+        let (q, mag) = self.f.quartic(w);
+        search::witness_step(&q, &mag, s, end)
     }
 
     #[inline]
@@ -502,7 +494,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
                     upper,
                     tau,
                 };
-                let q = f.quartic(&w);
+                let (q, _) = f.quartic(&w);
                 // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
                 let lead = libm::fabs(val);
                 let est = if q[base] < 0.0 {

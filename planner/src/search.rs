@@ -163,6 +163,7 @@ pub(crate) fn walk<C: Constraints>(
 ) -> Walk {
     let down = end < from;
     let mut s = from;
+    let mut stall = STALL_MIN;
     for _ in 0..MAX_ITER {
         // Also catches s = NaN.
         if !(if down { s >= end } else { s <= end }) {
@@ -245,17 +246,28 @@ pub(crate) fn walk<C: Constraints>(
         }
         if next == s {
             // Violated against the true bounds but not beyond rounding against the tightened
-            // ones: step by a rounding-scale amount.
+            // ones (or, under (5), where the witnesses' own evaluation cannot resolve what the
+            // exact check found): step by a rounding-scale amount, growing while it repeats.
             next = if down {
-                s * (1.0 - 1e-15)
+                s * (1.0 - stall)
             } else {
-                s * (1.0 + 1e-15)
+                s * (1.0 + stall)
             };
+            stall = (4.0 * stall).min(STALL_MAX);
+        } else {
+            stall = STALL_MIN;
         }
         s = next;
     }
     Walk::Budget(s)
 }
+
+/// The first uncertified step (relative) where no witness certifies one; it grows by 4 per
+/// repetition up to [`STALL_MAX`]: the only steps that could step over a feasible stretch,
+/// one of at most that relative width.
+pub const STALL_MIN: f64 = 1e-15;
+/// The largest uncertified step (relative).
+pub const STALL_MAX: f64 = 1e-9;
 
 /// How much the searches tighten every bound, so that they stop strictly inside them.
 pub const TIGHTEN: f64 = 1e-12;
@@ -281,6 +293,30 @@ pub(crate) fn rounding(q: &[f64; NS], x: f64) -> f64 {
         + libm::fabs(q[0]);
     64.0 * f64::EPSILON * a
 }
+
+/// Where the witness polynomial `q` takes a walk from `s` towards `end`. `mag[p]` bounds the
+/// magnitudes `q`'s coefficient `q[p]` was summed from: where they cancel (a thrust at
+/// `tau = 1` does not depend on `s`, its higher coefficients are rounding), `q(s)` carries
+/// an error of `~eps sum_p mag[p] s^p`, which at a huge `s` (a tiny move with moving ends)
+/// exceeds `q(s)` itself. A `q` not positive at `s` certifies nothing (issue 13: such a
+/// witness took a walk from `s = 2e5` to 0 past a feasible horizon); one positive only
+/// within that error certifies only a step within [`NEAR`] of `s` (the step of a witness
+/// that fails by a rounding-scale amount, next to its root).
+pub(crate) fn witness_step(q: &[f64; NS], mag: &[f64; NS], s: f64, end: f64) -> Step {
+    let v = horner(q, s);
+    if !(v > 0.0) {
+        return Step::Stay;
+    }
+    let sure = v > rounding(mag, s);
+    match nearest_root(q, s, end) {
+        Some(r) if sure || libm::fabs(r - s) <= NEAR * s => Step::To(r),
+        None if sure => Step::Never,
+        _ => Step::Stay,
+    }
+}
+
+/// The longest step (relative) of a witness whose sign at `s` is within its rounding.
+pub const NEAR: f64 = 1e-9;
 
 /// One Newton step on `a` from `r`, kept only if it stays in `[0, 1]` and lowers `|a|`.
 fn newton_toward(a: &[f64; NS], r: f64) -> f64 {

@@ -50,8 +50,11 @@
 
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
-use crate::plan::{Binding, Plan};
+use crate::plan::{Binding, FlatSample, Plan};
+use crate::poly::eval2;
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
+use crate::thrust::nominal_thrusts;
+use crate::{Model, Vehicle};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
@@ -65,6 +68,11 @@ use crate::{Degrees, Mission};
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
 /// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
 pub const D_MIN_REL: f64 = 1e-9;
+
+/// Extrema within this of their bound are polished ([`p59::extrema`]).
+const POLISH: f64 = 1e-4;
+/// Parabolic steps of the polish (the bracket shrinks by 8 per step from 4e-3).
+const POLISH_STEPS: usize = 10;
 
 /// Degree of the witness polynomials in `s`.
 const NW: usize = 9;
@@ -304,6 +312,7 @@ macro_rules! small_angle_pair {
             /// A mission's prepared constraints.
             pub(crate) struct Prepared {
                 pub c: SaCoeffs,
+                pub vehicle: Vehicle,
                 pub w: [f64; 6],
                 pub lower: f64,
                 pub upper: [f64; 4],
@@ -312,6 +321,8 @@ macro_rules! small_angle_pair {
 
             /// Everything at one `s`.
             pub(crate) struct At {
+                /// `D`, `X`, `Y` and `Psi` in `tau`.
+                pub pc: $code::SaPieces,
                 pub d: [f64; ND],
                 pub p: [[f64; NP]; 4],
                 pub n: [[f64; NN]; 4],
@@ -332,6 +343,7 @@ macro_rules! small_angle_pair {
                         $code::sa_coeffs(&start, &goal, &w)
                     },
                     w,
+                    vehicle: m.vehicle,
                     lower: l.margin,
                     upper,
                     d_min: D_MIN_REL * m.vehicle.gravity,
@@ -341,7 +353,12 @@ macro_rules! small_angle_pair {
             pub(crate) fn at(p: &Prepared, s: f64) -> At {
                 let pc = $code::sa_pieces(&p.c, s);
                 let (pp, n) = $code::sa_at(&pc, s, &p.w);
-                At { d: pc.d, p: pp, n }
+                At {
+                    pc,
+                    d: pc.d,
+                    p: pp,
+                    n,
+                }
             }
 
             /// Smallest `D` over tau in [0, 1] and where.
@@ -350,8 +367,89 @@ macro_rules! small_angle_pair {
                 f(&a.d)
             }
 
-            pub(crate) fn extrema(a: &At) -> [Extremum; 4] {
-                core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]))
+            /// The thrusts (23) under (5) at `tau` from the pieces and their `tau`-derivatives
+            /// (`d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
+            fn thrusts_at(p: &Prepared, a: &At, s: f64, tau: f64) -> [f64; 4] {
+                let (d, d1, d2) = eval2(&a.pc.d, tau);
+                let (x, x1, x2) = eval2(&a.pc.x, tau);
+                let (y, y1, y2) = eval2(&a.pc.y, tau);
+                let (psi, _, _) = eval2(&a.pc.psi, tau);
+                let s2 = s * s;
+                let f = FlatSample {
+                    x: [0.0, 0.0, x, s * x1, s2 * x2],
+                    y: [0.0, 0.0, y, s * y1, s2 * y2],
+                    z: [0.0, 0.0, d - p.vehicle.gravity, s * d1, s2 * d2],
+                    yaw: [0.0, 0.0, psi, 0.0, 0.0],
+                };
+                nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
+            }
+
+            /// The exact extrema at `s`: where they are from the roots of `N_i`, their values
+            /// from the pieces ([`thrusts_at`]) and the ends. `P_i / D^3` in powers of `tau`
+            /// cancels: its values were off by up to 1.6e-8 (issue 13).
+            pub(crate) fn extrema(p: &Prepared, a: &At, s: f64) -> [Extremum; 4] {
+                let mut e: [Extremum; 4] =
+                    core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]));
+                let ends = [thrusts_at(p, a, s, 0.0), thrusts_at(p, a, s, 1.0)];
+                for (i, x) in e.iter_mut().enumerate() {
+                    x.min = thrusts_at(p, a, s, x.at_min)[i];
+                    x.max = thrusts_at(p, a, s, x.at_max)[i];
+                    for (end, t) in ends.iter().enumerate() {
+                        if t[i] < x.min {
+                            x.min = t[i];
+                            x.at_min = end as f64;
+                        }
+                        if t[i] > x.max {
+                            x.max = t[i];
+                            x.at_max = end as f64;
+                        }
+                    }
+                    if x.min - p.lower < POLISH {
+                        (x.at_min, x.min) = polish(p, a, s, i, x.at_min, x.min, -1.0);
+                    }
+                    if p.upper[i] - x.max < POLISH {
+                        (x.at_max, x.max) = polish(p, a, s, i, x.at_max, x.max, 1.0);
+                    }
+                }
+                e
+            }
+
+            /// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
+            /// parabolic steps on [`thrusts_at`] with shrinking brackets: where `D` is small
+            /// the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen). The
+            /// most extreme value evaluated is kept.
+            fn polish(
+                p: &Prepared,
+                a: &At,
+                s: f64,
+                i: usize,
+                tau: f64,
+                v: f64,
+                sign: f64,
+            ) -> (f64, f64) {
+                let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
+                let (mut x, mut fx) = (tau, sign * v);
+                let mut h = 4e-3;
+                for _ in 0..POLISH_STEPS {
+                    let (l, r) = ((x - h).max(0.0), (x + h).min(1.0));
+                    let (fl, fr) = (f(l), f(r));
+                    if fl > fx || fr > fx {
+                        // The extremum lies outside: move to the better side, same bracket.
+                        (x, fx) = if fl > fr { (l, fl) } else { (r, fr) };
+                        continue;
+                    }
+                    // Vertex of the parabola through the three points (equal spacing inside).
+                    let den = fl - 2.0 * fx + fr;
+                    if x - h >= 0.0 && x + h <= 1.0 && den < 0.0 {
+                        let y = x + 0.5 * h * (fl - fr) / den;
+                        let fy = f(y);
+                        if fy > fx {
+                            (x, fx) = (y, fy);
+                        }
+                    }
+                    h *= 0.125;
+                }
+                (x, sign * fx)
             }
 
             /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
@@ -548,6 +646,12 @@ macro_rules! small_angle_pair {
                 /// Nothing evaluated yet.
                 fn empty() -> Self {
                     let a = At {
+                        pc: $code::SaPieces {
+                            d: [0.0; ND],
+                            x: [0.0; $code::NX],
+                            y: [0.0; $code::NX],
+                            psi: [0.0; ND],
+                        },
                         d: [0.0; ND],
                         p: [[0.0; NP]; 4],
                         n: [[0.0; NN]; 4],
@@ -620,9 +724,9 @@ macro_rules! small_angle_pair {
                     }
                 }
 
-                fn check(&self, at: &mut AtS, _s: f64, out: &mut Carry<Witness>) -> bool {
+                fn check(&self, at: &mut AtS, s: f64, out: &mut Carry<Witness>) -> bool {
                     let p = self.0;
-                    let ext = extrema(&at.a);
+                    let ext = extrema(p, &at.a, s);
                     let (_, v, _) = worst(p.lower, &p.upper, &ext);
                     at.ext = Some(ext);
                     if v <= -0.5 * GUARD {
@@ -664,7 +768,7 @@ macro_rules! small_angle_pair {
                         value: dm,
                     });
                 }
-                let ext = extrema(&a);
+                let ext = extrema(p, &a, s);
                 Ok(assemble_at(m, p, s, &a, &ext))
             }
 
@@ -726,7 +830,7 @@ macro_rules! small_angle_pair {
                                 value: dm,
                             });
                         }
-                        let ext = extrema(&a);
+                        let ext = extrema(&p, &a, s_min);
                         let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
                         Err(PlanError::NoFeasibleTime {
                             horizon: m.horizon,
@@ -751,7 +855,7 @@ macro_rules! small_angle_pair {
                     };
                     return [nan; 4];
                 }
-                extrema(&a)
+                extrema(p, &a, s)
             }
         }
     };

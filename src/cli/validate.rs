@@ -31,6 +31,11 @@ pub struct ValidateArgs {
     /// Worker threads (default: the available parallelism).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Certify the missions of a JSON-lines stream on stdin instead of random ones (one JSON
+    /// mission per line, as `plan --jsonl`, or a failure record of `--json` with its
+    /// `mission`); a mission's index is its line number.
+    #[arg(long, conflicts_with_all = ["missions", "seed"])]
+    pub jsonl: bool,
 }
 
 /// The counts of a validation run. Every count but `missions`, `planned` and `no_plan`
@@ -263,14 +268,18 @@ fn plan_is_finite(p: &planner::Plan) -> bool {
             .all(|e| e.min.is_finite() && e.max.is_finite())
 }
 
-/// Validate mission `index`: the count it adds, and a failure description if any.
+/// Validate mission `index` of `seed`: the count it adds, and a failure description if any.
 pub fn validate_one(seed: u64, index: u64) -> (Counts, Option<(&'static str, String)>) {
-    let m = random_mission(seed, index);
+    validate_mission(&random_mission(seed, index))
+}
+
+/// Validate one mission: the count it adds, and a failure description if any.
+pub fn validate_mission(m: &Mission) -> (Counts, Option<(&'static str, String)>) {
     let mut c = Counts {
         missions: 1,
         ..Counts::default()
     };
-    let fail = match planner::plan(&m) {
+    let fail = match planner::plan(m) {
         Ok(p) => {
             c.planned = 1;
             if !plan_is_finite(&p) {
@@ -327,7 +336,7 @@ pub fn validate_one(seed: u64, index: u64) -> (Counts, Option<(&'static str, Str
             c.not_converged = 1;
             Some(("not_converged", e.to_string()))
         }
-        Err(e) => match verify::check_no_plan(&m, &e) {
+        Err(e) => match verify::check_no_plan(m, &e) {
             NoPlanCheck::Confirmed => {
                 c.no_plan = 1;
                 None
@@ -353,6 +362,16 @@ pub fn validate(
     threads: usize,
     bar: &indicatif::ProgressBar,
 ) -> (Counts, Vec<Failure>) {
+    validate_each(n, &|i| random_mission(seed, i), threads, bar)
+}
+
+/// Validate missions `mission(0..n)` on `threads` threads; progress on `bar`.
+fn validate_each(
+    n: u64,
+    mission: &(dyn Fn(u64) -> Mission + Sync),
+    threads: usize,
+    bar: &indicatif::ProgressBar,
+) -> (Counts, Vec<Failure>) {
     let t0 = Instant::now();
     let next = AtomicU64::new(0);
     let total = Mutex::new(Counts::default());
@@ -369,7 +388,8 @@ pub fn validate(
                     }
                     let b = (a + CHUNK).min(n);
                     for i in a..b {
-                        let (c, fail) = validate_one(seed, i);
+                        let m = mission(i);
+                        let (c, fail) = validate_mission(&m);
                         mine.add(&c);
                         if let Some((kind, detail)) = fail {
                             let mut f = failures.lock().unwrap_or_else(|e| e.into_inner());
@@ -377,10 +397,8 @@ pub fn validate(
                                 index: i,
                                 kind,
                                 detail,
-                                mission: serde_json::to_value(crate::mission_file::to_file(
-                                    &random_mission(seed, i),
-                                ))
-                                .unwrap_or(serde_json::Value::Null),
+                                mission: serde_json::to_value(crate::mission_file::to_file(&m))
+                                    .unwrap_or(serde_json::Value::Null),
                             });
                             f.sort_by_key(|f| f.index);
                             // The first KEEP failures of each kind.
@@ -406,11 +424,34 @@ pub fn validate(
     )
 }
 
+/// The missions of a JSON-lines stream: one mission per line, or a failure record of
+/// `--json` (an object with a `mission`); empty lines are skipped.
+fn read_missions(input: impl io::BufRead) -> Result<Vec<Mission>, String> {
+    let mut out = Vec::new();
+    for (k, line) in input.lines().enumerate() {
+        let line = line.map_err(|e| format!("stdin: {e}"))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let v: serde_json::Value =
+            serde_json::from_str(&line).map_err(|e| format!("line {}: {e}", k + 1))?;
+        let v = match v.get("mission") {
+            Some(m) if v.get("kind").is_some() => m.clone(),
+            _ => v,
+        };
+        let m = crate::mission_file::parse_json(&v.to_string())
+            .map_err(|e| format!("line {}: {e}", k + 1))?;
+        out.push(m);
+    }
+    Ok(out)
+}
+
 #[derive(Serialize)]
 struct Report<'a> {
     #[serde(flatten)]
     counts: &'a Counts,
-    seed: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seed: Option<u64>,
     failures: &'a [Failure],
 }
 
@@ -430,12 +471,29 @@ pub fn run(args: &ValidateArgs) -> i32 {
     ) {
         bar.set_style(style);
     }
-    let (counts, failures) = validate(args.missions, args.seed, threads, &bar);
+    let (counts, failures) = if args.jsonl {
+        let missions = match read_missions(io::stdin().lock()) {
+            Ok(m) => m,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return super::EXIT_BAD_INPUT;
+            }
+        };
+        bar.set_length(missions.len() as u64);
+        validate_each(
+            missions.len() as u64,
+            &|i| missions[i as usize],
+            threads,
+            &bar,
+        )
+    } else {
+        validate(args.missions, args.seed, threads, &bar)
+    };
     bar.finish_and_clear();
     let text = if args.json {
         let r = Report {
             counts: &counts,
-            seed: args.seed,
+            seed: (!args.jsonl).then_some(args.seed),
             failures: &failures,
         };
         serde_json::to_string(&r).unwrap_or_default() + "\n"

@@ -1,13 +1,26 @@
 //! Hand-written run-time polynomial tools on `[0, 1]`, called by the generated constraint
 //! code (the generator emits only what it derives, as prost-build's output calls into the
 //! `prost` runtime): closed-form real roots to degree 4 ([`roots`]), extrema from them
-//! ([`extrema`]), and the derivative ladder for degrees 5 to 8 ([`ladder`]). Straight-line:
-//! no loops, no allocation, no panics.
+//! ([`extrema`]), and the derivative ladder for degrees 5 to 8 ([`ladder`]); [`eval2`], a
+//! polynomial with its first two derivatives. No allocation, no panics.
 #![allow(clippy::all)]
 
 pub mod extrema;
 pub mod ladder;
 pub mod roots;
+
+/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
+pub(crate) fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
+    let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
+    let mut j = N;
+    while j > 0 {
+        j -= 1;
+        dd = dd * x + 2.0 * d;
+        d = d * x + p;
+        p = p * x + c[j];
+    }
+    (p, d, dd)
+}
 
 #[cfg(test)]
 mod ladder_test;
