@@ -7394,6 +7394,7 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
     type AngleS = [[f64; 5]; 6];
     type SaCoeffs = sa37::SaCoeffs;
     type SaD = [f64; 2];
+    type SaX = [f64; 6];
     type SaP = [f64; 6];
     type SaN = [f64; 6];
     #[inline]
@@ -7449,10 +7450,16 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
         c: &sa37::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> ([f64; 2], [[f64; 6]; 4], [[f64; 6]; 4]) {
+    ) -> (crate::kernel::SaPieces<Self>, [[f64; 6]; 4], [[f64; 6]; 4]) {
         let pc = sa37::sa_pieces(c, s);
         let (p, n) = sa37::sa_at(&pc, s, w);
-        (pc.d, p, n)
+        let pieces = crate::kernel::SaPieces {
+            d: pc.d,
+            x: pc.x,
+            y: pc.y,
+            psi: pc.psi,
+        };
+        (pieces, p, n)
     }
     #[inline]
     fn sa_witness(
@@ -7484,6 +7491,7 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
     type AngleS = [[f64; 5]; 8];
     type SaCoeffs = sa59::SaCoeffs;
     type SaD = [f64; 4];
+    type SaX = [f64; 8];
     type SaP = [f64; 13];
     type SaN = [f64; 15];
     #[inline]
@@ -7539,10 +7547,16 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
         c: &sa59::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> ([f64; 4], [[f64; 13]; 4], [[f64; 15]; 4]) {
+    ) -> (crate::kernel::SaPieces<Self>, [[f64; 13]; 4], [[f64; 15]; 4]) {
         let pc = sa59::sa_pieces(c, s);
         let (p, n) = sa59::sa_at(&pc, s, w);
-        (pc.d, p, n)
+        let pieces = crate::kernel::SaPieces {
+            d: pc.d,
+            x: pc.x,
+            y: pc.y,
+            psi: pc.psi,
+        };
+        (pieces, p, n)
     }
     #[inline]
     fn sa_witness(

@@ -32,7 +32,7 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
     let shape = Shape::of(pair);
     let (np, nn) = tau_sizes(shape);
     let (nt, na) = (lit(pair.nt()), lit(crate::angles::na(pair)));
-    let (np, nn, nd) = (lit(np), lit(nn), lit(shape.nd));
+    let (np, nn, nd, nx) = (lit(np), lit(nn), lit(shape.nd), lit(shape.nx));
     let dmin = d_min(shape.nd);
     let doc = format!(
         " Degrees {}: the generated modules behind the runtime's interface.",
@@ -47,6 +47,7 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
             type AngleS = [[f64; 5]; #na];
             type SaCoeffs = #sa::SaCoeffs;
             type SaD = [f64; #nd];
+            type SaX = [f64; #nx];
             type SaP = [f64; #np];
             type SaN = [f64; #nn];
             #[inline]
@@ -90,10 +91,11 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 #sa::sa_coeffs(start, goal, w)
             }
             #[inline]
-            fn sa_at(c: &#sa::SaCoeffs, s: f64, w: &[f64; 6]) -> ([f64; #nd], [[f64; #np]; 4], [[f64; #nn]; 4]) {
+            fn sa_at(c: &#sa::SaCoeffs, s: f64, w: &[f64; 6]) -> (crate::kernel::SaPieces<Self>, [[f64; #np]; 4], [[f64; #nn]; 4]) {
                 let pc = #sa::sa_pieces(c, s);
                 let (p, n) = #sa::sa_at(&pc, s, w);
-                (pc.d, p, n)
+                let pieces = crate::kernel::SaPieces { d: pc.d, x: pc.x, y: pc.y, psi: pc.psi };
+                (pieces, p, n)
             }
             #[inline]
             fn sa_witness(c: &#sa::SaCoeffs, tau: f64, w: &[f64; 6]) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {

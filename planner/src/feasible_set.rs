@@ -18,6 +18,7 @@ use crate::build;
 use crate::error::{Constraint, PlanError, Side};
 use crate::kernel::{fill, AngleCoeffs, Coeffs, DegreePair, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
+use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
@@ -143,46 +144,51 @@ fn worst<K: DegreePair>(f: &Feasible<K>, thrust: &[Extremum; 4], angle: &[Extrem
     w
 }
 
-/// `sign * (T_i(tau, s) - bound)` in powers of `s`.
+/// `sign * (T_i(tau, s) - bound)` in powers of `s`, and the magnitudes its coefficients were
+/// summed from (see [`search::witness_step`]).
 fn thrust_witness<K: DegreePair>(
     c: &ThrustCoeffs<K>,
     i: usize,
     tau: f64,
     bound: f64,
     sign: f64,
-) -> [f64; NS] {
-    let i = i & 3;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for cj in c[i].as_ref().iter().rev() {
-            acc = acc * tau + cj[p];
-        }
-        *qp = sign * acc;
-    }
+) -> ([f64; NS], [f64; NS]) {
+    let (mut q, mut mag) = in_s(&c[i & 3], tau, sign);
     q[0] -= sign * bound;
-    q
+    mag[0] += libm::fabs(bound);
+    (q, mag)
 }
 
-/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll).
+/// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll), and
+/// its coefficients' magnitudes.
 fn angle_witness<K: DegreePair>(
     a: &AngleCoeffs<K>,
     k: usize,
     tau: f64,
     bound: f64,
     sign: f64,
-) -> [f64; NS] {
-    let k = k & 1;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for aj in a[k].as_ref().iter().rev() {
-            acc = acc * tau + aj[p];
-        }
-        *qp = sign * acc;
-    }
+) -> ([f64; NS], [f64; NS]) {
+    let (mut q, mut mag) = in_s(&a[k & 1], tau, sign);
     q[2] -= bound;
-    q
+    mag[2] += libm::fabs(bound);
+    (q, mag)
+}
+
+/// `sign * sum_j c[j][p] tau^j` for every power `p` of `s`, and `sum_j |c[j][p]| tau^j`.
+fn in_s<C: Coeffs<[f64; NS]>>(c: &C, tau: f64, sign: f64) -> ([f64; NS], [f64; NS]) {
+    let mut q = [0.0; NS];
+    let mut mag = [0.0; NS];
+    let t = libm::fabs(tau);
+    for p in 0..NS {
+        let (mut acc, mut abs) = (0.0, 0.0);
+        for cj in c.as_ref().iter().rev() {
+            acc = acc * tau + cj[p];
+            abs = abs * t + libm::fabs(cj[p]);
+        }
+        q[p] = sign * acc;
+        mag[p] = abs;
+    }
+    (q, mag)
 }
 
 /// A constraint found violated at a known `tau`, carried to the next step of a search:
@@ -211,8 +217,9 @@ impl<K: DegreePair> Feasible<K> {
         }
     }
 
-    /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`.
-    fn quartic(&self, w: &Witness) -> [f64; NS] {
+    /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`, and
+    /// the magnitudes its coefficients were summed from.
+    fn quartic(&self, w: &Witness) -> ([f64; NS], [f64; NS]) {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
         if idx < 4 {
@@ -221,17 +228,6 @@ impl<K: DegreePair> Feasible<K> {
             angle_witness::<K>(&self.a, idx - 4, w.tau, b, sign)
         }
     }
-}
-
-/// `(p, p', p'')` at `x` for a polynomial of the pair's size.
-fn eval2<C: Coeffs<f64>>(c: &C, x: f64) -> (f64, f64, f64) {
-    let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
-    for &cj in c.as_ref().iter().rev() {
-        dd = dd * x + 2.0 * d;
-        d = d * x + p;
-        p = p * x + cj;
-    }
-    (p, d, dd)
 }
 
 /// Move `tau` towards a local maximum (`upper`) or minimum of `c` on [0, 1] by two guarded
@@ -373,10 +369,8 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     }
 
     fn step(&self, _at: &mut At<K>, w: &Witness, s: f64, end: f64) -> Step {
-        match nearest_root(&self.f.quartic(w), s, end) {
-            Some(r) => Step::To(r),
-            None => Step::Never,
-        }
+        let (q, mag) = self.f.quartic(w);
+        search::witness_step(&q, &mag, s, end)
     }
 
     #[inline]
@@ -473,7 +467,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
                     upper,
                     tau,
                 };
-                let q = f.quartic(&w);
+                let (q, _) = f.quartic(&w);
                 // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
                 let lead = libm::fabs(val);
                 let est = if q[base] < 0.0 {

@@ -77,8 +77,10 @@ pub trait DegreePair {
     type AngleS: Coeffs<[f64; NS]>;
     /// The prepared pieces `D, X, Y, Psi` of (5) in `tau` and `s`.
     type SaCoeffs: Copy;
-    /// `D = F1'' + g` in `tau` at one `s` (`[f64; ND]`).
+    /// `D = F1'' + g` (and `Psi = F4''`) in `tau` at one `s` (`[f64; ND]`).
     type SaD: Coeffs<f64>;
+    /// `X = F2''` (and `Y = F3''`) in `tau` at one `s` (`[f64; NX]`).
+    type SaX: Coeffs<f64>;
     /// A rotor's numerator `P_i` (`T_i = P_i / D^3`) in `tau` (`[f64; NP]`).
     type SaP: Coeffs<f64>;
     /// A rotor's `N_i` (`dT_i/dtau = N_i / D^4`) in `tau` (`[f64; NN]`).
@@ -108,12 +110,12 @@ pub trait DegreePair {
 
     /// The prepared pieces of (5).
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> Self::SaCoeffs;
-    /// `D`, `P_i` and `N_i` in `tau` at `s`.
+    /// The pieces, `P_i` and `N_i` in `tau` at `s`.
     fn sa_at(
         c: &Self::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> (Self::SaD, [Self::SaP; 4], [Self::SaN; 4]);
+    ) -> (SaPieces<Self>, [Self::SaP; 4], [Self::SaN; 4]);
     /// `P_i(tau, s)`, `D(tau, s)^3` and `D(tau, s)` in `s` at `tau`.
     fn sa_witness(
         c: &Self::SaCoeffs,
@@ -126,6 +128,19 @@ pub trait DegreePair {
     fn sa_extrema(p: &Self::SaP, d: &Self::SaD, n: &Self::SaN) -> Extremum;
     /// The smallest `D` over `tau` in `[0, 1]` and where.
     fn sa_d_min(d: &Self::SaD) -> (f64, f64);
+}
+
+/// The pieces of (5) in `tau` at one `s`: `D = F1'' + g`, `X = F2''`, `Y = F3''`,
+/// `Psi = F4''` (as functions of `t`, coefficients in `tau`).
+pub struct SaPieces<K: DegreePair + ?Sized> {
+    /// `D`.
+    pub d: K::SaD,
+    /// `X`.
+    pub x: K::SaX,
+    /// `Y`.
+    pub y: K::SaX,
+    /// `Psi`.
+    pub psi: K::SaD,
 }
 
 /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]` (7), the weights of the generated code.

@@ -51,10 +51,13 @@
 use crate::build;
 use crate::error::{Constraint, PlanError, Side};
 use crate::generated::{bern8, GAUSS_LEGENDRE};
-use crate::kernel::{weights, Coeffs, DegreePair, ND1, ND3, NW};
+use crate::kernel::{weights, Coeffs, DegreePair, SaPieces, ND1, ND3, NW};
 use crate::plan::{Binding, Plan};
+use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
+use crate::thrust::nominal_thrusts;
+use crate::{FlatSample, Model, Vehicle};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
@@ -68,6 +71,11 @@ use crate::Mission;
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
 /// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
 pub const D_MIN_REL: f64 = 1e-9;
+
+/// Extrema within this of their bound are polished ([`extrema`]).
+const POLISH: f64 = 1e-4;
+/// Parabolic steps of the polish (the bracket shrinks by 8 per step from 4e-3).
+const POLISH_STEPS: usize = 10;
 
 fn horner_s(q: &[f64; NW], x: f64) -> f64 {
     let mut acc = 0.0;
@@ -297,6 +305,7 @@ pub(crate) struct Witness {
 /// A mission's prepared constraints under (5).
 pub(crate) struct Prepared<K: DegreePair> {
     pub c: K::SaCoeffs,
+    pub vehicle: Vehicle,
     pub w: [f64; 6],
     pub lower: f64,
     pub upper: [f64; 4],
@@ -305,7 +314,8 @@ pub(crate) struct Prepared<K: DegreePair> {
 
 /// Everything at one `s`.
 pub(crate) struct At<K: DegreePair> {
-    pub d: K::SaD,
+    /// `D`, `X`, `Y` and `Psi` in `tau`.
+    pub pc: SaPieces<K>,
     pub p: [K::SaP; 4],
     pub n: [K::SaN; 4],
 }
@@ -317,6 +327,7 @@ pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
     let (start, goal) = m.relative_ends();
     Prepared {
         c: K::sa_coeffs(&start, &goal, &w),
+        vehicle: m.vehicle,
         w,
         lower,
         upper,
@@ -325,17 +336,97 @@ pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
 }
 
 fn at_s<K: DegreePair>(p: &Prepared<K>, s: f64) -> At<K> {
-    let (d, pp, n) = K::sa_at(&p.c, s, &p.w);
-    At { d, p: pp, n }
+    let (pc, pp, n) = K::sa_at(&p.c, s, &p.w);
+    At { pc, p: pp, n }
 }
 
 /// Smallest `D` over tau in [0, 1] and where.
 fn d_min<K: DegreePair>(a: &At<K>) -> (f64, f64) {
-    K::sa_d_min(&a.d)
+    K::sa_d_min(&a.pc.d)
 }
 
-fn extrema<K: DegreePair>(a: &At<K>) -> [Extremum; 4] {
-    core::array::from_fn(|i| K::sa_extrema(&a.p[i], &a.d, &a.n[i]))
+/// The thrusts (23) under (5) at `tau` from the pieces and their `tau`-derivatives
+/// (`d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
+fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f64; 4] {
+    let (d, d1, d2) = eval2(&a.pc.d, tau);
+    let (x, x1, x2) = eval2(&a.pc.x, tau);
+    let (y, y1, y2) = eval2(&a.pc.y, tau);
+    let (psi, _, _) = eval2(&a.pc.psi, tau);
+    let s2 = s * s;
+    let f = FlatSample {
+        x: [0.0, 0.0, x, s * x1, s2 * x2],
+        y: [0.0, 0.0, y, s * y1, s2 * y2],
+        z: [0.0, 0.0, d - p.vehicle.gravity, s * d1, s2 * d2],
+        yaw: [0.0, 0.0, psi, 0.0, 0.0],
+    };
+    nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
+}
+
+/// The exact extrema at `s`: where they are from the roots of `N_i`, their values
+/// from the pieces ([`thrusts_at`]) and the ends. `P_i / D^3` in powers of `tau`
+/// cancels: its values were off by up to 1.6e-8 (issue 13).
+fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
+    let mut e: [Extremum; 4] = core::array::from_fn(|i| K::sa_extrema(&a.p[i], &a.pc.d, &a.n[i]));
+    let ends = [thrusts_at(p, a, s, 0.0), thrusts_at(p, a, s, 1.0)];
+    for (i, x) in e.iter_mut().enumerate() {
+        x.min = thrusts_at(p, a, s, x.at_min)[i];
+        x.max = thrusts_at(p, a, s, x.at_max)[i];
+        for (end, t) in ends.iter().enumerate() {
+            if t[i] < x.min {
+                x.min = t[i];
+                x.at_min = end as f64;
+            }
+            if t[i] > x.max {
+                x.max = t[i];
+                x.at_max = end as f64;
+            }
+        }
+        if x.min - p.lower < POLISH {
+            (x.at_min, x.min) = polish(p, a, s, i, x.at_min, x.min, -1.0);
+        }
+        if p.upper[i] - x.max < POLISH {
+            (x.at_max, x.max) = polish(p, a, s, i, x.at_max, x.max, 1.0);
+        }
+    }
+    e
+}
+
+/// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
+/// parabolic steps on [`thrusts_at`] with shrinking brackets: where `D` is small
+/// the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen). The
+/// most extreme value evaluated is kept.
+fn polish<K: DegreePair>(
+    p: &Prepared<K>,
+    a: &At<K>,
+    s: f64,
+    i: usize,
+    tau: f64,
+    v: f64,
+    sign: f64,
+) -> (f64, f64) {
+    let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
+    let (mut x, mut fx) = (tau, sign * v);
+    let mut h = 4e-3;
+    for _ in 0..POLISH_STEPS {
+        let (l, r) = ((x - h).max(0.0), (x + h).min(1.0));
+        let (fl, fr) = (f(l), f(r));
+        if fl > fx || fr > fx {
+            // The extremum lies outside: move to the better side, same bracket.
+            (x, fx) = if fl > fr { (l, fl) } else { (r, fr) };
+            continue;
+        }
+        // Vertex of the parabola through the three points (equal spacing inside).
+        let den = fl - 2.0 * fx + fr;
+        if x - h >= 0.0 && x + h <= 1.0 && den < 0.0 {
+            let y = x + 0.5 * h * (fl - fr) / den;
+            let fy = f(y);
+            if fy > fx {
+                (x, fx) = (y, fy);
+            }
+        }
+        h *= 0.125;
+    }
+    (x, sign * fx)
 }
 
 /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
@@ -458,7 +549,7 @@ fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
     let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
     let sign = if w.upper { 1.0 } else { -1.0 };
     let mut x = w.tau;
-    let mut v = K::sa_thrust(pi, &a.d, x);
+    let mut v = K::sa_thrust(pi, &a.pc.d, x);
     for _ in 0..2 {
         let (f, df) = eval_n(ni, x);
         // Towards the extremum where the curvature has the right sign.
@@ -471,7 +562,7 @@ fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
             } else {
                 0.0
             };
-            let vy = K::sa_thrust(pi, &a.d, y);
+            let vy = K::sa_thrust(pi, &a.pc.d, y);
             if sign * vy > sign * v {
                 x = y;
                 v = vy;
@@ -534,7 +625,12 @@ impl<K: DegreePair> AtS<K> {
     /// Nothing evaluated yet.
     fn empty() -> Self {
         let a = At {
-            d: K::SaD::ZERO,
+            pc: SaPieces {
+                d: K::SaD::ZERO,
+                x: K::SaX::ZERO,
+                y: K::SaX::ZERO,
+                psi: K::SaD::ZERO,
+            },
             p: [K::SaP::ZERO; 4],
             n: [K::SaN::ZERO; 4],
         };
@@ -606,9 +702,9 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         }
     }
 
-    fn check(&self, at: &mut AtS<K>, _s: f64, out: &mut Carry<Witness>) -> bool {
+    fn check(&self, at: &mut AtS<K>, s: f64, out: &mut Carry<Witness>) -> bool {
         let p = self.0;
-        let ext = extrema(&at.a);
+        let ext = extrema(p, &at.a, s);
         let (_, v, _) = worst(p.lower, &p.upper, &ext);
         at.ext = Some(ext);
         if v <= -0.5 * GUARD {
@@ -649,7 +745,7 @@ fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan,
             value: dm,
         });
     }
-    let ext = extrema(&a);
+    let ext = extrema(p, &a, s);
     Ok(assemble_at(m, p, s, &a, &ext))
 }
 
@@ -678,7 +774,7 @@ fn assemble_at<K: DegreePair>(
     let mut j = 0.0;
     for &(x, wq) in GAUSS_LEGENDRE.iter() {
         for pi in &a.p {
-            let t = K::sa_thrust(pi, &a.d, x);
+            let t = K::sa_thrust(pi, &a.pc.d, x);
             j += wq * t * t;
         }
     }
@@ -717,7 +813,7 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
                     value: dm,
                 });
             }
-            let ext = extrema(&a);
+            let ext = extrema(&p, &a, s_min);
             let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
             Err(PlanError::NoFeasibleTime {
                 horizon: m.horizon,
@@ -742,7 +838,7 @@ pub(crate) fn extrema_at<K: DegreePair>(p: &Prepared<K>, s: f64) -> [Extremum; 4
         };
         return [nan; 4];
     }
-    extrema(&a)
+    extrema(p, &a, s)
 }
 
 /// The collective thrust at the ends is `start.z[2] + g` and `goal.z[2] + g`, whatever `t_f`.
@@ -791,7 +887,7 @@ mod tests {
                     dd3 = dd3 * s + d3[k];
                 }
                 for i in 0..4 {
-                    let t = D59::sa_thrust(&at.p[i], &at.d, tau);
+                    let t = D59::sa_thrust(&at.p[i], &at.pc.d, tau);
                     let tw = horner_s(&pw[i], s) / dd3;
                     assert!((t - tw).abs() < 1e-9 * (1.0 + t.abs()), "{t} {tw}");
                 }

@@ -43,6 +43,7 @@ pub fn thrusts_from_inputs(vehicle: &Vehicle, u: &[f64; 4]) -> [f64; 4] {
 }
 
 /// The nominal normalised thrusts (23) along flat outputs `f`.
+#[inline]
 pub fn nominal_thrusts(vehicle: &Vehicle, model: Model, f: &FlatSample) -> [f64; 4] {
     thrusts_from_inputs(vehicle, &nominal_inputs(vehicle, model, f))
 }
