@@ -5000,18 +5000,8 @@ pub mod sa37 {
         /// `Psi = F4''`.
         pub psi: [[f64; 5]; 2],
     }
-    /// The pieces' coefficients in tau at one `s`.
-    #[derive(Clone, Copy, Debug)]
-    pub struct SaPieces {
-        /// `D`.
-        pub d: [f64; 2],
-        /// `X`.
-        pub x: [f64; 6],
-        /// `Y`.
-        pub y: [f64; 6],
-        /// `Psi`.
-        pub psi: [f64; 2],
-    }
+    /// The pieces' coefficients in tau at one `s` (the runtime's type).
+    pub type SaPieces = crate::kernel::SaPieces<crate::kernel::D37>;
     /// The pieces' tau-derivatives `r` at one tau, per Laurent slot of `s`:
     /// `a.<piece>[r][p + 2]`.
     #[derive(Clone, Copy, Debug)]
@@ -5847,18 +5837,8 @@ pub mod sa59 {
         /// `Psi = F4''`.
         pub psi: [[f64; 5]; 4],
     }
-    /// The pieces' coefficients in tau at one `s`.
-    #[derive(Clone, Copy, Debug)]
-    pub struct SaPieces {
-        /// `D`.
-        pub d: [f64; 4],
-        /// `X`.
-        pub x: [f64; 8],
-        /// `Y`.
-        pub y: [f64; 8],
-        /// `Psi`.
-        pub psi: [f64; 4],
-    }
+    /// The pieces' coefficients in tau at one `s` (the runtime's type).
+    pub type SaPieces = crate::kernel::SaPieces<crate::kernel::D59>;
     /// The pieces' tau-derivatives `r` at one tau, per Laurent slot of `s`:
     /// `a.<piece>[r][p + 2]`.
     #[derive(Clone, Copy, Debug)]
@@ -7453,13 +7433,7 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
     ) -> (crate::kernel::SaPieces<Self>, [[f64; 6]; 4], [[f64; 6]; 4]) {
         let pc = sa37::sa_pieces(c, s);
         let (p, n) = sa37::sa_at(&pc, s, w);
-        let pieces = crate::kernel::SaPieces {
-            d: pc.d,
-            x: pc.x,
-            y: pc.y,
-            psi: pc.psi,
-        };
-        (pieces, p, n)
+        (pc, p, n)
     }
     #[inline]
     fn sa_witness(
@@ -7550,13 +7524,7 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
     ) -> (crate::kernel::SaPieces<Self>, [[f64; 13]; 4], [[f64; 15]; 4]) {
         let pc = sa59::sa_pieces(c, s);
         let (p, n) = sa59::sa_at(&pc, s, w);
-        let pieces = crate::kernel::SaPieces {
-            d: pc.d,
-            x: pc.x,
-            y: pc.y,
-            psi: pc.psi,
-        };
-        (pieces, p, n)
+        (pc, p, n)
     }
     #[inline]
     fn sa_witness(

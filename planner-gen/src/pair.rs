@@ -94,8 +94,7 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
             fn sa_at(c: &#sa::SaCoeffs, s: f64, w: &[f64; 6]) -> (crate::kernel::SaPieces<Self>, [[f64; #np]; 4], [[f64; #nn]; 4]) {
                 let pc = #sa::sa_pieces(c, s);
                 let (p, n) = #sa::sa_at(&pc, s, w);
-                let pieces = crate::kernel::SaPieces { d: pc.d, x: pc.x, y: pc.y, psi: pc.psi };
-                (pieces, p, n)
+                (pc, p, n)
             }
             #[inline]
             fn sa_witness(c: &#sa::SaCoeffs, tau: f64, w: &[f64; 6]) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {

@@ -140,23 +140,20 @@ impl ThrustConstraints {
     /// Validate `mission` and prepare its constraints.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         checks::mission(mission)?;
-        struct Prepare<'a>(&'a Mission);
-        impl PairMake<Prepared> for Prepare<'_> {
-            fn make<K: DegreePair>(self) -> Thrusts<K> {
-                Thrusts::Hover(thrust_bounds::prepare::<K>(self.0))
-            }
-        }
         if mission.model == Model::SmallAngle {
             // The precondition of (5) first (an error, not data).
             small_angle::check_ends(mission)?;
-            struct PrepareSa<'a>(&'a Mission);
-            impl PairMake<Prepared> for PrepareSa<'_> {
-                fn make<K: DegreePair>(self) -> Thrusts<K> {
-                    Thrusts::SmallAngle(small_angle::prepare_checked::<K>(self.0))
+        }
+        struct Prepare<'a>(&'a Mission);
+        impl PairMake<Prepared> for Prepare<'_> {
+            fn make<K: DegreePair>(self) -> Thrusts<K> {
+                match self.0.model {
+                    Model::Hover => Thrusts::Hover(thrust_bounds::prepare::<K>(self.0)),
+                    Model::SmallAngle => {
+                        Thrusts::SmallAngle(small_angle::prepare_checked::<K>(self.0))
+                    }
                 }
             }
-            let inner = ByPair::new(mission.degrees, PrepareSa(mission));
-            return Ok(ThrustConstraints { inner });
         }
         let inner = ByPair::new(mission.degrees, Prepare(mission));
         Ok(ThrustConstraints { inner })

@@ -17,6 +17,7 @@ use crate::model::{Pair, Syms};
 
 /// `sa_coeffs`, `sa_pieces`, `sa_atoms`: the prepared pieces and their evaluation.
 pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
+    let ty = format_ident!("{}", pair.module().to_uppercase());
     let pcs = pieces(sy, pair);
     let sizes = [shape.nd, shape.nx, shape.nx, shape.nd];
     let names = ["d", "x", "y", "psi"];
@@ -124,18 +125,8 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
             /// `Psi = F4''`.
             pub psi: [[f64; 5]; #ndl],
         }
-        /// The pieces' coefficients in tau at one `s`.
-        #[derive(Clone, Copy, Debug)]
-        pub struct SaPieces {
-            /// `D`.
-            pub d: [f64; #ndl],
-            /// `X`.
-            pub x: [f64; #nxl],
-            /// `Y`.
-            pub y: [f64; #nxl],
-            /// `Psi`.
-            pub psi: [f64; #ndl],
-        }
+        /// The pieces' coefficients in tau at one `s` (the runtime's type).
+        pub type SaPieces = crate::kernel::SaPieces<crate::kernel::#ty>;
         /// The pieces' tau-derivatives `r` at one tau, per Laurent slot of `s`:
         /// `a.<piece>[r][p + 2]`.
         #[derive(Clone, Copy, Debug)]
