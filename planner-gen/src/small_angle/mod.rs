@@ -12,7 +12,7 @@
 //! `N_i` (degree 14, resp. 5). Since `D > 0` on any flyable trajectory, the extrema of
 //! `T_i` over `[0, 1]` lie at the ends or at real roots of `N_i`.
 //!
-//! The derivation is symbolic (codegen's [`PowFrac`] with a total derivative over "atoms":
+//! The derivation is symbolic ([`codegen::PowFrac`] with a total derivative over "atoms":
 //! `D, D', D'', D'''`, `X, X', ...`), done once; the atom formula is then instantiated twice:
 //! - over generic `tau`-polynomials (the pieces' coefficients at one `s`): `P_i(tau)` and
 //!   `N_i(tau)`, for the extrema at one `t_f` ([`emit_pair`]: `sa_at`);
