@@ -54,7 +54,7 @@ use crate::plan::{Binding, FlatSample, Plan};
 use crate::poly::eval2;
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
 use crate::thrust::nominal_thrusts;
-use crate::{Model, Vehicle};
+use crate::{FlatState, Model, Vehicle};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
@@ -69,10 +69,50 @@ use crate::{Degrees, Mission};
 /// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
 pub const D_MIN_REL: f64 = 1e-9;
 
+/// A witness step shorter than this (relative) is no step ([`p59::Family`]'s `step`).
+const UNRESOLVED: f64 = 1e-13;
+
+/// The reversed move (goal to start, in `1 - tau`) relative to the goal: odd derivatives
+/// change sign.
+fn reversed_ends(start: &FlatState, goal: &FlatState) -> (FlatState, FlatState) {
+    let flip = |f: &FlatState| {
+        let mut r = *f;
+        for k in [1, 3] {
+            r.x[k] = -r.x[k];
+            r.y[k] = -r.y[k];
+        }
+        r.z[1] = -r.z[1];
+        r.yaw[1] = -r.yaw[1];
+        r
+    };
+    let (mut rs, mut rg) = (flip(goal), flip(start));
+    rg.x[0] -= rs.x[0];
+    rg.y[0] -= rs.y[0];
+    rg.z[0] -= rs.z[0];
+    rg.yaw[0] -= rs.yaw[0];
+    rs.x[0] = 0.0;
+    rs.y[0] = 0.0;
+    rs.z[0] = 0.0;
+    rs.yaw[0] = 0.0;
+    (rs, rg)
+}
+
+/// A piece and its first two `tau`-derivatives at `tau`.
+fn piece_at<const N: usize>(c: &[f64; N], tau: f64) -> [f64; 3] {
+    let (v, v1, v2) = eval2(c, tau);
+    [v, v1, v2]
+}
+
 /// Extrema within this of their bound are polished ([`p59::extrema`]).
 const POLISH: f64 = 1e-4;
-/// Parabolic steps of the polish (the bracket shrinks by 8 per step from 4e-3).
-const POLISH_STEPS: usize = 10;
+/// Where `D` is small: extrema within this of their bound are polished.
+const POLISH_SMALL_D: f64 = 1e-2;
+/// Golden-section steps of the polish (from two grid cells to ~1e-12 of them).
+const POLISH_STEPS: usize = 56;
+/// `D` below this times `g` somewhere: the extrema are also sought on a grid.
+const SMALL_D: f64 = 0.25;
+/// Cells of that grid.
+const GRID_SMALL_D: usize = 64;
 
 /// Degree of the witness polynomials in `s`.
 const NW: usize = 9;
@@ -312,6 +352,8 @@ macro_rules! small_angle_pair {
             /// A mission's prepared constraints.
             pub(crate) struct Prepared {
                 pub c: SaCoeffs,
+                /// The pieces of the reversed move ([`reversed_ends`]), in `1 - tau`.
+                pub rev: SaCoeffs,
                 pub vehicle: Vehicle,
                 pub w: [f64; 6],
                 pub lower: f64,
@@ -323,6 +365,8 @@ macro_rules! small_angle_pair {
             pub(crate) struct At {
                 /// `D`, `X`, `Y` and `Psi` in `tau`.
                 pub pc: $code::SaPieces,
+                /// The same in `1 - tau` (exact at the goal).
+                pub rev: $code::SaPieces,
                 pub d: [f64; ND],
                 pub p: [[f64; NP]; 4],
                 pub n: [[f64; NN]; 4],
@@ -337,11 +381,11 @@ macro_rules! small_angle_pair {
                     }
                 }
                 let w = crate::build::weights(m);
+                let (start, goal) = m.relative_ends();
+                let (rs, rg) = reversed_ends(&start, &goal);
                 Prepared {
-                    c: {
-                        let (start, goal) = m.relative_ends();
-                        $code::sa_coeffs(&start, &goal, &w)
-                    },
+                    c: $code::sa_coeffs(&start, &goal, &w),
+                    rev: $code::sa_coeffs(&rs, &rg, &w),
                     w,
                     vehicle: m.vehicle,
                     lower: l.margin,
@@ -355,6 +399,7 @@ macro_rules! small_angle_pair {
                 let (pp, n) = $code::sa_at(&pc, s, &p.w);
                 At {
                     pc,
+                    rev: $code::sa_pieces(&p.rev, s),
                     d: pc.d,
                     p: pp,
                     n,
@@ -367,47 +412,79 @@ macro_rules! small_angle_pair {
                 f(&a.d)
             }
 
-            /// The thrusts (23) under (5) at `tau` from the pieces and their `tau`-derivatives
-            /// (`d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
+            const ZERO_PIECES: $code::SaPieces = $code::SaPieces {
+                d: [0.0; ND],
+                x: [0.0; $code::NX],
+                y: [0.0; $code::NX],
+                psi: [0.0; ND],
+            };
+
+            /// `D`, `X`, `Y`, `Psi` with their `tau`-derivatives at `tau`, from the expansion
+            /// about the nearer end: its values there are the boundary state's own, where the
+            /// other's coefficients (up to 5e4 seen) cancel to noise that (20) then divides by
+            /// `D^3` (4e-7 in `T_i` at `D = 0.002 g`, item 2 of issue 13).
+            fn pieces_at(a: &At, tau: f64) -> [[f64; 3]; 4] {
+                let (pc, x, sign) = if tau <= 0.5 {
+                    (&a.pc, tau, 1.0)
+                } else {
+                    (&a.rev, 1.0 - tau, -1.0)
+                };
+                let flip = |v: [f64; 3]| [v[0], sign * v[1], v[2]];
+                [
+                    flip(piece_at(&pc.d, x)),
+                    flip(piece_at(&pc.x, x)),
+                    flip(piece_at(&pc.y, x)),
+                    flip(piece_at(&pc.psi, x)),
+                ]
+            }
+
+            /// The thrusts (23) under (5) at `tau` from the pieces ([`pieces_at`];
+            /// `d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
             fn thrusts_at(p: &Prepared, a: &At, s: f64, tau: f64) -> [f64; 4] {
-                let (d, d1, d2) = eval2(&a.pc.d, tau);
-                let (x, x1, x2) = eval2(&a.pc.x, tau);
-                let (y, y1, y2) = eval2(&a.pc.y, tau);
-                let (psi, _, _) = eval2(&a.pc.psi, tau);
+                let [d, x, y, psi] = pieces_at(a, tau);
                 let s2 = s * s;
                 let f = FlatSample {
-                    x: [0.0, 0.0, x, s * x1, s2 * x2],
-                    y: [0.0, 0.0, y, s * y1, s2 * y2],
-                    z: [0.0, 0.0, d - p.vehicle.gravity, s * d1, s2 * d2],
-                    yaw: [0.0, 0.0, psi, 0.0, 0.0],
+                    x: [0.0, 0.0, x[0], s * x[1], s2 * x[2]],
+                    y: [0.0, 0.0, y[0], s * y[1], s2 * y[2]],
+                    z: [0.0, 0.0, d[0] - p.vehicle.gravity, s * d[1], s2 * d[2]],
+                    yaw: [0.0, 0.0, psi[0], 0.0, 0.0],
                 };
                 nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
             }
 
             /// The exact extrema at `s`: where they are from the roots of `N_i`, their values
-            /// from the pieces ([`thrusts_at`]) and the ends. `P_i / D^3` in powers of `tau`
-            /// cancels: its values were off by up to 1.6e-8 (issue 13).
+            /// from the pieces ([`thrusts_at`]) and the ends (`P_i / D^3` in powers of `tau`
+            /// cancels: its values were off by up to 1.6e-8, issue 13); near a bound, polished.
             pub(crate) fn extrema(p: &Prepared, a: &At, s: f64) -> [Extremum; 4] {
                 let mut e: [Extremum; 4] =
                     core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]));
-                let ends = [thrusts_at(p, a, s, 0.0), thrusts_at(p, a, s, 1.0)];
                 for (i, x) in e.iter_mut().enumerate() {
                     x.min = thrusts_at(p, a, s, x.at_min)[i];
                     x.max = thrusts_at(p, a, s, x.at_max)[i];
-                    for (end, t) in ends.iter().enumerate() {
-                        if t[i] < x.min {
-                            x.min = t[i];
-                            x.at_min = end as f64;
+                }
+                // The ends; and where `D` is small (the roots of `N_i` lose their digits), a
+                // grid of the accurate thrusts as well.
+                let (dm, _) = d_min(a);
+                let small_d = dm < SMALL_D * p.vehicle.gravity;
+                let k = if small_d { GRID_SMALL_D } else { 1 };
+                let near = if small_d { POLISH_SMALL_D } else { POLISH };
+                for j in 0..=k {
+                    let tau = j as f64 / k as f64;
+                    let t = thrusts_at(p, a, s, tau);
+                    for (x, &ti) in e.iter_mut().zip(t.iter()) {
+                        if ti < x.min {
+                            (x.min, x.at_min) = (ti, tau);
                         }
-                        if t[i] > x.max {
-                            x.max = t[i];
-                            x.at_max = end as f64;
+                        if ti > x.max {
+                            (x.max, x.at_max) = (ti, tau);
                         }
                     }
-                    if x.min - p.lower < POLISH {
+                }
+                for (i, x) in e.iter_mut().enumerate() {
+                    if x.min - p.lower < near {
                         (x.at_min, x.min) = polish(p, a, s, i, x.at_min, x.min, -1.0);
                     }
-                    if p.upper[i] - x.max < POLISH {
+                    if p.upper[i] - x.max < near {
                         (x.at_max, x.max) = polish(p, a, s, i, x.at_max, x.max, 1.0);
                     }
                 }
@@ -415,9 +492,9 @@ macro_rules! small_angle_pair {
             }
 
             /// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
-            /// parabolic steps on [`thrusts_at`] with shrinking brackets: where `D` is small
-            /// the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen). The
-            /// most extreme value evaluated is kept.
+            /// golden section on [`thrusts_at`] within a grid cell either side: where `D` is
+            /// small the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen).
+            /// The most extreme value evaluated is kept.
             fn polish(
                 p: &Prepared,
                 a: &At,
@@ -428,28 +505,31 @@ macro_rules! small_angle_pair {
                 sign: f64,
             ) -> (f64, f64) {
                 let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
-                let (mut x, mut fx) = (tau, sign * v);
-                let mut h = 4e-3;
+                let h = 1.0 / GRID_SMALL_D as f64;
+                let (mut lo, mut hi) = ((tau - h).max(0.0), (tau + h).min(1.0));
+                let mut best = (tau, sign * v);
+                let r = 0.618_033_988_749_894_9;
+                let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
+                let (mut f1, mut f2) = (f(x1), f(x2));
                 for _ in 0..POLISH_STEPS {
-                    let (l, r) = ((x - h).max(0.0), (x + h).min(1.0));
-                    let (fl, fr) = (f(l), f(r));
-                    if fl > fx || fr > fx {
-                        // The extremum lies outside: move to the better side, same bracket.
-                        (x, fx) = if fl > fr { (l, fl) } else { (r, fr) };
-                        continue;
-                    }
-                    // Vertex of the parabola through the three points (equal spacing inside).
-                    let den = fl - 2.0 * fx + fr;
-                    if x - h >= 0.0 && x + h <= 1.0 && den < 0.0 {
-                        let y = x + 0.5 * h * (fl - fr) / den;
-                        let fy = f(y);
-                        if fy > fx {
-                            (x, fx) = (y, fy);
+                    for (x, fx) in [(x1, f1), (x2, f2)] {
+                        if fx > best.1 {
+                            best = (x, fx);
                         }
                     }
-                    h *= 0.125;
+                    if f1 > f2 {
+                        hi = x2;
+                        (x2, f2) = (x1, f1);
+                        x1 = hi - r * (hi - lo);
+                        f1 = f(x1);
+                    } else {
+                        lo = x1;
+                        (x1, f1) = (x2, f2);
+                        x2 = lo + r * (hi - lo);
+                        f2 = f(x2);
+                    }
                 }
-                (x, sign * fx)
+                (best.0, sign * best.1)
             }
 
             /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
@@ -646,12 +726,8 @@ macro_rules! small_angle_pair {
                 /// Nothing evaluated yet.
                 fn empty() -> Self {
                     let a = At {
-                        pc: $code::SaPieces {
-                            d: [0.0; ND],
-                            x: [0.0; $code::NX],
-                            y: [0.0; $code::NX],
-                            psi: [0.0; ND],
-                        },
+                        pc: ZERO_PIECES,
+                        rev: ZERO_PIECES,
                         d: [0.0; ND],
                         p: [[0.0; NP]; 4],
                         n: [[0.0; NN]; 4],
@@ -717,7 +793,9 @@ macro_rules! small_angle_pair {
                     };
                     let (b, sign) = self.bound(w);
                     let r = largest_root_below(&thrust_witness(&pw[w.rotor & 3], &d3, b, sign), s);
-                    if r < s {
+                    // A root within rounding of `s` (an unresolved cell at its end) is no
+                    // progress: the walk's growing stall steps take over.
+                    if r < s * (1.0 - UNRESOLVED) {
                         Step::To(r)
                     } else {
                         Step::Stay
@@ -963,6 +1041,45 @@ mod tests {
                     let t = sa59::t_at(&at.p[i], &at.d, tau);
                     let tw = horner_s(&pw[i], s) / dd3;
                     assert!((t - tw).abs() < 1e-9 * (1.0 + t.abs()), "{t} {tw}");
+                }
+            }
+        }
+    }
+
+    /// The expansion about the goal (reversed move) agrees with the one about the start.
+    #[test]
+    fn reversed_pieces_match_the_forward_ones() {
+        let mut m = Mission::table_i(Degrees::D5_9);
+        m.model = Model::SmallAngle;
+        m.start.z[1] = 0.7;
+        m.start.x[3] = -0.4;
+        m.goal.x[1] = 0.3;
+        m.goal.y[2] = -0.2;
+        m.goal.z[1] = 0.1;
+        let p = p59::prepare(&m);
+        for &s in &[0.1, 0.1453, 0.5] {
+            let at = p59::at(&p, s);
+            for &tau in &[0.0, 0.3, 0.5, 0.51, 0.8, 1.0] {
+                let fwd: [[f64; 3]; 4] = [
+                    piece_at(&at.pc.d, tau),
+                    piece_at(&at.pc.x, tau),
+                    piece_at(&at.pc.y, tau),
+                    piece_at(&at.pc.psi, tau),
+                ];
+                let rev: [[f64; 3]; 4] = [
+                    piece_at(&at.rev.d, 1.0 - tau),
+                    piece_at(&at.rev.x, 1.0 - tau),
+                    piece_at(&at.rev.y, 1.0 - tau),
+                    piece_at(&at.rev.psi, 1.0 - tau),
+                ];
+                for (f, r) in fwd.iter().zip(rev.iter()) {
+                    for (k, sign) in [(0, 1.0), (1, -1.0), (2, 1.0)] {
+                        let (a, b) = (f[k], sign * r[k]);
+                        assert!(
+                            (a - b).abs() < 1e-9 * (1.0 + a.abs()),
+                            "s {s} tau {tau} k {k}: {a} vs {b}"
+                        );
+                    }
                 }
             }
         }

@@ -978,40 +978,42 @@ pub fn witness(plan: &Plan, hint: Option<(Condition, f64)>) -> Option<Witness> {
                 a
             }
         };
-        const CELLS: usize = 64;
-        let mut best = (f64::INFINITY, 0);
+        // The samples' local minima, the smallest [`REFINED`] of them each refined by golden
+        // section (a violation may sit at a narrow dip that is not the grid's lowest point).
+        const CELLS: usize = 128;
+        let mut vals = [0.0; CELLS + 1];
+        for (k, v) in vals.iter_mut().enumerate() {
+            *v = val(k as f64 / CELLS as f64);
+        }
+        let mut mins = [(f64::INFINITY, 0usize); REFINED];
         for k in 0..=CELLS {
-            let v = val(k as f64 / CELLS as f64);
-            if v < best.0 {
-                best = (v, k);
-            }
-        }
-        let mut cands = [best.1 as f64 / CELLS as f64; 2];
-        // Golden-section refinement of the minimum around the best sample.
-        let (mut a, mut b) = (
-            best.1.saturating_sub(1) as f64 / CELLS as f64,
-            (best.1 + 1).min(CELLS) as f64 / CELLS as f64,
-        );
-        let r = 0.618_033_988_749_894_9;
-        let (mut x1, mut x2) = (b - r * (b - a), a + r * (b - a));
-        let (mut f1, mut f2) = (val(x1), val(x2));
-        for _ in 0..60 {
-            if f1 < f2 {
-                b = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = b - r * (b - a);
-                f1 = val(x1);
+            let left = if k > 0 { vals[k - 1] } else { f64::INFINITY };
+            let right = if k < CELLS {
+                vals[k + 1]
             } else {
-                a = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = a + r * (b - a);
-                f2 = val(x2);
+                f64::INFINITY
+            };
+            let v = vals[k];
+            if !(v <= left && v <= right) {
+                continue;
+            }
+            // Insert into the sorted list of the smallest.
+            let mut item = (v, k);
+            for slot in mins.iter_mut() {
+                if item.0 < slot.0 {
+                    core::mem::swap(slot, &mut item);
+                }
             }
         }
-        cands[1] = if f1 < f2 { x1 } else { x2 };
-        for tau in cands {
+        let mut cands = [f64::NAN; 2 * REFINED];
+        for (j, &(v, k)) in mins.iter().enumerate() {
+            if v.is_nan() || v == f64::INFINITY {
+                continue;
+            }
+            cands[2 * j] = k as f64 / CELLS as f64;
+            cands[2 * j + 1] = golden_min(&val, k, CELLS);
+        }
+        for tau in cands.into_iter().filter(|t| !t.is_nan()) {
             if let Some(sl) = violated_at(&f, c, tau) {
                 return Some(Witness {
                     condition: c,
@@ -1022,6 +1024,40 @@ pub fn witness(plan: &Plan, hint: Option<(Condition, f64)>) -> Option<Witness> {
         }
     }
     None
+}
+
+/// Local minima of the samples refined in [`witness`].
+const REFINED: usize = 3;
+
+/// The minimum of `val` near sample `k` of `cells` by golden section on its neighbours.
+fn golden_min(val: &dyn Fn(f64) -> f64, k: usize, cells: usize) -> f64 {
+    let (mut a, mut b) = (
+        k.saturating_sub(1) as f64 / cells as f64,
+        (k + 1).min(cells) as f64 / cells as f64,
+    );
+    let r = 0.618_033_988_749_894_9;
+    let (mut x1, mut x2) = (b - r * (b - a), a + r * (b - a));
+    let (mut f1, mut f2) = (val(x1), val(x2));
+    for _ in 0..60 {
+        if f1 < f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - r * (b - a);
+            f1 = val(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + r * (b - a);
+            f2 = val(x2);
+        }
+    }
+    if f1 < f2 {
+        x1
+    } else {
+        x2
+    }
 }
 
 /// Number of points of the geometric grid below `t_f` in [`minimality`].

@@ -81,31 +81,31 @@ fn small_angle_search_converges_as_goal_acceleration_nears_minus_g() {
 }
 
 /// Item 2: under model (5), with `z'' -> -g` at the goal, the plan kept its lower bound only
-/// by its reported extrema (rotor 3 went to -3.05e-4 with margin 0).
-///
-/// Open: `P_i`, `D` and `N_i` in the power basis of tau lose every digit where `D` is small
-/// (coefficients ~3e10, `T = P / D^3` evaluates to noise of 3e-4 near tau = 1 here), so the
-/// root isolation of `N_i` misses the dip; see the closing note of issue 13.
+/// by its reported extrema (rotor 3 went to -3.05e-4 with margin 0). `P_i / D^3` in powers of
+/// `tau` and the pieces expanded about the start both lose their digits near the goal where
+/// `D` is small; the planner evaluates the extrema from the expansion about the nearer end.
+/// Checked by the verifier (double-double ball arithmetic on the plan's coefficients): an `f64`
+/// evaluation of the plan near the goal is itself off by ~1e-8 here.
 #[test]
-#[ignore = "issue 13 item 2 is open: power-basis conditioning of (5) where D is small"]
 fn small_angle_plan_keeps_its_lower_bound_as_collective_thrust_nears_zero() {
-    let p = plan(&small_angle_descent(-9.78, 0.0)).unwrap();
-    let v = violation(&p);
-    assert!(v <= 1e-10, "t_f {}: violation {v:e}", p.tf);
-    // The reported extrema are the dense ones.
-    let dense = common::dense_extrema(&p, 20000);
-    for (i, (e, d)) in p.extrema.iter().zip(dense).enumerate() {
+    for z2 in [-9.70, -9.75, -9.78, -9.79, -9.795] {
+        let p = plan(&small_angle_descent(z2, 0.0)).unwrap();
+        let cert = planner::verify::certify(&p);
         assert!(
-            (e.min - d.0).abs() < 1e-9,
-            "rotor {i}: min {} vs dense {}",
-            e.min,
-            d.0
+            cert.violation().is_none(),
+            "z'' = {z2}: t_f {}: {:?}",
+            p.tf,
+            cert.violation()
         );
+        // The lower bound (margin 0) binds: the lowest reported thrust is just above it.
+        let lowest = p
+            .extrema
+            .iter()
+            .map(|e| e.min)
+            .fold(f64::INFINITY, f64::min);
         assert!(
-            (e.max - d.2).abs() < 1e-9,
-            "rotor {i}: max {} vs dense {}",
-            e.max,
-            d.2
+            (0.0..1e-3).contains(&lowest),
+            "z'' = {z2}: lowest thrust {lowest}"
         );
     }
 }
