@@ -7426,6 +7426,10 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
         sa37::sa_coeffs(start, goal, w)
     }
     #[inline]
+    fn sa_pieces(c: &sa37::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+        sa37::sa_pieces(c, s)
+    }
+    #[inline]
     fn sa_at(
         c: &sa37::SaCoeffs,
         s: f64,
@@ -7515,6 +7519,10 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
     #[inline]
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> sa59::SaCoeffs {
         sa59::sa_coeffs(start, goal, w)
+    }
+    #[inline]
+    fn sa_pieces(c: &sa59::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+        sa59::sa_pieces(c, s)
     }
     #[inline]
     fn sa_at(

@@ -91,6 +91,10 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 #sa::sa_coeffs(start, goal, w)
             }
             #[inline]
+            fn sa_pieces(c: &#sa::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+                #sa::sa_pieces(c, s)
+            }
+            #[inline]
             fn sa_at(c: &#sa::SaCoeffs, s: f64, w: &[f64; 6]) -> (crate::kernel::SaPieces<Self>, [[f64; #np]; 4], [[f64; #nn]; 4]) {
                 let pc = #sa::sa_pieces(c, s);
                 let (p, n) = #sa::sa_at(&pc, s, w);

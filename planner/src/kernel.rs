@@ -110,6 +110,8 @@ pub trait DegreePair {
 
     /// The prepared pieces of (5).
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> Self::SaCoeffs;
+    /// The pieces in `tau` at `s`.
+    fn sa_pieces(c: &Self::SaCoeffs, s: f64) -> SaPieces<Self>;
     /// The pieces, `P_i` and `N_i` in `tau` at `s`.
     fn sa_at(
         c: &Self::SaCoeffs,
@@ -141,6 +143,16 @@ pub struct SaPieces<K: DegreePair + ?Sized> {
     pub y: K::SaX,
     /// `Psi`.
     pub psi: K::SaD,
+}
+
+impl<K: DegreePair> SaPieces<K> {
+    /// All zero.
+    pub const ZERO: Self = SaPieces {
+        d: K::SaD::ZERO,
+        x: K::SaX::ZERO,
+        y: K::SaX::ZERO,
+        psi: K::SaD::ZERO,
+    };
 }
 
 /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]` (7), the weights of the generated code.
