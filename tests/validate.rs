@@ -52,19 +52,14 @@ fn validate_json_has_the_documented_counts() {
     assert_eq!(code == 0, bad == 0, "exit status {code} with {v}");
 }
 
-/// Missions of seed 0 whose minimality is not yet shown, all under model (5): the planner's
-/// own dense evaluation shows each infeasible at t_f (1 - 1e-7) (by 2e-8 for mission 5027),
-/// but the verifier's interval witness for model (5) does not prove it. Open (issue 13): the
-/// list may only shrink.
-const KNOWN_NOT_MINIMAL: [u64; 3] = [2626, 5027, 9135];
-
-/// The CI run: 10^4 missions, nothing tolerated but the known, listed cases above.
+/// The CI run: 10^4 missions, nothing tolerated.
 #[test]
 fn validate_ten_thousand_missions_finds_nothing_wrong() {
     let (code, v) = validate(10_000, 0);
     let failures = &v["failures"];
     for k in [
         "violations",
+        "not_minimal",
         "not_converged",
         "unverified",
         "wrong_no_plan",
@@ -73,24 +68,7 @@ fn validate_ten_thousand_missions_finds_nothing_wrong() {
     ] {
         assert_eq!(v[k], 0, "{k} in {v:#}\nfailures: {failures:#}");
     }
-    let listed = failures.as_array().unwrap();
-    let not_minimal: Vec<&Value> = listed
-        .iter()
-        .filter(|f| f["kind"] == "not_minimal")
-        .collect();
-    assert_eq!(
-        v["not_minimal"].as_u64().unwrap() as usize,
-        not_minimal.len()
-    );
-    for f in not_minimal {
-        let index = f["index"].as_u64().unwrap();
-        assert!(
-            KNOWN_NOT_MINIMAL.contains(&index) && f["mission"]["model"] == "small-angle",
-            "a new not-minimal plan: {f:#}"
-        );
-    }
-    // The exit status still says that something is open.
-    assert_eq!(code == 0, v["not_minimal"] == 0);
+    assert_eq!(code, 0);
 }
 
 /// `validate --jsonl`: the missions of stdin, as mission lines or as the failure records of

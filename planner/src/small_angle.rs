@@ -60,6 +60,17 @@ use crate::{FlatState, Model, Vehicle};
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
 /// 3776 of seed 0), and no step stalls on a witness within rounding (mission 2599).
 pub(crate) const GUARD: f64 = 1e-10;
+/// The margin a plan under (5) keeps after the push past the walk's (`p59::push`): every
+/// bound by at least `FINAL_GUARD / 2` in its computed extrema.
+const FINAL_GUARD: f64 = 2e-12;
+/// The push's first probe beyond the walk's answer (relative in `s`).
+const PUSH_PROBE: f64 = 1e-8;
+/// The push is not tried where it would gain less than this (relative in `s`).
+const PUSH_GAIN: f64 = 1e-9;
+/// The push goes at most this far beyond the walk's answer (relative in `s`).
+const PUSH_MAX: f64 = 1e-4;
+/// Secant steps of the push.
+const PUSH_STEPS: usize = 4;
 /// The walk's tightening under (5): [`GUARD`] and the search's own.
 const TIGHTEN: f64 = GUARD + crate::search::TIGHTEN;
 use crate::thrust_bounds::worst;
@@ -103,8 +114,6 @@ fn piece_at<const N: usize>(c: &[f64; N], tau: f64) -> [f64; 3] {
     [v, v1, v2]
 }
 
-/// Extrema within this of their bound are polished ([`p59::extrema`]).
-const POLISH: f64 = 1e-4;
 /// Where `D` is small: extrema within this of their bound are polished.
 const POLISH_SMALL_D: f64 = 1e-2;
 /// Golden-section steps of the polish (from two grid cells to ~1e-12 of them).
@@ -467,7 +476,9 @@ macro_rules! small_angle_pair {
                 let (dm, _) = d_min(a);
                 let small_d = dm < SMALL_D * p.vehicle.gravity;
                 let k = if small_d { GRID_SMALL_D } else { 1 };
-                let near = if small_d { POLISH_SMALL_D } else { POLISH };
+                // Elsewhere the roots of `N_i` are where the extrema are (the failures seen
+                // there were off in value, from `P_i / D^3`, not in place).
+                let near = if small_d { POLISH_SMALL_D } else { -1.0 };
                 for j in 0..=k {
                     let tau = j as f64 / k as f64;
                     let t = thrusts_at(p, a, s, tau);
@@ -836,6 +847,64 @@ macro_rules! small_angle_pair {
                 }
             }
 
+            /// Past the walk's margin: the walk stops [`GUARD`] inside the bounds, a long way
+            /// in `t_f` where the binding thrust barely depends on it (5e-6 relative, seen).
+            /// Secant steps on the worst slack towards `-FINAL_GUARD`, each `s` taken only if
+            /// the exact check keeps every bound by `FINAL_GUARD / 2` there and `D` its
+            /// minimum; not where `D` is small (the extrema's values are less accurate there).
+            fn push(p: &Prepared, s: f64, a: At, ext: [Extremum; 4]) -> (f64, At, [Extremum; 4]) {
+                let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
+                let small_d = |a: &At| d_min(a).0 < SMALL_D * p.vehicle.gravity;
+                if small_d(&a) {
+                    return (s, a, ext);
+                }
+                let (constraint, v, tau) = worst(p.lower, &p.upper, &ext);
+                // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
+                // where the margin costs less than `PUSH_GAIN` of `s`.
+                if let Constraint::Thrust { rotor, side } = constraint {
+                    let i = usize::from(rotor & 3);
+                    let sign = if side == Side::Upper { 1.0 } else { -1.0 };
+                    let s1 = s * (1.0 + PUSH_PROBE);
+                    let pc = $code::sa_pieces(&p.c, s1);
+                    let probe = At {
+                        pc,
+                        rev: $code::sa_pieces(&p.rev, s1),
+                        d: pc.d,
+                        p: [[0.0; NP]; 4],
+                        n: [[0.0; NN]; 4],
+                    };
+                    let t0 = thrusts_at(p, &a, s, tau)[i];
+                    let t1 = thrusts_at(p, &probe, s1, tau)[i];
+                    let rate = sign * (t1 - t0) / (s1 - s);
+                    if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
+                        return (s, a, ext);
+                    }
+                }
+                let (mut s0, mut v0) = (s, v);
+                let mut best = (s, a, ext);
+                let mut s1 = s * (1.0 + PUSH_PROBE);
+                for _ in 0..PUSH_STEPS {
+                    let a1 = at(p, s1);
+                    if small_d(&a1) {
+                        break;
+                    }
+                    let e1 = extrema(p, &a1, s1);
+                    let v1 = slack(&e1);
+                    if v1 <= -0.5 * FINAL_GUARD && s1 > best.0 {
+                        best = (s1, a1, e1);
+                    }
+                    if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
+                        break;
+                    }
+                    let next = s1 + (-FINAL_GUARD - v1) * (s1 - s0) / (v1 - v0);
+                    if !(next > s && next < s * (1.0 + PUSH_MAX)) {
+                        break;
+                    }
+                    (s0, v0, s1) = (s1, v1, next);
+                }
+                best
+            }
+
             /// The plan at `s`, or the precondition's error.
             pub(crate) fn assemble(m: &Mission, p: &Prepared, s: f64) -> Result<Plan, PlanError> {
                 let a = at(p, s);
@@ -894,10 +963,14 @@ macro_rules! small_angle_pair {
                 let s_min = 1.0 / m.horizon;
                 let mut last = AtS::empty();
                 match largest(&Family(&p), s_min, &mut last) {
-                    Largest::Found(s) => match last.ext {
-                        Some(ext) => Ok(assemble_at(m, &p, s, &last.a, &ext)),
-                        None => assemble(m, &p, s),
-                    },
+                    Largest::Found(s) => {
+                        let ext = match last.ext {
+                            Some(ext) => ext,
+                            None => extrema(&p, &last.a, s),
+                        };
+                        let (s, a, ext) = push(&p, s, last.a, ext);
+                        Ok(assemble_at(m, &p, s, &a, &ext))
+                    }
                     Largest::NoMotion => Err(PlanError::NoMotion),
                     Largest::Infeasible => {
                         let a = at(&p, s_min);
