@@ -38,12 +38,21 @@
 //! evaluation.
 //!
 //! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
-//! root (relative ~1e-13) could be stepped over. The extrema of the rational thrusts are
-//! less accurate than those of (6)'s polynomials (numerators with coefficients up to ~1e10,
-//! ~1e-12 absolute in `T_i` seen): the walk runs against bounds tightened by [`GUARD`] +
-//! [`crate::search::TIGHTEN`] and accepts the first `s` whose extrema keep every bound by
-//! `GUARD / 2`. Between the two, an `s` is accepted; beyond, its witnesses fail by more than
-//! `GUARD / 2`, far above their rounding, so every step they certify makes progress.
+//! root (relative ~1e-13) could be stepped over, and, where no witness certifies a step,
+//! one of at most [`crate::search::STALL_MAX`]. The walk runs against bounds tightened by
+//! [`GUARD`] + [`crate::search::TIGHTEN`] and accepts the first `s` whose extrema keep every
+//! bound by `GUARD / 2`; beyond, its witnesses fail by more than `GUARD / 2`, far above their
+//! rounding, so every step they certify makes progress. Where the binding thrust barely
+//! depends on `s`, that margin costs much of `t_f`: a push by secant steps (each `s` checked
+//! in full) takes the plan to within `FINAL_GUARD` of the bound.
+//!
+//! The extrema's values (issue 13): `P_i / D^3` in powers of `tau` cancels (numerators with
+//! coefficients up to ~1e10: values off by up to 1.6e-8), so the check evaluates each
+//! extremum from the pieces `D, X, Y, Psi` expanded about the nearer end (exact at the
+//! boundary states, where `D` is often smallest), by (20)-(21) and (23) as the plan's own
+//! samples are. Where `D < 0.25 g` somewhere, the roots of `N_i` lose their place as well: a
+//! 64-point grid of the accurate thrusts and a golden-section polish near a bound find the
+//! extrema.
 
 // `!(x > 0.0)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -88,10 +97,11 @@ const UNRESOLVED: f64 = 1e-13;
 fn reversed_ends(start: &FlatState, goal: &FlatState) -> (FlatState, FlatState) {
     let flip = |f: &FlatState| {
         let mut r = *f;
-        for k in [1, 3] {
-            r.x[k] = -r.x[k];
-            r.y[k] = -r.y[k];
-        }
+        // Constant indices: no bounds check (the panic-never image links).
+        r.x[1] = -r.x[1];
+        r.x[3] = -r.x[3];
+        r.y[1] = -r.y[1];
+        r.y[3] = -r.y[3];
         r.z[1] = -r.z[1];
         r.yaw[1] = -r.yaw[1];
         r
@@ -229,6 +239,53 @@ fn largest_root_scaled(q: &[f64; NW], scale: f64) -> f64 {
         best = 1.0 - 1e-15;
     }
     best * scale
+}
+
+/// `q / D^2` with `D = d1[0] + d1[1] s + d1[2] s^2` (padded), when `D^2` divides `q` to
+/// rounding (the remainder below `1e-10` of `q`'s terms at `s`); `None` otherwise.
+fn deflate_d2(q: &[f64; NW], d1: &[f64; 3], s: f64) -> Option<[f64; NW]> {
+    // D^2 in powers of s, and its degree.
+    let e = [
+        d1[0] * d1[0],
+        2.0 * d1[0] * d1[1],
+        d1[1] * d1[1] + 2.0 * d1[0] * d1[2],
+        2.0 * d1[1] * d1[2],
+        d1[2] * d1[2],
+    ];
+    let mut m = 0;
+    for (k, &c) in e.iter().enumerate() {
+        if c != 0.0 {
+            m = k;
+        }
+    }
+    let lead = *e.get(m)?;
+    if m == 0 {
+        return None;
+    }
+    // Long division from the top (`get`: no bounds check, no panic path).
+    let mut r = *q;
+    let mut out = [0.0; NW];
+    for k in (m..NW).rev() {
+        let c = r.get(k).copied().unwrap_or(0.0) / lead;
+        if let Some(o) = out.get_mut(k - m) {
+            *o = c;
+        }
+        for (j, &ej) in e.iter().enumerate().take(m + 1) {
+            if let Some(x) = r.get_mut(k - m + j) {
+                *x -= c * ej;
+            }
+        }
+    }
+    let (mut rem, mut mag) = (0.0, 0.0);
+    let mut x = 1.0;
+    for (k, (&rk, &qk)) in r.iter().zip(q.iter()).enumerate() {
+        if k < m {
+            rem += libm::fabs(rk) * x;
+        }
+        mag += libm::fabs(qk) * x;
+        x *= s;
+    }
+    (rem <= 1e-10 * mag && out.iter().all(|c| c.is_finite())).then_some(out)
 }
 
 /// `D_MIN - D(tau, s)` as a witness polynomial in `s` (degree 2, padded).
@@ -729,7 +786,7 @@ macro_rules! small_angle_pair {
             /// (witnesses often share it), and the exact extrema once checked.
             pub(crate) struct AtS {
                 pub a: At,
-                cached: Option<(f64, [[f64; NW]; 4], [f64; 7])>,
+                cached: Option<(f64, [[f64; NW]; 4], [f64; 7], [f64; 3])>,
                 pub ext: Option<[Extremum; 4]>,
             }
 
@@ -794,16 +851,25 @@ macro_rules! small_angle_pair {
 
                 /// A witness whose sign at `s` is lost in rounding refutes nothing.
                 fn step(&self, at: &mut AtS, w: &Witness, s: f64, _end: f64) -> Step {
-                    let (pw, d3) = match at.cached {
-                        Some((t, pw, d3)) if t == w.tau => (pw, d3),
+                    let (pw, d3, d1) = match at.cached {
+                        Some((t, pw, d3, d1)) if t == w.tau => (pw, d3, d1),
                         _ => {
-                            let (pw, d3, _) = witness_polys(self.0, w.tau);
-                            at.cached = Some((w.tau, pw, d3));
-                            (pw, d3)
+                            let (pw, d3, d1) = witness_polys(self.0, w.tau);
+                            at.cached = Some((w.tau, pw, d3, d1));
+                            (pw, d3, d1)
                         }
                     };
                     let (b, sign) = self.bound(w);
-                    let r = largest_root_below(&thrust_witness(&pw[w.rotor & 3], &d3, b, sign), s);
+                    let q = thrust_witness(&pw[w.rotor & 3], &d3, b, sign);
+                    let mut r = largest_root_below(&q, s);
+                    // A double root of `D` just above `s` (at a boundary at rest under 3/7,
+                    // `P_i` has the factor `D^2`, `T_i ~ 1/D`) hides the root below: the
+                    // quotient by `D^2` has the same sign where `D > 0`.
+                    if !(r < s * (1.0 - UNRESOLVED)) {
+                        if let Some(qd) = deflate_d2(&q, &d1, s) {
+                            r = largest_root_below(&qd, s);
+                        }
+                    }
                     // A root within rounding of `s` (an unresolved cell at its end) is no
                     // progress: the walk's growing stall steps take over.
                     if r < s * (1.0 - UNRESOLVED) {
@@ -816,7 +882,15 @@ macro_rules! small_angle_pair {
                 fn check(&self, at: &mut AtS, s: f64, out: &mut Carry<Witness>) -> bool {
                     let p = self.0;
                     let ext = extrema(p, &at.a, s);
-                    let (_, v, _) = worst(p.lower, &p.upper, &ext);
+                    let (_c, v, _t) = worst(p.lower, &p.upper, &ext);
+                    #[cfg(feature = "trace")]
+                    {
+                        extern crate std;
+                        std::eprintln!(
+                            "check s={s:e} worst {_c:?} v={v:e} tau={_t} ext={ext:?} dmin={:?}",
+                            d_min(&at.a)
+                        );
+                    }
                     at.ext = Some(ext);
                     if v <= -0.5 * GUARD {
                         return true;
