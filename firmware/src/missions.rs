@@ -4,6 +4,21 @@
 
 use planner::{Degrees, FlatState, Mission, Model, Objective};
 
+/// The planner feature (planner/Cargo.toml) mission `m` needs, `None` for minimal time under
+/// the hover model (always compiled in).
+#[allow(dead_code)] // used by the host only
+pub fn needs(m: &Mission) -> Option<&'static str> {
+    if m.model == Model::SmallAngle {
+        Some("small-angle")
+    } else if m.limits.pitch_max.is_some() || m.limits.roll_max.is_some() {
+        Some("angles")
+    } else if m.objective != Objective::Time {
+        Some("energy")
+    } else {
+        None
+    }
+}
+
 /// Number of missions: Table I (3/7, 5/9) and 50 drawn ones.
 pub const COUNT: usize = 52;
 

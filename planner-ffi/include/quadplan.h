@@ -71,6 +71,12 @@
 #define QP_ERR_NOT_CONVERGED 10
 
 /**
+ * The mission asks for a part of the planner this library was built without (a Cargo
+ * feature of planner-ffi: `angles`, `energy`, `small-angle`); `error.field` names the field.
+ */
+#define QP_ERR_FEATURE_DISABLED 11
+
+/**
  * A pointer argument was null.
  */
 #define QP_ERR_NULL -1

@@ -44,6 +44,9 @@ pub const QP_ERR_COLLECTIVE_THRUST: i32 = 8;
 pub const QP_ERR_UNSUPPORTED: i32 = 9;
 /// The t_f search did not settle within its iteration budget.
 pub const QP_ERR_NOT_CONVERGED: i32 = 10;
+/// The mission asks for a part of the planner this library was built without (a Cargo
+/// feature of planner-ffi: `angles`, `energy`, `small-angle`); `error.field` names the field.
+pub const QP_ERR_FEATURE_DISABLED: i32 = 11;
 /// A pointer argument was null.
 pub const QP_ERR_NULL: i32 = -1;
 /// An enumeration field (`degrees`, `model`, `objective`) holds no valid value.
@@ -368,6 +371,7 @@ pub extern "C" fn qp_status_message(status: i32) -> *const c_char {
         QP_ERR_COLLECTIVE_THRUST => c"model (5) is singular: F1'' + g reaches 0",
         QP_ERR_UNSUPPORTED => c"the mission asks for a feature this build does not plan",
         QP_ERR_NOT_CONVERGED => c"the t_f search did not settle within its budget",
+        QP_ERR_FEATURE_DISABLED => c"the mission asks for a feature this library was built without",
         QP_ERR_NULL => c"a pointer argument is null",
         QP_ERR_BAD_ENUM => c"degrees, model or objective holds no valid value",
         QP_ERR_INTERNAL => c"internal error",
@@ -739,6 +743,9 @@ fn error_to_c(e: &PlanError) -> qp_error {
         }
         PlanError::Unsupported { .. } => (QP_ERR_UNSUPPORTED, "", -1, f64::NAN, f64::NAN),
         PlanError::NotConverged { tf } => (QP_ERR_NOT_CONVERGED, "", -1, tf, f64::NAN),
+        PlanError::FeatureDisabled { field, .. } => {
+            (QP_ERR_FEATURE_DISABLED, field, -1, f64::NAN, f64::NAN)
+        }
         _ => (QP_ERR_INTERNAL, "", -1, f64::NAN, f64::NAN),
     };
     out.status = status;

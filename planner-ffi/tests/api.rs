@@ -162,7 +162,7 @@ fn evaluate_reports_without_enforcing() {
 
 #[test]
 fn every_status_has_a_message() {
-    for s in -3..=10 {
+    for s in -3..=11 {
         // SAFETY: qp_status_message returns a static NUL-terminated string.
         let msg = unsafe { CStr::from_ptr(qp_status_message(s)) }
             .to_str()
@@ -172,4 +172,18 @@ fn every_status_has_a_message() {
     // SAFETY: as above.
     let unknown = unsafe { CStr::from_ptr(qp_status_message(99)) };
     assert_eq!(unknown.to_str().unwrap(), "unknown status");
+}
+
+#[test]
+fn a_feature_left_out_of_the_build_is_its_own_status() {
+    let mut m = table_i(QP_DEGREES_5_9);
+    m.objective = QP_OBJECTIVE_ENERGY;
+    let (status, p) = run(&m);
+    if cfg!(feature = "energy") {
+        assert_eq!(status, QP_OK);
+    } else {
+        assert_eq!(status, QP_ERR_FEATURE_DISABLED);
+        assert_eq!(text(&p.error.field), "objective");
+        assert!(text(&p.error.message).contains("Cargo feature `energy`"));
+    }
 }

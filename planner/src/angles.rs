@@ -142,6 +142,9 @@ impl AngleConstraints {
     /// Validate `mission` (as [`crate::evaluate_at`]) and prepare its angles.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
+        if !crate::features::ANGLES {
+            return Err(crate::features::angles_disabled());
+        }
         crate::hover_model_only(
             mission,
             "the pitch and roll bounds (32) under the small-angle model (5)",

@@ -370,6 +370,9 @@ impl fmt::Display for EnergyOptimum {
 /// ```
 pub fn unconstrained_energy_optimum(mission: &Mission) -> Result<EnergyOptimum, PlanError> {
     input_checks(mission)?;
+    if !crate::features::ENERGY {
+        return Err(crate::features::energy_disabled());
+    }
     match mission.degrees {
         Degrees::D5_9 => unconstrained::<D59, 6, 8>(mission),
         Degrees::D3_7 => unconstrained::<D37, 4, 6>(mission),

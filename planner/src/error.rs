@@ -153,6 +153,17 @@ pub enum PlanError {
         /// What, for the message (`"the energy objective"` ...).
         feature: &'static str,
     },
+    /// The mission asks for a part of the planner that this build leaves out: one of the
+    /// Cargo features of `planner` (all on by default) is turned off.
+    FeatureDisabled {
+        /// The Cargo feature: `"angles"`, `"energy"` or `"small-angle"`.
+        feature: &'static str,
+        /// The mission field that asks for it (`"objective"`, `"model"`, `"limits.pitch_max"`,
+        /// `"limits.roll_max"`).
+        field: &'static str,
+        /// What the feature plans, for the message (`"the energy objectives (39)-(40)"` ...).
+        what: &'static str,
+    },
     /// The search for `t_f` did not settle within its fixed iteration budget.
     NotConverged {
         /// The last candidate `t_f`, s.
@@ -266,6 +277,14 @@ impl fmt::Display for PlanError {
             PlanError::Unsupported { feature } => {
                 write!(f, "{feature} is not implemented yet")
             }
+            PlanError::FeatureDisabled {
+                feature,
+                field,
+                what,
+            } => write!(
+                f,
+                "{field} asks for {what}, which this build of the planner leaves out: enable the Cargo feature `{feature}` of the crate `planner` (on by default)"
+            ),
             PlanError::NotConverged { tf } => write!(
                 f,
                 "the t_f search did not settle within its iteration budget (last candidate {} s)",

@@ -17,6 +17,7 @@ use crate::angles::{self, AngleCoeffs, AngleKernel};
 use crate::build;
 use crate::energy::EnergyKernel;
 use crate::error::{Constraint, PlanError, Side};
+use crate::features::ANGLES;
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::poly::extrema::Extremum;
@@ -39,8 +40,14 @@ pub(crate) struct Feasible<const NT: usize, const NA: usize> {
 }
 
 impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
+    /// Whether pitch (`k = 0`) or roll (`k = 1`) is bounded; never without the feature
+    /// `angles` (a constant then: the angle code is left out of the image).
+    fn bounded(&self, k: usize) -> bool {
+        ANGLES && self.amax[k & 1].is_finite()
+    }
+
     fn angles_bounded(&self) -> bool {
-        self.amax[0].is_finite() || self.amax[1].is_finite()
+        self.bounded(0) || self.bounded(1)
     }
 }
 
@@ -59,7 +66,7 @@ pub(crate) fn prepare<K: FullKernel<NT, NA>, const NT: usize, const NA: usize>(
 ) -> Feasible<NT, NA> {
     let amax = angles::bounds(m);
     // The angle coefficients only when an angle is bounded (they are not used otherwise).
-    let a = if amax[0].is_finite() || amax[1].is_finite() {
+    let a = if ANGLES && (amax[0].is_finite() || amax[1].is_finite()) {
         {
             let (start, goal) = m.relative_ends();
             K::angle_coeffs(&start, &goal, &build::weights(m))
@@ -135,7 +142,7 @@ fn worst<const NT: usize, const NA: usize>(
     };
     for (k, x) in angle.iter().enumerate() {
         let b = f.amax[k];
-        if !b.is_finite() {
+        if !f.bounded(k) {
             continue;
         }
         let mk = |side| {
@@ -239,7 +246,7 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
     fn quartic(&self, w: &Witness) -> [f64; NS] {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
-        if idx < 4 {
+        if idx < 4 || !ANGLES {
             thrust_witness(&self.p.c, idx, w.tau, sign * b, sign)
         } else {
             angle_witness(&self.a, idx - 4, w.tau, b, sign)
@@ -353,7 +360,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, 
         let angle = if f.angles_bounded() {
             let a = self.angles(at);
             let e = |k: usize| {
-                if f.amax[k].is_finite() {
+                if f.bounded(k) {
                     K::angle_extrema(&a[k])
                 } else {
                     NONE
@@ -391,7 +398,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
     #[inline]
     fn refine(&self, at: &mut At<NT, NA>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
-        let (tau, v) = if idx < 4 {
+        let (tau, v) = if idx < 4 || !ANGLES {
             refine(&self.thrusts(at)[idx & 3], w.tau, w.upper)
         } else {
             refine(&self.angles(at)[(idx - 4) & 1], w.tau, w.upper)
@@ -428,7 +435,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             }
             for k in 0..2 {
                 let (b, x) = (f.amax[k], &e.angle[k]);
-                if b.is_finite() {
+                if f.bounded(k) {
                     add(4 + k, true, x.at_max, x.max > b);
                     add(4 + k, false, x.at_min, x.min < -b);
                 }
@@ -454,7 +461,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
         let mut moving = false;
         for idx in 0..6 {
             let angle = idx >= 4;
-            if angle && !f.amax[(idx - 4) & 1].is_finite() {
+            if angle && !f.bounded(idx - 4) {
                 continue;
             }
             // `get`: j runs to NA or NT by the kind of constraint (no panic path).

@@ -11,6 +11,7 @@ pub(crate) mod code {
 
 pub use crate::poly::extrema::Extremum;
 pub use crate::poly::roots::unit_roots_quartic;
+#[cfg(feature = "small-angle")]
 pub(crate) use code::{bern8, extrema::extrema_cubic, sa37, sa59, GAUSS_LEGENDRE};
 
 /// Degrees 5/9: thrust quintics in tau.

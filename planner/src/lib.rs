@@ -33,6 +33,7 @@ mod build;
 mod energy;
 mod error;
 mod feasible_set;
+mod features;
 mod generated;
 mod kernel;
 mod legs;
@@ -40,6 +41,7 @@ mod mission;
 mod plan;
 mod poly;
 mod search;
+#[cfg(feature = "small-angle")]
 mod small_angle;
 mod thrust;
 mod thrust_bounds;
@@ -74,6 +76,11 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 
 fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
+    features::check(mission)?;
+    // A constant: without the feature `energy` the objectives are left out of the image.
+    if !features::ENERGY {
+        return Err(features::energy_disabled());
+    }
     hover_model_only(
         mission,
         "the energy objectives (39)-(40) under the small-angle model (5)",
@@ -93,9 +100,10 @@ fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     validate::mission(mission)?;
-    let angles = mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some();
+    features::check(mission)?;
+    #[cfg(feature = "small-angle")]
     if mission.model == Model::SmallAngle {
-        if angles {
+        if mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some() {
             return Err(PlanError::Unsupported {
                 feature: "the pitch and roll bounds (32) under the small-angle model (5)",
             });
@@ -121,6 +129,8 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
             requirement: "finite and > 0",
         });
     }
+    features::check(mission)?;
+    #[cfg(feature = "small-angle")]
     if mission.model == Model::SmallAngle {
         return small_angle::at(mission, 1.0 / tf);
     }
@@ -155,6 +165,7 @@ pub struct ThrustConstraints {
 enum Prepared {
     D59(thrust_bounds::Prepared<6>),
     D37(thrust_bounds::Prepared<4>),
+    #[cfg(feature = "small-angle")]
     SmallAngle(small_angle::Prepared),
 }
 
@@ -162,6 +173,8 @@ impl ThrustConstraints {
     /// Validate `mission` and prepare its constraints.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         validate::mission(mission)?;
+        features::check(mission)?;
+        #[cfg(feature = "small-angle")]
         if mission.model == Model::SmallAngle {
             let inner = Prepared::SmallAngle(small_angle::prepare(mission)?);
             return Ok(ThrustConstraints { inner });
@@ -180,6 +193,7 @@ impl ThrustConstraints {
         let e = match &self.inner {
             Prepared::D59(p) => thrust_bounds::all_extrema::<generated::D59, 6>(p, s),
             Prepared::D37(p) => thrust_bounds::all_extrema::<generated::D37, 4>(p, s),
+            #[cfg(feature = "small-angle")]
             Prepared::SmallAngle(p) => small_angle::extrema_at(p, s),
         };
         build::rotor_extrema(&e, tf)

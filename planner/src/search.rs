@@ -46,6 +46,8 @@ pub(crate) enum Step {
     /// The witness fails all the way to the end of the walk.
     Never,
     /// Nothing certified (its sign at `s` is within rounding): no step.
+    // Only the small-angle family (model (5)) gives it.
+    #[cfg_attr(not(feature = "small-angle"), allow(dead_code))]
     Stay,
 }
 
@@ -108,6 +110,8 @@ pub(crate) enum Start<W> {
     /// Certified infeasible for every `s > 0`.
     Infeasible,
     /// No certified start found (a limit of the family's start, reported as not converged).
+    // Only the small-angle family (model (5)) gives it.
+    #[cfg_attr(not(feature = "small-angle"), allow(dead_code))]
     Unresolved,
 }
 

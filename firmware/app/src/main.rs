@@ -1,6 +1,8 @@
 //! quadplan on a Cortex-M flight controller, under QEMU (mps2-an386: Cortex-M4F;
 //! mps2-an500: Cortex-M7). Plans the missions of `missions.rs`, prints each t_f with every
 //! digit and the instructions it took, then the stack high-water mark, over semihosting.
+//! Built without the feature `all` (the planner's minimal-time hover planner only), it
+//! prints `disabled FEATURE` for a mission that needs a part left out.
 //!
 //! Instructions per plan: QEMU runs with `-icount shift=0` (one instruction per ns of
 //! virtual time) and SysTick counts the core clock; a calibration loop of known length gives
@@ -117,6 +119,9 @@ fn main() -> ! {
         let instr = dt * u64::from(2 * n) / calib_ticks.max(1);
         match r {
             Ok(p) => hprintln!("mission {} tf {:?} instructions {}", i, p.tf, instr),
+            Err(planner::PlanError::FeatureDisabled { feature, .. }) => {
+                hprintln!("mission {} disabled {} instructions {}", i, feature, instr)
+            }
             Err(e) => hprintln!("mission {} error {} instructions {}", i, e, instr),
         }
     }

@@ -1,13 +1,15 @@
-//! The derivative ladder: the real roots on [0, 1] of polynomials of degree 5 to 8,
-//! straight-line (no loops, no allocation, no panics).
+//! The derivative ladder: the real roots on [0, 1] of polynomials of degree 5 to 8, in
+//! bounded time (loops with constant trip counts only; no allocation, no panics).
 //!
 //! The roots of p' split [0, 1] into pieces on which p is monotone, so each piece holds at
 //! most one root of p, and one exactly when p changes sign over it. The ladder starts from the
 //! closed-form roots of a quartic (`roots::unit_roots_quartic`) and climbs one degree at a
 //! time: the quartic's roots bracket the monotone pieces of the quintic, whose roots bracket
 //! those of the sextic, and so on. On a piece with a sign change the root is found by a
-//! regula-falsi start and a fixed number of safeguarded Newton steps (a step that leaves the
-//! current bracket is replaced by bisection; the bracket shrinks at every step). A piece
+//! regula-falsi start and at most [`NEWTON_STEPS`] safeguarded Newton steps (a step that
+//! leaves the current bracket is replaced by bisection; the bracket shrinks at every step),
+//! a loop with a constant bound: the time is bounded as if it were unrolled, and the code is
+//! one loop per degree instead of 32 copies per piece (flash on a flight controller). A piece
 //! without a sign change returns the end with the smaller |p|, which is the root when p
 //! touches zero there (a double root), and otherwise a harmless extra candidate.
 //!
@@ -17,6 +19,10 @@
 
 use super::extrema::Extremum;
 use super::roots::*;
+
+/// The budget of Newton steps per piece: a step below 1e-15 ends the search earlier
+/// (typically after 4 to 6); the budget covers the slow linear phase near clustered roots.
+pub const NEWTON_STEPS: usize = 32;
 
 #[inline(always)]
 fn lad_mm(a: f64, b: f64) -> (f64, f64) {
@@ -38,52 +44,27 @@ fn lad_sort4(x: [f64; 4]) -> [f64; 4] {
     [a, b, c, d]
 }
 
-/// `(p(x), p'(x))` for `n` coefficients, by Horner: one macro-free function per degree.
-#[inline(always)]
-fn lad_ev6(p: &[f64; 6], x: f64) -> (f64, f64) {
-    let d = (((5.0 * p[5] * x + 4.0 * p[4]) * x + 3.0 * p[3]) * x + 2.0 * p[2]) * x + p[1];
-    let f = ((((p[5] * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1]) * x + p[0];
+/// `(p(x), p'(x))` by Horner for `N` coefficients (lowest power first): the highest
+/// coefficient starts both, `p'` takes `j p[j]` down to `j = 1`.
+#[inline]
+fn lad_ev<const N: usize>(p: &[f64; N], x: f64) -> (f64, f64) {
+    let mut it = p.iter().enumerate().rev();
+    let (n, &top) = it.next().unwrap_or((0, &0.0));
+    let mut f = top;
+    let mut d = n as f64 * top;
+    for (j, &c) in it {
+        f = f * x + c;
+        if j > 0 {
+            d = d * x + j as f64 * c;
+        }
+    }
     (f, d)
 }
 
-#[inline(always)]
-fn lad_ev7(p: &[f64; 7], x: f64) -> (f64, f64) {
-    let d = ((((6.0 * p[6] * x + 5.0 * p[5]) * x + 4.0 * p[4]) * x + 3.0 * p[3]) * x + 2.0 * p[2])
-        * x
-        + p[1];
-    let f = (((((p[6] * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1]) * x + p[0];
-    (f, d)
-}
-
-#[inline(always)]
-fn lad_ev8(p: &[f64; 8], x: f64) -> (f64, f64) {
-    let d = (((((7.0 * p[7] * x + 6.0 * p[6]) * x + 5.0 * p[5]) * x + 4.0 * p[4]) * x
-        + 3.0 * p[3])
-        * x
-        + 2.0 * p[2])
-        * x
-        + p[1];
-    let f = ((((((p[7] * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2]) * x + p[1]) * x
-        + p[0];
-    (f, d)
-}
-
-#[inline(always)]
-fn lad_ev9(p: &[f64; 9], x: f64) -> (f64, f64) {
-    let d = ((((((8.0 * p[8] * x + 7.0 * p[7]) * x + 6.0 * p[6]) * x + 5.0 * p[5]) * x
-        + 4.0 * p[4])
-        * x
-        + 3.0 * p[3])
-        * x
-        + 2.0 * p[2])
-        * x
-        + p[1];
-    let f = (((((((p[8] * x + p[7]) * x + p[6]) * x + p[5]) * x + p[4]) * x + p[3]) * x + p[2])
-        * x
-        + p[1])
-        * x
-        + p[0];
-    (f, d)
+/// The coefficients of `p'` (`M = N - 1` of them).
+#[inline]
+fn lad_deriv<const N: usize, const M: usize>(p: &[f64; N]) -> [f64; M] {
+    core::array::from_fn(|j| (j + 1) as f64 * p.get(j + 1).copied().unwrap_or(0.0))
 }
 
 /// One safeguarded Newton step inside the bracket `[lo, hi]`, where `p(lo)` has the sign
@@ -126,248 +107,62 @@ fn lad_start(flo: f64, fhi: f64, lo: f64, hi: f64) -> (bool, f64) {
     }
 }
 
-/// The root of `p` (evaluated with its derivative by `ev`) on `[lo, hi]`, where `p` is
-/// monotone (see the file's comment): a regula-falsi start, then at most 32 safeguarded
-/// Newton steps, returning as soon as a step is below 1e-15 (typically after 4 to 6; the
-/// budget covers the slow linear phase near clustered roots).
-#[inline(always)]
-fn lad_root<F: Fn(f64) -> (f64, f64)>(ev: F, lo: f64, hi: f64) -> f64 {
-    let flo = ev(lo).0;
-    let fhi = ev(hi).0;
-    let (bracketed, x) = lad_start(flo, fhi, lo, hi);
+/// The root of `p` on `[lo, hi]`, where `p` is monotone (see the file's comment): a
+/// regula-falsi start, then at most [`NEWTON_STEPS`] safeguarded Newton steps, returning as
+/// soon as a step is below 1e-15.
+fn lad_root<const N: usize>(p: &[f64; N], lo: f64, hi: f64) -> f64 {
+    let flo = lad_ev(p, lo).0;
+    let fhi = lad_ev(p, hi).0;
+    let (bracketed, mut x) = lad_start(flo, fhi, lo, hi);
     if !bracketed {
         return x;
     }
     let neg = flo < 0.0;
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
+    let (mut lo, mut hi) = (lo, hi);
+    for _ in 0..NEWTON_STEPS {
+        let (l, h, n, done) = lad_step(lad_ev(p, x), lo, hi, x, neg);
+        if done {
+            return n;
+        }
+        (lo, hi, x) = (l, h, n);
     }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (lo, hi, x, done) = lad_step(ev(x), lo, hi, x, neg);
-    if done {
-        return x;
-    }
-    let (_, _, x, _) = lad_step(ev(x), lo, hi, x, neg);
     x
 }
 
-#[inline(always)]
-fn lad_root6(p: &[f64; 6], lo: f64, hi: f64) -> f64 {
-    lad_root(|x| lad_ev6(p, x), lo, hi)
-}
-
-#[inline(always)]
-fn lad_root7(p: &[f64; 7], lo: f64, hi: f64) -> f64 {
-    lad_root(|x| lad_ev7(p, x), lo, hi)
-}
-
-#[inline(always)]
-fn lad_root8(p: &[f64; 8], lo: f64, hi: f64) -> f64 {
-    lad_root(|x| lad_ev8(p, x), lo, hi)
-}
-
-#[inline(always)]
-fn lad_root9(p: &[f64; 9], lo: f64, hi: f64) -> f64 {
-    lad_root(|x| lad_ev9(p, x), lo, hi)
+/// One rung: the roots of `p` (`N` coefficients, `R = N - 1` pieces) from the ascending roots
+/// `c` of `p'` (`R - 1` of them), one per monotone piece `[0, c0], [c0, c1], ..., [c_last, 1]`.
+#[inline]
+fn lad_rung<const N: usize, const R: usize>(p: &[f64; N], c: &[f64]) -> [f64; R] {
+    let mut out = [0.0; R];
+    let mut lo = 0.0;
+    for (k, o) in out.iter_mut().enumerate() {
+        let hi = c.get(k).copied().unwrap_or(1.0);
+        *o = lad_root(p, lo, hi);
+        lo = hi;
+    }
+    out
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the quintic `p[0] + ... + p[5] x^5`:
 /// the closed-form roots of its quartic derivative bracket its monotone pieces.
 pub fn unit_roots_quintic(p: &[f64; 6]) -> [f64; 5] {
-    let d = [p[1], 2.0 * p[2], 3.0 * p[3], 4.0 * p[4], 5.0 * p[5]];
-    let c = lad_sort4(unit_roots_quartic(&d));
-    [
-        lad_root6(p, 0.0, c[0]),
-        lad_root6(p, c[0], c[1]),
-        lad_root6(p, c[1], c[2]),
-        lad_root6(p, c[2], c[3]),
-        lad_root6(p, c[3], 1.0),
-    ]
+    let c = lad_sort4(unit_roots_quartic(&lad_deriv(p)));
+    lad_rung(p, &c)
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the sextic `p[0] + ... + p[6] x^6`.
 pub fn unit_roots_sextic(p: &[f64; 7]) -> [f64; 6] {
-    let d = [
-        p[1],
-        2.0 * p[2],
-        3.0 * p[3],
-        4.0 * p[4],
-        5.0 * p[5],
-        6.0 * p[6],
-    ];
-    let c = unit_roots_quintic(&d);
-    [
-        lad_root7(p, 0.0, c[0]),
-        lad_root7(p, c[0], c[1]),
-        lad_root7(p, c[1], c[2]),
-        lad_root7(p, c[2], c[3]),
-        lad_root7(p, c[3], c[4]),
-        lad_root7(p, c[4], 1.0),
-    ]
+    lad_rung(p, &unit_roots_quintic(&lad_deriv(p)))
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the septic `p[0] + ... + p[7] x^7`.
 pub fn unit_roots_septic(p: &[f64; 8]) -> [f64; 7] {
-    let d = [
-        p[1],
-        2.0 * p[2],
-        3.0 * p[3],
-        4.0 * p[4],
-        5.0 * p[5],
-        6.0 * p[6],
-        7.0 * p[7],
-    ];
-    let c = unit_roots_sextic(&d);
-    [
-        lad_root8(p, 0.0, c[0]),
-        lad_root8(p, c[0], c[1]),
-        lad_root8(p, c[1], c[2]),
-        lad_root8(p, c[2], c[3]),
-        lad_root8(p, c[3], c[4]),
-        lad_root8(p, c[4], c[5]),
-        lad_root8(p, c[5], 1.0),
-    ]
+    lad_rung(p, &unit_roots_sextic(&lad_deriv(p)))
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the octic `p[0] + ... + p[8] x^8`.
 pub fn unit_roots_octic(p: &[f64; 9]) -> [f64; 8] {
-    let d = [
-        p[1],
-        2.0 * p[2],
-        3.0 * p[3],
-        4.0 * p[4],
-        5.0 * p[5],
-        6.0 * p[6],
-        7.0 * p[7],
-        8.0 * p[8],
-    ];
-    let c = unit_roots_septic(&d);
-    [
-        lad_root9(p, 0.0, c[0]),
-        lad_root9(p, c[0], c[1]),
-        lad_root9(p, c[1], c[2]),
-        lad_root9(p, c[2], c[3]),
-        lad_root9(p, c[3], c[4]),
-        lad_root9(p, c[4], c[5]),
-        lad_root9(p, c[5], c[6]),
-        lad_root9(p, c[6], 1.0),
-    ]
+    lad_rung(p, &unit_roots_septic(&lad_deriv(p)))
 }
 
 #[inline(always)]
@@ -381,25 +176,13 @@ fn lad_keep(best: (f64, f64, f64, f64), v: f64, x: f64) -> (f64, f64, f64, f64) 
 /// Extrema over [0, 1] of the septic `p[0] + ... + p[7] x^7` (the 5/9 pitch and roll, (31)):
 /// the endpoints and the roots of its degree-6 derivative from the ladder.
 pub fn extrema_septic(p: &[f64; 8]) -> Extremum {
-    let d = [
-        p[1],
-        2.0 * p[2],
-        3.0 * p[3],
-        4.0 * p[4],
-        5.0 * p[5],
-        6.0 * p[6],
-        7.0 * p[7],
-    ];
-    let c = unit_roots_sextic(&d);
+    let c = unit_roots_sextic(&lad_deriv(p));
     let v0 = p[0];
-    let b = (v0, 0.0, v0, 0.0);
-    let b = lad_keep(b, lad_ev8(p, 1.0).0, 1.0);
-    let b = lad_keep(b, lad_ev8(p, c[0]).0, c[0]);
-    let b = lad_keep(b, lad_ev8(p, c[1]).0, c[1]);
-    let b = lad_keep(b, lad_ev8(p, c[2]).0, c[2]);
-    let b = lad_keep(b, lad_ev8(p, c[3]).0, c[3]);
-    let b = lad_keep(b, lad_ev8(p, c[4]).0, c[4]);
-    let b = lad_keep(b, lad_ev8(p, c[5]).0, c[5]);
+    let mut b = (v0, 0.0, v0, 0.0);
+    b = lad_keep(b, lad_ev(p, 1.0).0, 1.0);
+    for x in c {
+        b = lad_keep(b, lad_ev(p, x).0, x);
+    }
     Extremum {
         min: b.0,
         at_min: b.1,
