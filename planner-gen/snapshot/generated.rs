@@ -1409,40 +1409,20 @@ pub const GAUSS_LEGENDRE: [(f64, f64); 24] = [
     (0.9873642779856547f64, 0.014265694314466906f64),
     (0.9975936099985107f64, 0.006170614899993667f64),
 ];
-/// Real roots in [0, 1] of polynomials of degree 5: Bernstein subdivision (Descartes' rule) to depth 10, then 24 bracketed Newton steps per root.
+/// Real roots in [0, 1] of polynomials of degree 5: Bernstein subdivision (Descartes' rule) and bracketed Newton, `crate::poly::bernstein`.
 pub mod bern5 {
+    use crate::poly::bernstein;
     /// Roots found, in no particular order.
-    #[derive(Clone, Copy, Debug)]
-    pub struct Roots {
-        /// `r[..len]` are the roots (and candidates of unresolved cells).
-        pub r: [f64; 10],
-        /// Number of entries in use.
-        pub len: usize,
-        /// Right end of the rightmost cell left with two or more sign variations at
-        /// the deepest level (`-1` if none): roots may hide anywhere in such a cell.
-        pub unresolved_hi: f64,
-    }
-    impl Roots {
-        #[inline(always)]
-        fn push(&mut self, x: f64) {
-            if let Some(slot) = self.r.get_mut(self.len) {
-                *slot = x;
-                self.len += 1;
-            }
-        }
-    }
-    /// Bernstein coefficients on [0, 1] of the power-form polynomial `a`.
-    #[inline(always)]
-    pub fn to_bernstein(a: &[f64; 6]) -> [f64; 6] {
-        [
-            a[0],
-            a[0] + 0.2f64 * a[1],
-            a[0] + 0.4f64 * a[1] + 0.1f64 * a[2],
-            a[0] + 0.6f64 * a[1] + 0.3f64 * a[2] + 0.1f64 * a[3],
-            a[0] + 0.8f64 * a[1] + 0.6f64 * a[2] + 0.4f64 * a[3] + 0.2f64 * a[4],
-            a[0] + a[1] + a[2] + a[3] + a[4] + a[5],
-        ]
-    }
+    pub type Roots = bernstein::Roots<10>;
+    /// `TO_BERNSTEIN[j][k] = binom(j, k) / binom(n, k)` (`k <= j`).
+    const TO_BERNSTEIN: [[f64; 6]; 6] = [
+        [1.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64],
+        [1.0f64, 0.2f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64],
+        [1.0f64, 0.4f64, 0.1f64, 0.0f64, 0.0f64, 0.0f64],
+        [1.0f64, 0.6f64, 0.3f64, 0.1f64, 0.0f64, 0.0f64],
+        [1.0f64, 0.8f64, 0.6f64, 0.4f64, 0.2f64, 0.0f64],
+        [1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64],
+    ];
     /// de Casteljau halving at 1/2: the Bernstein coefficients on both halves.
     #[inline(always)]
     fn split(b: &[f64; 6]) -> ([f64; 6], [f64; 6]) {
@@ -1469,1035 +1449,90 @@ pub mod bern5 {
         let l5_0 = 0.5 * (l4_0 + l4_1);
         ([l0_0, l1_0, l2_0, l3_0, l4_0, l5_0], [l5_0, l4_1, l3_2, l2_3, l1_4, l0_5])
     }
-    /// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
-    #[inline(always)]
-    fn variations(b: &[f64; 6]) -> (u32, bool) {
-        let mut v = 0u32;
-        let mut last = 0.0f64;
-        let mut first_pos = false;
-        if b[0] != 0.0 {
-            if last != 0.0 && ((b[0] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[0] > 0.0;
-            }
-            last = b[0];
-        }
-        if b[1] != 0.0 {
-            if last != 0.0 && ((b[1] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[1] > 0.0;
-            }
-            last = b[1];
-        }
-        if b[2] != 0.0 {
-            if last != 0.0 && ((b[2] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[2] > 0.0;
-            }
-            last = b[2];
-        }
-        if b[3] != 0.0 {
-            if last != 0.0 && ((b[3] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[3] > 0.0;
-            }
-            last = b[3];
-        }
-        if b[4] != 0.0 {
-            if last != 0.0 && ((b[4] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[4] > 0.0;
-            }
-            last = b[4];
-        }
-        if b[5] != 0.0 {
-            if last != 0.0 && ((b[5] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[5] > 0.0;
-            }
-        }
-        (v, first_pos)
-    }
-    #[inline(always)]
-    fn fd(a: &[f64; 6], x: f64) -> (f64, f64) {
-        let mut f = a[5];
-        let mut d = 0.0f64;
-        d = d * x + f;
-        f = f * x + a[4];
-        d = d * x + f;
-        f = f * x + a[3];
-        d = d * x + f;
-        f = f * x + a[2];
-        d = d * x + f;
-        f = f * x + a[1];
-        d = d * x + f;
-        f = f * x + a[0];
-        (f, d)
-    }
-    /// Bracketed Newton in `[lo, hi]`, where the polynomial has the sign `pos_at_lo`
-    /// just right of `lo`.
-    #[inline(always)]
-    fn solve(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
-        let mut t = 0.5 * 5.0f64;
-        let mut last_i = -1.0f64;
-        let mut last_b = 0.0f64;
-        if b[0] != 0.0 {
-            if last_i >= 0.0 && ((b[0] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (0.0f64 - last_i) * (last_b / (last_b - b[0]));
-            }
-            last_i = 0.0f64;
-            last_b = b[0];
-        }
-        if b[1] != 0.0 {
-            if last_i >= 0.0 && ((b[1] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (1.0f64 - last_i) * (last_b / (last_b - b[1]));
-            }
-            last_i = 1.0f64;
-            last_b = b[1];
-        }
-        if b[2] != 0.0 {
-            if last_i >= 0.0 && ((b[2] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (2.0f64 - last_i) * (last_b / (last_b - b[2]));
-            }
-            last_i = 2.0f64;
-            last_b = b[2];
-        }
-        if b[3] != 0.0 {
-            if last_i >= 0.0 && ((b[3] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (3.0f64 - last_i) * (last_b / (last_b - b[3]));
-            }
-            last_i = 3.0f64;
-            last_b = b[3];
-        }
-        if b[4] != 0.0 {
-            if last_i >= 0.0 && ((b[4] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (4.0f64 - last_i) * (last_b / (last_b - b[4]));
-            }
-            last_i = 4.0f64;
-            last_b = b[4];
-        }
-        if b[5] != 0.0 {
-            if last_i >= 0.0 && ((b[5] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (5.0f64 - last_i) * (last_b / (last_b - b[5]));
-            }
-        }
-        let (mut lo, mut hi) = (lo, hi);
-        let x = lo + (hi - lo) * (t / 5.0f64);
-        let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
-        let mut done = false;
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        let _ = done;
-        x
-    }
-    fn cell0(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell1(a, &l, lo, mid, out);
-        cell1(a, &r, mid, hi, out);
-    }
-    fn cell1(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell2(a, &l, lo, mid, out);
-        cell2(a, &r, mid, hi, out);
-    }
-    fn cell2(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell3(a, &l, lo, mid, out);
-        cell3(a, &r, mid, hi, out);
-    }
-    fn cell3(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell4(a, &l, lo, mid, out);
-        cell4(a, &r, mid, hi, out);
-    }
-    fn cell4(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell5(a, &l, lo, mid, out);
-        cell5(a, &r, mid, hi, out);
-    }
-    fn cell5(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell6(a, &l, lo, mid, out);
-        cell6(a, &r, mid, hi, out);
-    }
-    fn cell6(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell7(a, &l, lo, mid, out);
-        cell7(a, &r, mid, hi, out);
-    }
-    fn cell7(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell8(a, &l, lo, mid, out);
-        cell8(a, &r, mid, hi, out);
-    }
-    fn cell8(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell9(a, &l, lo, mid, out);
-        cell9(a, &r, mid, hi, out);
-    }
-    fn cell9(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[5] == 0.0 {
-            out.push(mid);
-        }
-        cell10(a, &l, lo, mid, out);
-        cell10(a, &r, mid, hi, out);
-    }
-    fn cell10(a: &[f64; 6], b: &[f64; 6], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        out.push(solve(a, b, lo, hi, pos));
-        if hi > out.unresolved_hi {
-            out.unresolved_hi = hi;
-        }
-    }
-    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1] (see the module).
+    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1]. Never inlined: its
+    /// stack of cells is live only during the call.
+    #[inline(never)]
     pub fn unit_roots(a: &[f64; 6]) -> Roots {
-        let mut out = Roots {
-            r: [0.0; 10],
-            len: 0,
-            unresolved_hi: -1.0,
-        };
-        let b = to_bernstein(a);
-        cell0(a, &b, 0.0, 1.0, &mut out);
-        out
+        bernstein::unit_roots(a, &TO_BERNSTEIN, split)
     }
 }
-/// Real roots in [0, 1] of polynomials of degree 8: Bernstein subdivision (Descartes' rule) to depth 10, then 24 bracketed Newton steps per root.
+/// Real roots in [0, 1] of polynomials of degree 8: Bernstein subdivision (Descartes' rule) and bracketed Newton, `crate::poly::bernstein`.
 pub mod bern8 {
+    use crate::poly::bernstein;
     /// Roots found, in no particular order.
-    #[derive(Clone, Copy, Debug)]
-    pub struct Roots {
-        /// `r[..len]` are the roots (and candidates of unresolved cells).
-        pub r: [f64; 16],
-        /// Number of entries in use.
-        pub len: usize,
-        /// Right end of the rightmost cell left with two or more sign variations at
-        /// the deepest level (`-1` if none): roots may hide anywhere in such a cell.
-        pub unresolved_hi: f64,
-    }
-    impl Roots {
-        #[inline(always)]
-        fn push(&mut self, x: f64) {
-            if let Some(slot) = self.r.get_mut(self.len) {
-                *slot = x;
-                self.len += 1;
-            }
-        }
-    }
-    /// Bernstein coefficients on [0, 1] of the power-form polynomial `a`.
-    #[inline(always)]
-    pub fn to_bernstein(a: &[f64; 9]) -> [f64; 9] {
+    pub type Roots = bernstein::Roots<16>;
+    /// `TO_BERNSTEIN[j][k] = binom(j, k) / binom(n, k)` (`k <= j`).
+    const TO_BERNSTEIN: [[f64; 9]; 9] = [
+        [1.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64],
+        [1.0f64, 0.125f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64],
         [
-            a[0],
-            a[0] + 0.125f64 * a[1],
-            a[0] + 0.25f64 * a[1] + 0.03571428571428571f64 * a[2],
-            a[0] + 0.375f64 * a[1] + 0.10714285714285714f64 * a[2]
-                + 0.017857142857142856f64 * a[3],
-            a[0] + 0.5f64 * a[1] + 0.21428571428571427f64 * a[2]
-                + 0.07142857142857142f64 * a[3] + 0.014285714285714285f64 * a[4],
-            a[0] + 0.625f64 * a[1] + 0.35714285714285715f64 * a[2]
-                + 0.17857142857142858f64 * a[3] + 0.07142857142857142f64 * a[4]
-                + 0.017857142857142856f64 * a[5],
-            a[0] + 0.75f64 * a[1] + 0.5357142857142857f64 * a[2]
-                + 0.35714285714285715f64 * a[3] + 0.21428571428571427f64 * a[4]
-                + 0.10714285714285714f64 * a[5] + 0.03571428571428571f64 * a[6],
-            a[0] + 0.875f64 * a[1] + 0.75f64 * a[2] + 0.625f64 * a[3] + 0.5f64 * a[4]
-                + 0.375f64 * a[5] + 0.25f64 * a[6] + 0.125f64 * a[7],
-            a[0] + a[1] + a[2] + a[3] + a[4] + a[5] + a[6] + a[7] + a[8],
-        ]
-    }
+            1.0f64,
+            0.25f64,
+            0.03571428571428571f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.375f64,
+            0.10714285714285714f64,
+            0.017857142857142856f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.5f64,
+            0.21428571428571427f64,
+            0.07142857142857142f64,
+            0.014285714285714285f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.625f64,
+            0.35714285714285715f64,
+            0.17857142857142858f64,
+            0.07142857142857142f64,
+            0.017857142857142856f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.75f64,
+            0.5357142857142857f64,
+            0.35714285714285715f64,
+            0.21428571428571427f64,
+            0.10714285714285714f64,
+            0.03571428571428571f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.875f64,
+            0.75f64,
+            0.625f64,
+            0.5f64,
+            0.375f64,
+            0.25f64,
+            0.125f64,
+            0.0f64,
+        ],
+        [1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64, 1.0f64],
+    ];
     /// de Casteljau halving at 1/2: the Bernstein coefficients on both halves.
     #[inline(always)]
     fn split(b: &[f64; 9]) -> ([f64; 9], [f64; 9]) {
@@ -2551,1125 +1586,276 @@ pub mod bern8 {
             [l8_0, l7_1, l6_2, l5_3, l4_4, l3_5, l2_6, l1_7, l0_8],
         )
     }
-    /// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
-    #[inline(always)]
-    fn variations(b: &[f64; 9]) -> (u32, bool) {
-        let mut v = 0u32;
-        let mut last = 0.0f64;
-        let mut first_pos = false;
-        if b[0] != 0.0 {
-            if last != 0.0 && ((b[0] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[0] > 0.0;
-            }
-            last = b[0];
-        }
-        if b[1] != 0.0 {
-            if last != 0.0 && ((b[1] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[1] > 0.0;
-            }
-            last = b[1];
-        }
-        if b[2] != 0.0 {
-            if last != 0.0 && ((b[2] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[2] > 0.0;
-            }
-            last = b[2];
-        }
-        if b[3] != 0.0 {
-            if last != 0.0 && ((b[3] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[3] > 0.0;
-            }
-            last = b[3];
-        }
-        if b[4] != 0.0 {
-            if last != 0.0 && ((b[4] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[4] > 0.0;
-            }
-            last = b[4];
-        }
-        if b[5] != 0.0 {
-            if last != 0.0 && ((b[5] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[5] > 0.0;
-            }
-            last = b[5];
-        }
-        if b[6] != 0.0 {
-            if last != 0.0 && ((b[6] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[6] > 0.0;
-            }
-            last = b[6];
-        }
-        if b[7] != 0.0 {
-            if last != 0.0 && ((b[7] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[7] > 0.0;
-            }
-            last = b[7];
-        }
-        if b[8] != 0.0 {
-            if last != 0.0 && ((b[8] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[8] > 0.0;
-            }
-        }
-        (v, first_pos)
-    }
-    #[inline(always)]
-    fn fd(a: &[f64; 9], x: f64) -> (f64, f64) {
-        let mut f = a[8];
-        let mut d = 0.0f64;
-        d = d * x + f;
-        f = f * x + a[7];
-        d = d * x + f;
-        f = f * x + a[6];
-        d = d * x + f;
-        f = f * x + a[5];
-        d = d * x + f;
-        f = f * x + a[4];
-        d = d * x + f;
-        f = f * x + a[3];
-        d = d * x + f;
-        f = f * x + a[2];
-        d = d * x + f;
-        f = f * x + a[1];
-        d = d * x + f;
-        f = f * x + a[0];
-        (f, d)
-    }
-    /// Bracketed Newton in `[lo, hi]`, where the polynomial has the sign `pos_at_lo`
-    /// just right of `lo`.
-    #[inline(always)]
-    fn solve(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
-        let mut t = 0.5 * 8.0f64;
-        let mut last_i = -1.0f64;
-        let mut last_b = 0.0f64;
-        if b[0] != 0.0 {
-            if last_i >= 0.0 && ((b[0] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (0.0f64 - last_i) * (last_b / (last_b - b[0]));
-            }
-            last_i = 0.0f64;
-            last_b = b[0];
-        }
-        if b[1] != 0.0 {
-            if last_i >= 0.0 && ((b[1] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (1.0f64 - last_i) * (last_b / (last_b - b[1]));
-            }
-            last_i = 1.0f64;
-            last_b = b[1];
-        }
-        if b[2] != 0.0 {
-            if last_i >= 0.0 && ((b[2] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (2.0f64 - last_i) * (last_b / (last_b - b[2]));
-            }
-            last_i = 2.0f64;
-            last_b = b[2];
-        }
-        if b[3] != 0.0 {
-            if last_i >= 0.0 && ((b[3] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (3.0f64 - last_i) * (last_b / (last_b - b[3]));
-            }
-            last_i = 3.0f64;
-            last_b = b[3];
-        }
-        if b[4] != 0.0 {
-            if last_i >= 0.0 && ((b[4] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (4.0f64 - last_i) * (last_b / (last_b - b[4]));
-            }
-            last_i = 4.0f64;
-            last_b = b[4];
-        }
-        if b[5] != 0.0 {
-            if last_i >= 0.0 && ((b[5] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (5.0f64 - last_i) * (last_b / (last_b - b[5]));
-            }
-            last_i = 5.0f64;
-            last_b = b[5];
-        }
-        if b[6] != 0.0 {
-            if last_i >= 0.0 && ((b[6] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (6.0f64 - last_i) * (last_b / (last_b - b[6]));
-            }
-            last_i = 6.0f64;
-            last_b = b[6];
-        }
-        if b[7] != 0.0 {
-            if last_i >= 0.0 && ((b[7] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (7.0f64 - last_i) * (last_b / (last_b - b[7]));
-            }
-            last_i = 7.0f64;
-            last_b = b[7];
-        }
-        if b[8] != 0.0 {
-            if last_i >= 0.0 && ((b[8] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (8.0f64 - last_i) * (last_b / (last_b - b[8]));
-            }
-        }
-        let (mut lo, mut hi) = (lo, hi);
-        let x = lo + (hi - lo) * (t / 8.0f64);
-        let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
-        let mut done = false;
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        let _ = done;
-        x
-    }
-    fn cell0(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell1(a, &l, lo, mid, out);
-        cell1(a, &r, mid, hi, out);
-    }
-    fn cell1(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell2(a, &l, lo, mid, out);
-        cell2(a, &r, mid, hi, out);
-    }
-    fn cell2(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell3(a, &l, lo, mid, out);
-        cell3(a, &r, mid, hi, out);
-    }
-    fn cell3(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell4(a, &l, lo, mid, out);
-        cell4(a, &r, mid, hi, out);
-    }
-    fn cell4(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell5(a, &l, lo, mid, out);
-        cell5(a, &r, mid, hi, out);
-    }
-    fn cell5(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell6(a, &l, lo, mid, out);
-        cell6(a, &r, mid, hi, out);
-    }
-    fn cell6(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell7(a, &l, lo, mid, out);
-        cell7(a, &r, mid, hi, out);
-    }
-    fn cell7(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell8(a, &l, lo, mid, out);
-        cell8(a, &r, mid, hi, out);
-    }
-    fn cell8(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell9(a, &l, lo, mid, out);
-        cell9(a, &r, mid, hi, out);
-    }
-    fn cell9(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[8] == 0.0 {
-            out.push(mid);
-        }
-        cell10(a, &l, lo, mid, out);
-        cell10(a, &r, mid, hi, out);
-    }
-    fn cell10(a: &[f64; 9], b: &[f64; 9], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        out.push(solve(a, b, lo, hi, pos));
-        if hi > out.unresolved_hi {
-            out.unresolved_hi = hi;
-        }
-    }
-    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1] (see the module).
+    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1]. Never inlined: its
+    /// stack of cells is live only during the call.
+    #[inline(never)]
     pub fn unit_roots(a: &[f64; 9]) -> Roots {
-        let mut out = Roots {
-            r: [0.0; 16],
-            len: 0,
-            unresolved_hi: -1.0,
-        };
-        let b = to_bernstein(a);
-        cell0(a, &b, 0.0, 1.0, &mut out);
-        out
+        bernstein::unit_roots(a, &TO_BERNSTEIN, split)
     }
 }
-/// Real roots in [0, 1] of polynomials of degree 14: Bernstein subdivision (Descartes' rule) to depth 10, then 24 bracketed Newton steps per root.
+/// Real roots in [0, 1] of polynomials of degree 14: Bernstein subdivision (Descartes' rule) and bracketed Newton, `crate::poly::bernstein`.
 pub mod bern14 {
+    use crate::poly::bernstein;
     /// Roots found, in no particular order.
-    #[derive(Clone, Copy, Debug)]
-    pub struct Roots {
-        /// `r[..len]` are the roots (and candidates of unresolved cells).
-        pub r: [f64; 28],
-        /// Number of entries in use.
-        pub len: usize,
-        /// Right end of the rightmost cell left with two or more sign variations at
-        /// the deepest level (`-1` if none): roots may hide anywhere in such a cell.
-        pub unresolved_hi: f64,
-    }
-    impl Roots {
-        #[inline(always)]
-        fn push(&mut self, x: f64) {
-            if let Some(slot) = self.r.get_mut(self.len) {
-                *slot = x;
-                self.len += 1;
-            }
-        }
-    }
-    /// Bernstein coefficients on [0, 1] of the power-form polynomial `a`.
-    #[inline(always)]
-    pub fn to_bernstein(a: &[f64; 15]) -> [f64; 15] {
+    pub type Roots = bernstein::Roots<28>;
+    /// `TO_BERNSTEIN[j][k] = binom(j, k) / binom(n, k)` (`k <= j`).
+    const TO_BERNSTEIN: [[f64; 15]; 15] = [
         [
-            a[0],
-            a[0] + 0.07142857142857142f64 * a[1],
-            a[0] + 0.14285714285714285f64 * a[1] + 0.01098901098901099f64 * a[2],
-            a[0] + 0.21428571428571427f64 * a[1] + 0.03296703296703297f64 * a[2]
-                + 0.0027472527472527475f64 * a[3],
-            a[0] + 0.2857142857142857f64 * a[1] + 0.06593406593406594f64 * a[2]
-                + 0.01098901098901099f64 * a[3] + 0.000999000999000999f64 * a[4],
-            a[0] + 0.35714285714285715f64 * a[1] + 0.10989010989010989f64 * a[2]
-                + 0.027472527472527472f64 * a[3] + 0.004995004995004995f64 * a[4]
-                + 0.0004995004995004995f64 * a[5],
-            a[0] + 0.42857142857142855f64 * a[1] + 0.16483516483516483f64 * a[2]
-                + 0.054945054945054944f64 * a[3] + 0.014985014985014986f64 * a[4]
-                + 0.002997002997002997f64 * a[5] + 0.000333000333000333f64 * a[6],
-            a[0] + 0.5f64 * a[1] + 0.23076923076923078f64 * a[2]
-                + 0.09615384615384616f64 * a[3] + 0.03496503496503497f64 * a[4]
-                + 0.01048951048951049f64 * a[5] + 0.002331002331002331f64 * a[6]
-                + 0.0002913752913752914f64 * a[7],
-            a[0] + 0.5714285714285714f64 * a[1] + 0.3076923076923077f64 * a[2]
-                + 0.15384615384615385f64 * a[3] + 0.06993006993006994f64 * a[4]
-                + 0.027972027972027972f64 * a[5] + 0.009324009324009324f64 * a[6]
-                + 0.002331002331002331f64 * a[7] + 0.000333000333000333f64 * a[8],
-            a[0] + 0.6428571428571429f64 * a[1] + 0.3956043956043956f64 * a[2]
-                + 0.23076923076923078f64 * a[3] + 0.1258741258741259f64 * a[4]
-                + 0.06293706293706294f64 * a[5] + 0.027972027972027972f64 * a[6]
-                + 0.01048951048951049f64 * a[7] + 0.002997002997002997f64 * a[8]
-                + 0.0004995004995004995f64 * a[9],
-            a[0] + 0.7142857142857143f64 * a[1] + 0.4945054945054945f64 * a[2]
-                + 0.32967032967032966f64 * a[3] + 0.2097902097902098f64 * a[4]
-                + 0.1258741258741259f64 * a[5] + 0.06993006993006994f64 * a[6]
-                + 0.03496503496503497f64 * a[7] + 0.014985014985014986f64 * a[8]
-                + 0.004995004995004995f64 * a[9] + 0.000999000999000999f64 * a[10],
-            a[0] + 0.7857142857142857f64 * a[1] + 0.6043956043956044f64 * a[2]
-                + 0.4532967032967033f64 * a[3] + 0.32967032967032966f64 * a[4]
-                + 0.23076923076923078f64 * a[5] + 0.15384615384615385f64 * a[6]
-                + 0.09615384615384616f64 * a[7] + 0.054945054945054944f64 * a[8]
-                + 0.027472527472527472f64 * a[9] + 0.01098901098901099f64 * a[10]
-                + 0.0027472527472527475f64 * a[11],
-            a[0] + 0.8571428571428571f64 * a[1] + 0.7252747252747253f64 * a[2]
-                + 0.6043956043956044f64 * a[3] + 0.4945054945054945f64 * a[4]
-                + 0.3956043956043956f64 * a[5] + 0.3076923076923077f64 * a[6]
-                + 0.23076923076923078f64 * a[7] + 0.16483516483516483f64 * a[8]
-                + 0.10989010989010989f64 * a[9] + 0.06593406593406594f64 * a[10]
-                + 0.03296703296703297f64 * a[11] + 0.01098901098901099f64 * a[12],
-            a[0] + 0.9285714285714286f64 * a[1] + 0.8571428571428571f64 * a[2]
-                + 0.7857142857142857f64 * a[3] + 0.7142857142857143f64 * a[4]
-                + 0.6428571428571429f64 * a[5] + 0.5714285714285714f64 * a[6]
-                + 0.5f64 * a[7] + 0.42857142857142855f64 * a[8]
-                + 0.35714285714285715f64 * a[9] + 0.2857142857142857f64 * a[10]
-                + 0.21428571428571427f64 * a[11] + 0.14285714285714285f64 * a[12]
-                + 0.07142857142857142f64 * a[13],
-            a[0] + a[1] + a[2] + a[3] + a[4] + a[5] + a[6] + a[7] + a[8] + a[9] + a[10]
-                + a[11] + a[12] + a[13] + a[14],
-        ]
-    }
+            1.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.07142857142857142f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.14285714285714285f64,
+            0.01098901098901099f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.21428571428571427f64,
+            0.03296703296703297f64,
+            0.0027472527472527475f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.2857142857142857f64,
+            0.06593406593406594f64,
+            0.01098901098901099f64,
+            0.000999000999000999f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.35714285714285715f64,
+            0.10989010989010989f64,
+            0.027472527472527472f64,
+            0.004995004995004995f64,
+            0.0004995004995004995f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.42857142857142855f64,
+            0.16483516483516483f64,
+            0.054945054945054944f64,
+            0.014985014985014986f64,
+            0.002997002997002997f64,
+            0.000333000333000333f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.5f64,
+            0.23076923076923078f64,
+            0.09615384615384616f64,
+            0.03496503496503497f64,
+            0.01048951048951049f64,
+            0.002331002331002331f64,
+            0.0002913752913752914f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.5714285714285714f64,
+            0.3076923076923077f64,
+            0.15384615384615385f64,
+            0.06993006993006994f64,
+            0.027972027972027972f64,
+            0.009324009324009324f64,
+            0.002331002331002331f64,
+            0.000333000333000333f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.6428571428571429f64,
+            0.3956043956043956f64,
+            0.23076923076923078f64,
+            0.1258741258741259f64,
+            0.06293706293706294f64,
+            0.027972027972027972f64,
+            0.01048951048951049f64,
+            0.002997002997002997f64,
+            0.0004995004995004995f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.7142857142857143f64,
+            0.4945054945054945f64,
+            0.32967032967032966f64,
+            0.2097902097902098f64,
+            0.1258741258741259f64,
+            0.06993006993006994f64,
+            0.03496503496503497f64,
+            0.014985014985014986f64,
+            0.004995004995004995f64,
+            0.000999000999000999f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.7857142857142857f64,
+            0.6043956043956044f64,
+            0.4532967032967033f64,
+            0.32967032967032966f64,
+            0.23076923076923078f64,
+            0.15384615384615385f64,
+            0.09615384615384616f64,
+            0.054945054945054944f64,
+            0.027472527472527472f64,
+            0.01098901098901099f64,
+            0.0027472527472527475f64,
+            0.0f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.8571428571428571f64,
+            0.7252747252747253f64,
+            0.6043956043956044f64,
+            0.4945054945054945f64,
+            0.3956043956043956f64,
+            0.3076923076923077f64,
+            0.23076923076923078f64,
+            0.16483516483516483f64,
+            0.10989010989010989f64,
+            0.06593406593406594f64,
+            0.03296703296703297f64,
+            0.01098901098901099f64,
+            0.0f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            0.9285714285714286f64,
+            0.8571428571428571f64,
+            0.7857142857142857f64,
+            0.7142857142857143f64,
+            0.6428571428571429f64,
+            0.5714285714285714f64,
+            0.5f64,
+            0.42857142857142855f64,
+            0.35714285714285715f64,
+            0.2857142857142857f64,
+            0.21428571428571427f64,
+            0.14285714285714285f64,
+            0.07142857142857142f64,
+            0.0f64,
+        ],
+        [
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+            1.0f64,
+        ],
+    ];
     /// de Casteljau halving at 1/2: the Bernstein coefficients on both halves.
     #[inline(always)]
     fn split(b: &[f64; 15]) -> ([f64; 15], [f64; 15]) {
@@ -3830,1151 +2016,11 @@ pub mod bern14 {
             ],
         )
     }
-    /// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
-    #[inline(always)]
-    fn variations(b: &[f64; 15]) -> (u32, bool) {
-        let mut v = 0u32;
-        let mut last = 0.0f64;
-        let mut first_pos = false;
-        if b[0] != 0.0 {
-            if last != 0.0 && ((b[0] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[0] > 0.0;
-            }
-            last = b[0];
-        }
-        if b[1] != 0.0 {
-            if last != 0.0 && ((b[1] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[1] > 0.0;
-            }
-            last = b[1];
-        }
-        if b[2] != 0.0 {
-            if last != 0.0 && ((b[2] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[2] > 0.0;
-            }
-            last = b[2];
-        }
-        if b[3] != 0.0 {
-            if last != 0.0 && ((b[3] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[3] > 0.0;
-            }
-            last = b[3];
-        }
-        if b[4] != 0.0 {
-            if last != 0.0 && ((b[4] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[4] > 0.0;
-            }
-            last = b[4];
-        }
-        if b[5] != 0.0 {
-            if last != 0.0 && ((b[5] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[5] > 0.0;
-            }
-            last = b[5];
-        }
-        if b[6] != 0.0 {
-            if last != 0.0 && ((b[6] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[6] > 0.0;
-            }
-            last = b[6];
-        }
-        if b[7] != 0.0 {
-            if last != 0.0 && ((b[7] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[7] > 0.0;
-            }
-            last = b[7];
-        }
-        if b[8] != 0.0 {
-            if last != 0.0 && ((b[8] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[8] > 0.0;
-            }
-            last = b[8];
-        }
-        if b[9] != 0.0 {
-            if last != 0.0 && ((b[9] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[9] > 0.0;
-            }
-            last = b[9];
-        }
-        if b[10] != 0.0 {
-            if last != 0.0 && ((b[10] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[10] > 0.0;
-            }
-            last = b[10];
-        }
-        if b[11] != 0.0 {
-            if last != 0.0 && ((b[11] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[11] > 0.0;
-            }
-            last = b[11];
-        }
-        if b[12] != 0.0 {
-            if last != 0.0 && ((b[12] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[12] > 0.0;
-            }
-            last = b[12];
-        }
-        if b[13] != 0.0 {
-            if last != 0.0 && ((b[13] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[13] > 0.0;
-            }
-            last = b[13];
-        }
-        if b[14] != 0.0 {
-            if last != 0.0 && ((b[14] > 0.0) != (last > 0.0)) {
-                v += 1;
-            }
-            if last == 0.0 {
-                first_pos = b[14] > 0.0;
-            }
-        }
-        (v, first_pos)
-    }
-    #[inline(always)]
-    fn fd(a: &[f64; 15], x: f64) -> (f64, f64) {
-        let mut f = a[14];
-        let mut d = 0.0f64;
-        d = d * x + f;
-        f = f * x + a[13];
-        d = d * x + f;
-        f = f * x + a[12];
-        d = d * x + f;
-        f = f * x + a[11];
-        d = d * x + f;
-        f = f * x + a[10];
-        d = d * x + f;
-        f = f * x + a[9];
-        d = d * x + f;
-        f = f * x + a[8];
-        d = d * x + f;
-        f = f * x + a[7];
-        d = d * x + f;
-        f = f * x + a[6];
-        d = d * x + f;
-        f = f * x + a[5];
-        d = d * x + f;
-        f = f * x + a[4];
-        d = d * x + f;
-        f = f * x + a[3];
-        d = d * x + f;
-        f = f * x + a[2];
-        d = d * x + f;
-        f = f * x + a[1];
-        d = d * x + f;
-        f = f * x + a[0];
-        (f, d)
-    }
-    /// Bracketed Newton in `[lo, hi]`, where the polynomial has the sign `pos_at_lo`
-    /// just right of `lo`.
-    #[inline(always)]
-    fn solve(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
-        let mut t = 0.5 * 14.0f64;
-        let mut last_i = -1.0f64;
-        let mut last_b = 0.0f64;
-        if b[0] != 0.0 {
-            if last_i >= 0.0 && ((b[0] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (0.0f64 - last_i) * (last_b / (last_b - b[0]));
-            }
-            last_i = 0.0f64;
-            last_b = b[0];
-        }
-        if b[1] != 0.0 {
-            if last_i >= 0.0 && ((b[1] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (1.0f64 - last_i) * (last_b / (last_b - b[1]));
-            }
-            last_i = 1.0f64;
-            last_b = b[1];
-        }
-        if b[2] != 0.0 {
-            if last_i >= 0.0 && ((b[2] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (2.0f64 - last_i) * (last_b / (last_b - b[2]));
-            }
-            last_i = 2.0f64;
-            last_b = b[2];
-        }
-        if b[3] != 0.0 {
-            if last_i >= 0.0 && ((b[3] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (3.0f64 - last_i) * (last_b / (last_b - b[3]));
-            }
-            last_i = 3.0f64;
-            last_b = b[3];
-        }
-        if b[4] != 0.0 {
-            if last_i >= 0.0 && ((b[4] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (4.0f64 - last_i) * (last_b / (last_b - b[4]));
-            }
-            last_i = 4.0f64;
-            last_b = b[4];
-        }
-        if b[5] != 0.0 {
-            if last_i >= 0.0 && ((b[5] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (5.0f64 - last_i) * (last_b / (last_b - b[5]));
-            }
-            last_i = 5.0f64;
-            last_b = b[5];
-        }
-        if b[6] != 0.0 {
-            if last_i >= 0.0 && ((b[6] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (6.0f64 - last_i) * (last_b / (last_b - b[6]));
-            }
-            last_i = 6.0f64;
-            last_b = b[6];
-        }
-        if b[7] != 0.0 {
-            if last_i >= 0.0 && ((b[7] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (7.0f64 - last_i) * (last_b / (last_b - b[7]));
-            }
-            last_i = 7.0f64;
-            last_b = b[7];
-        }
-        if b[8] != 0.0 {
-            if last_i >= 0.0 && ((b[8] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (8.0f64 - last_i) * (last_b / (last_b - b[8]));
-            }
-            last_i = 8.0f64;
-            last_b = b[8];
-        }
-        if b[9] != 0.0 {
-            if last_i >= 0.0 && ((b[9] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (9.0f64 - last_i) * (last_b / (last_b - b[9]));
-            }
-            last_i = 9.0f64;
-            last_b = b[9];
-        }
-        if b[10] != 0.0 {
-            if last_i >= 0.0 && ((b[10] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (10.0f64 - last_i) * (last_b / (last_b - b[10]));
-            }
-            last_i = 10.0f64;
-            last_b = b[10];
-        }
-        if b[11] != 0.0 {
-            if last_i >= 0.0 && ((b[11] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (11.0f64 - last_i) * (last_b / (last_b - b[11]));
-            }
-            last_i = 11.0f64;
-            last_b = b[11];
-        }
-        if b[12] != 0.0 {
-            if last_i >= 0.0 && ((b[12] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (12.0f64 - last_i) * (last_b / (last_b - b[12]));
-            }
-            last_i = 12.0f64;
-            last_b = b[12];
-        }
-        if b[13] != 0.0 {
-            if last_i >= 0.0 && ((b[13] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (13.0f64 - last_i) * (last_b / (last_b - b[13]));
-            }
-            last_i = 13.0f64;
-            last_b = b[13];
-        }
-        if b[14] != 0.0 {
-            if last_i >= 0.0 && ((b[14] > 0.0) != (last_b > 0.0)) {
-                t = last_i + (14.0f64 - last_i) * (last_b / (last_b - b[14]));
-            }
-        }
-        let (mut lo, mut hi) = (lo, hi);
-        let x = lo + (hi - lo) * (t / 14.0f64);
-        let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
-        let mut done = false;
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        if !done {
-            let (f, d) = fd(a, x);
-            if f == 0.0 {
-                done = true;
-            } else {
-                if (f > 0.0) == pos_at_lo {
-                    lo = x;
-                } else {
-                    hi = x;
-                }
-                let step = f / d;
-                if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x)
-                    || hi - lo <= 4.0 * f64::EPSILON
-                {
-                    done = true;
-                }
-                let xn = x - step;
-                let xn = if done {
-                    x
-                } else if xn > lo && xn < hi {
-                    xn
-                } else {
-                    0.5 * (lo + hi)
-                };
-                x = xn;
-            }
-        }
-        let _ = done;
-        x
-    }
-    fn cell0(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell1(a, &l, lo, mid, out);
-        cell1(a, &r, mid, hi, out);
-    }
-    fn cell1(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell2(a, &l, lo, mid, out);
-        cell2(a, &r, mid, hi, out);
-    }
-    fn cell2(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell3(a, &l, lo, mid, out);
-        cell3(a, &r, mid, hi, out);
-    }
-    fn cell3(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell4(a, &l, lo, mid, out);
-        cell4(a, &r, mid, hi, out);
-    }
-    fn cell4(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell5(a, &l, lo, mid, out);
-        cell5(a, &r, mid, hi, out);
-    }
-    fn cell5(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell6(a, &l, lo, mid, out);
-        cell6(a, &r, mid, hi, out);
-    }
-    fn cell6(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell7(a, &l, lo, mid, out);
-        cell7(a, &r, mid, hi, out);
-    }
-    fn cell7(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell8(a, &l, lo, mid, out);
-        cell8(a, &r, mid, hi, out);
-    }
-    fn cell8(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell9(a, &l, lo, mid, out);
-        cell9(a, &r, mid, hi, out);
-    }
-    fn cell9(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        let _ = pos;
-        let (l, r) = split(b);
-        let mid = 0.5 * (lo + hi);
-        if l[14] == 0.0 {
-            out.push(mid);
-        }
-        cell10(a, &l, lo, mid, out);
-        cell10(a, &r, mid, hi, out);
-    }
-    fn cell10(a: &[f64; 15], b: &[f64; 15], lo: f64, hi: f64, out: &mut Roots) {
-        let (v, pos) = variations(b);
-        if v == 0 {
-            return;
-        }
-        if v == 1 {
-            out.push(solve(a, b, lo, hi, pos));
-            return;
-        }
-        out.push(solve(a, b, lo, hi, pos));
-        if hi > out.unresolved_hi {
-            out.unresolved_hi = hi;
-        }
-    }
-    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1] (see the module).
+    /// Every real root of `a[0] + a[1] x + ... + a[n] x^n` in [0, 1]. Never inlined: its
+    /// stack of cells is live only during the call.
+    #[inline(never)]
     pub fn unit_roots(a: &[f64; 15]) -> Roots {
-        let mut out = Roots {
-            r: [0.0; 28],
-            len: 0,
-            unresolved_hi: -1.0,
-        };
-        let b = to_bernstein(a);
-        cell0(a, &b, 0.0, 1.0, &mut out);
-        out
+        bernstein::unit_roots(a, &TO_BERNSTEIN, split)
     }
 }
 /// Small-angle model (5) kernel of degrees 3/7: T_i = P_i / D^3 with P_i of degree 5, dT_i/dtau = N_i / D^4 with N_i of degree 5.

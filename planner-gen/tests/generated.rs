@@ -1,4 +1,5 @@
-//! The generated file: it parses, has no loops, and its derivations hold exactly.
+//! The generated file: it parses, has no loops, and its derivations hold exactly; the run-time
+//! root finders it calls have bounded loops only.
 
 use codegen::{q, Poly, Q};
 use num_traits::{One, Zero};
@@ -21,23 +22,71 @@ fn generated_file_parses_and_has_no_loops() {
     assert!(text.contains("pub use crate::poly::{extrema, ladder};"));
 }
 
-/// The hand-written root finders the generated code calls (`planner::poly`) are
-/// straight-line too: the whole constraint evaluation runs in bounded time.
+/// The hand-written root finders the generated code calls (`planner::poly`) run in bounded
+/// time: no `while`, no `loop`, and every `for` runs over a bounded range or a fixed array
+/// (a loop of constant trip count, as sure a bound as unrolling).
 #[test]
-fn runtime_root_finders_have_no_loops() {
+fn runtime_root_finders_have_only_bounded_loops() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../planner/src/poly");
-    for name in ["roots.rs", "extrema.rs", "ladder.rs"] {
+    for name in ["roots.rs", "extrema.rs", "ladder.rs", "bernstein.rs"] {
         let text = std::fs::read_to_string(dir.join(name)).unwrap();
         let file: syn::File = syn::parse_str(&text).unwrap();
-        assert!(
-            codegen::has_no_loops(&file),
-            "planner/src/poly/{name} contains a loop"
+        assert_eq!(
+            unbounded_loops(&file),
+            Vec::<String>::new(),
+            "planner/src/poly/{name}"
         );
         assert!(
             text.contains("pub fn unit_roots") || name == "extrema.rs",
             "{name}"
         );
     }
+}
+
+/// The loops of `file` whose trip count is not bounded by their form: `while`, `loop`, and a
+/// `for` over an open range or an endless iterator (`repeat`, `cycle`, `successors`, `from_fn`).
+fn unbounded_loops(file: &syn::File) -> Vec<String> {
+    use quote::ToTokens;
+    use syn::visit::Visit;
+    struct Finder(Vec<String>);
+    impl<'ast> Visit<'ast> for Finder {
+        fn visit_expr_while(&mut self, e: &'ast syn::ExprWhile) {
+            self.0.push(e.to_token_stream().to_string());
+        }
+        fn visit_expr_loop(&mut self, e: &'ast syn::ExprLoop) {
+            self.0.push(e.to_token_stream().to_string());
+        }
+        fn visit_expr_for_loop(&mut self, e: &'ast syn::ExprForLoop) {
+            let head = e.expr.to_token_stream().to_string();
+            let open = matches!(&*e.expr, syn::Expr::Range(r) if r.end.is_none());
+            let endless = ["repeat", "cycle", "successors", "from_fn"]
+                .iter()
+                .any(|w| head.contains(w));
+            if open || endless {
+                self.0.push(head);
+            }
+            syn::visit::visit_expr_for_loop(self, e);
+        }
+    }
+    let mut f = Finder(Vec::new());
+    f.visit_file(file);
+    f.0
+}
+
+#[test]
+fn bounded_loop_detection_can_fail() {
+    for bad in [
+        "fn f() { let mut i = 0; while i < 3 { i += 1; } }",
+        "fn f() { loop {} }",
+        "fn f() { for _ in 0.. {} }",
+        "fn f() { for _ in core::iter::repeat(1) {} }",
+    ] {
+        let file: syn::File = syn::parse_str(bad).unwrap();
+        assert_eq!(unbounded_loops(&file).len(), 1, "{bad}");
+    }
+    let ok: syn::File =
+        syn::parse_str("fn f(a: &[f64; 3]) { for _ in 0..3 {} for x in a {} }").unwrap();
+    assert!(unbounded_loops(&ok).is_empty());
 }
 
 #[test]

@@ -355,7 +355,8 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, 
     #[inline]
     fn evaluate(&self, at: &mut At<NT, NA>) -> Eval {
         let t = self.thrusts(at);
-        let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
+        // `each_ref`, not an index: no panic path whatever the optimiser inlines.
+        let thrust = t.each_ref().map(K::extrema);
         let f = self.f;
         let angle = if f.angles_bounded() {
             let a = self.angles(at);

@@ -108,12 +108,23 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
                 feature: "the pitch and roll bounds (32) under the small-angle model (5)",
             });
         }
-        return small_angle::min_time(mission);
+        return apart(small_angle::min_time, mission);
     }
     match mission.degrees {
-        Degrees::D5_9 => feasible_set::min_time::<generated::D59, 6, 8>(mission),
-        Degrees::D3_7 => feasible_set::min_time::<generated::D37, 4, 6>(mission),
+        Degrees::D5_9 => apart(feasible_set::min_time::<generated::D59, 6, 8>, mission),
+        Degrees::D3_7 => apart(feasible_set::min_time::<generated::D37, 4, 6>, mission),
     }
+}
+
+/// `plan(mission)` in a frame of its own (never inlined): each model and degree pair's search
+/// keeps its state on the stack only while it runs, so a plan's stack is the deepest of them
+/// rather than their sum (measured by `firmware/run.sh`).
+#[inline(never)]
+fn apart(
+    plan: fn(&Mission) -> Result<Plan, PlanError>,
+    mission: &Mission,
+) -> Result<Plan, PlanError> {
+    plan(mission)
 }
 
 /// The plan for `mission` at the given duration `tf`, without optimising: its thrust

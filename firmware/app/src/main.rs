@@ -1,6 +1,8 @@
 //! quadplan on a Cortex-M flight controller, under QEMU (mps2-an386: Cortex-M4F;
-//! mps2-an500: Cortex-M7). Plans the missions of `missions.rs`, prints each t_f with every
-//! digit and the instructions it took, then the stack high-water mark, over semihosting.
+//! mps2-an500: Cortex-M7). Plans the missions of `missions.rs`, prints each t_f exactly (its
+//! IEEE-754 bits in hex, decoded by `run.sh`: the image holds no float formatting, as a flight
+//! controller would not) and the instructions it took, then the stack high-water mark, over
+//! semihosting.
 //! Built without the feature `all` (the planner's minimal-time hover planner only), it
 //! prints `disabled FEATURE` for a mission that needs a part left out.
 //!
@@ -86,6 +88,13 @@ fn stack_used() -> usize {
     stack_top() - a
 }
 
+/// `planner::plan` in a frame of its own: never inlined into `main`, so that every frame of a
+/// plan lies below the painted stack and counts in the high-water mark.
+#[inline(never)]
+fn plan(m: &planner::Mission) -> Result<planner::Plan, planner::PlanError> {
+    planner::plan(m)
+}
+
 #[entry]
 fn main() -> ! {
     let Some(mut cp) = cortex_m::Peripherals::take() else {
@@ -113,16 +122,29 @@ fn main() -> ! {
         paint_stack();
         let base = stack_used();
         let t0 = ticks();
-        let r = planner::plan(&m);
+        let r = plan(&m);
         let dt = ticks() - t0;
-        deepest = deepest.max(stack_used() - base);
+        let stack = stack_used() - base;
+        deepest = deepest.max(stack);
         let instr = dt * u64::from(2 * n) / calib_ticks.max(1);
         match r {
-            Ok(p) => hprintln!("mission {} tf {:?} instructions {}", i, p.tf, instr),
+            Ok(p) => hprintln!(
+                "mission {} tf {:#018x} stack {} instructions {}",
+                i,
+                p.tf.to_bits(),
+                stack,
+                instr
+            ),
             Err(planner::PlanError::FeatureDisabled { feature, .. }) => {
-                hprintln!("mission {} disabled {} instructions {}", i, feature, instr)
+                hprintln!(
+                    "mission {} disabled {} stack {} instructions {}",
+                    i,
+                    feature,
+                    stack,
+                    instr
+                )
             }
-            Err(e) => hprintln!("mission {} error {} instructions {}", i, e, instr),
+            Err(_) => hprintln!("mission {} error stack {} instructions {}", i, stack, instr),
         }
     }
     hprintln!("stack {} bytes (deepest plan)", deepest);

@@ -1,11 +1,11 @@
-//! Closed-form real roots of polynomials of degree <= 4 on the unit interval, straight-line.
+//! Closed-form real roots of polynomials of degree <= 4 on the unit interval, in bounded time.
 //!
 //! Every function here takes coefficients lowest power first and returns *candidates*:
 //! points of [0, 1] that include (to rounding) every real root of the polynomial in [0, 1].
 //! A complex pair contributes its real part, so a near-double real root that rounding turned
 //! complex is never lost; a candidate that is no root is harmless to a caller that evaluates a
 //! function there. Each candidate is polished by guarded Newton steps on the original
-//! polynomial. No loops, no allocation, no panics.
+//! polynomial (a loop of constant bound). No allocation, no panics.
 
 /// Relative size under which a leading coefficient is treated as zero: the lower-degree
 /// formula then gives starting points for the roots in [0, 1] (the root the leading term
@@ -195,23 +195,16 @@ pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
     } else {
         [0.0; 4]
     };
-    let degraded = libm::fabs(n[4]) < EPS_LEAD;
-    let r = [
-        polish_unit(&n, raw[0]),
-        polish_unit(&n, raw[1]),
-        polish_unit(&n, raw[2]),
-        polish_unit(&n, raw[3]),
-    ];
-    if degraded {
-        [
-            polish_unit(&n, polish_unit(&n, r[0])),
-            polish_unit(&n, polish_unit(&n, r[1])),
-            polish_unit(&n, polish_unit(&n, r[2])),
-            polish_unit(&n, polish_unit(&n, r[3])),
-        ]
-    } else {
-        r
+    // One polishing step per candidate, three in the degraded cases (a loop of constant
+    // bound: one copy of the step in flash).
+    let passes = if libm::fabs(n[4]) < EPS_LEAD { 3 } else { 1 };
+    let mut r = raw;
+    for _ in 0..passes {
+        for x in r.iter_mut() {
+            *x = polish_unit(&n, *x);
+        }
     }
+    r
 }
 
 /// Clamp into [0, 1], then one guarded Newton step (the closed form is accurate enough that

@@ -1,0 +1,221 @@
+//! Real roots in `[0, 1]` by Bernstein subdivision: the run-time half of the generated
+//! `bern{n}` modules (planner-gen/src/bernstein.rs), which supply what depends on the degree:
+//! the basis change table and the straight-line de Casteljau halving.
+//!
+//! Method: the Bernstein coefficients on `[0, 1]`; a cell whose coefficients have no sign
+//! variation holds no root; exactly one variation, exactly one root (Descartes' rule in the
+//! Bernstein basis), found by at most [`NEWTON_STEPS`] bracketed Newton steps on the power
+//! form, started where the control polygon crosses zero; two or more, the cell is halved, down
+//! to [`DEPTH`] levels. A zero at a halving point is recorded. A cell still holding two or
+//! more variations at depth [`DEPTH`] (roots closer than `2^-DEPTH`, or a multiple root) gives
+//! one Newton candidate and is reported in [`Roots::unresolved_hi`], so that callers can stay
+//! conservative.
+//!
+//! Bounded time with loops of constant trip counts: the cells are visited depth first, the
+//! left half before the right one (the order of the roots found), from a stack holding at
+//! most one waiting right half per level, and the loop over cells is bounded by the
+//! `2^(DEPTH + 1) - 1` cells of the complete tree. In exact arithmetic the variations of the
+//! two halves never exceed the parent's, so at most `n / 2` cells per level are halved and at
+//! most `n` cells are solved. No allocation, no panics.
+
+/// Depth of the de Casteljau halving: cells of width `2^-DEPTH` at the deepest level.
+pub const DEPTH: usize = 10;
+/// Bracketed Newton steps per isolated root (Newton inside the bracket, else bisection; the
+/// remaining steps are skipped once a step moves less than 4 ulp).
+pub const NEWTON_STEPS: usize = 24;
+/// Every cell of the complete subdivision tree: the bound of the loop over cells.
+const CELLS: usize = (1 << (DEPTH + 1)) - 1;
+
+/// Roots found, in no particular order (`CAP = 2 n` for degree `n`).
+#[derive(Clone, Copy, Debug)]
+pub struct Roots<const CAP: usize> {
+    /// `r[..len]` are the roots (and candidates of unresolved cells).
+    pub r: [f64; CAP],
+    /// Number of entries in use.
+    pub len: usize,
+    /// Right end of the rightmost cell left with two or more sign variations at the deepest
+    /// level (`-1` if none): roots may hide anywhere in such a cell.
+    pub unresolved_hi: f64,
+}
+
+impl<const CAP: usize> Roots<CAP> {
+    #[inline(always)]
+    fn push(&mut self, x: f64) {
+        if let Some(slot) = self.r.get_mut(self.len) {
+            *slot = x;
+            self.len += 1;
+        }
+    }
+}
+
+/// Bernstein coefficients on [0, 1] of the power-form polynomial `a`:
+/// `b[j] = a[0] + sum_{k=1}^{j} table[j][k] a[k]` (`table[j][k] = binom(j, k) / binom(n, k)`),
+/// summed left to right.
+#[inline]
+pub fn to_bernstein<const N1: usize>(a: &[f64; N1], table: &[[f64; N1]; N1]) -> [f64; N1] {
+    let mut b = [0.0f64; N1];
+    for (j, (bj, row)) in b.iter_mut().zip(table.iter()).enumerate() {
+        let mut acc = a[0];
+        for (&c, &x) in row[1..=j].iter().zip(&a[1..=j]) {
+            acc += c * x;
+        }
+        *bj = acc;
+    }
+    b
+}
+
+/// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
+#[inline(always)]
+fn variations<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
+    let mut v = 0u32;
+    let mut last = 0.0f64;
+    let mut first_pos = false;
+    for &x in b {
+        if x != 0.0 {
+            if last != 0.0 && ((x > 0.0) != (last > 0.0)) {
+                v += 1;
+            }
+            if last == 0.0 {
+                first_pos = x > 0.0;
+            }
+            last = x;
+        }
+    }
+    (v, first_pos)
+}
+
+/// `(p(x), p'(x))` by Horner.
+#[inline(always)]
+fn fd<const N1: usize>(a: &[f64; N1], x: f64) -> (f64, f64) {
+    let mut c = a.iter().rev();
+    let mut f = c.next().copied().unwrap_or(0.0);
+    let mut d = 0.0f64;
+    for &ak in c {
+        d = d * x + f;
+        f = f * x + ak;
+    }
+    (f, d)
+}
+
+/// Bracketed Newton in `[lo, hi]` on the power form `a` (Bernstein coefficients `b` on the
+/// cell), where the polynomial has the sign `pos_at_lo` just right of `lo`.
+fn solve<const N1: usize>(a: &[f64; N1], b: &[f64; N1], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+    let n = (N1 - 1) as f64;
+    let mut t = 0.5 * n;
+    let mut last_i = -1.0f64;
+    let mut last_b = 0.0f64;
+    // Newton starts where the control polygon crosses zero (its last sign change, zeros
+    // skipped), usually close to the root.
+    for (k, &c) in b.iter().enumerate() {
+        if c != 0.0 {
+            let k = k as f64;
+            if last_i >= 0.0 && ((c > 0.0) != (last_b > 0.0)) {
+                t = last_i + (k - last_i) * (last_b / (last_b - c));
+            }
+            last_i = k;
+            last_b = c;
+        }
+    }
+    let (mut lo, mut hi) = (lo, hi);
+    let x = lo + (hi - lo) * (t / n);
+    let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
+    for _ in 0..NEWTON_STEPS {
+        let (f, d) = fd(a, x);
+        if f == 0.0 {
+            break;
+        }
+        if (f > 0.0) == pos_at_lo {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let step = f / d;
+        if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON {
+            break;
+        }
+        let xn = x - step;
+        // Newton inside the bracket, else bisection of the bracket.
+        x = if xn > lo && xn < hi {
+            xn
+        } else {
+            0.5 * (lo + hi)
+        };
+    }
+    x
+}
+
+/// A cell still to visit: its Bernstein coefficients, its ends and its level.
+#[derive(Clone, Copy)]
+struct Cell<const N1: usize> {
+    b: [f64; N1],
+    lo: f64,
+    hi: f64,
+    level: usize,
+}
+
+/// Every real root in [0, 1] of `a[0] + a[1] x + ... + a[n] x^n` (`N1 = n + 1`), given the
+/// degree's basis change `table` (see [`to_bernstein`]) and its de Casteljau halving `split`
+/// at 1/2 (see the module).
+#[inline(always)]
+pub fn unit_roots<const N1: usize, const CAP: usize>(
+    a: &[f64; N1],
+    table: &[[f64; N1]; N1],
+    split: impl Fn(&[f64; N1]) -> ([f64; N1], [f64; N1]),
+) -> Roots<CAP> {
+    let mut out = Roots {
+        r: [0.0; CAP],
+        len: 0,
+        unresolved_hi: -1.0,
+    };
+    let whole = Cell {
+        b: to_bernstein(a, table),
+        lo: 0.0,
+        hi: 1.0,
+        level: 0,
+    };
+    // Depth first, left halves first: at most one right half waits per level.
+    let mut stack = [whole; DEPTH + 1];
+    let mut len = 1usize;
+    for _ in 0..CELLS {
+        let Some(c) = len.checked_sub(1).and_then(|i| stack.get(i).copied()) else {
+            break;
+        };
+        len -= 1;
+        let (v, pos) = variations(&c.b);
+        if v == 0 {
+            continue;
+        }
+        if v == 1 || c.level == DEPTH {
+            out.push(solve(a, &c.b, c.lo, c.hi, pos));
+            if v > 1 && c.hi > out.unresolved_hi {
+                out.unresolved_hi = c.hi;
+            }
+            continue;
+        }
+        let (l, r) = split(&c.b);
+        let mid = 0.5 * (c.lo + c.hi);
+        if l.last().is_some_and(|&x| x == 0.0) {
+            out.push(mid);
+        }
+        let level = c.level + 1;
+        let right = Cell {
+            b: r,
+            lo: mid,
+            hi: c.hi,
+            level,
+        };
+        let left = Cell {
+            b: l,
+            lo: c.lo,
+            hi: mid,
+            level,
+        };
+        for half in [right, left] {
+            if let Some(slot) = stack.get_mut(len) {
+                *slot = half;
+                len += 1;
+            }
+        }
+    }
+    out
+}
