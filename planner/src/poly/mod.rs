@@ -2,14 +2,28 @@
 //! code (the generator emits only what it derives, as prost-build's output calls into the
 //! `prost` runtime): closed-form real roots to degree 4 ([`roots`]), extrema from them
 //! ([`extrema`]), the derivative ladder for degrees 5 to 8 ([`ladder`]), and the Bernstein
-//! subdivision behind the generated `bern{n}` modules ([`bernstein`]). Bounded time
-//! (straight-line, or loops with constant trip counts), no allocation, no panics.
+//! subdivision behind the generated `bern{n}` modules ([`bernstein`]); [`eval2`], a
+//! polynomial with its first two derivatives. Bounded time (straight-line, or loops with
+//! constant trip counts), no allocation, no panics.
 #![allow(clippy::all)]
 
 pub mod bernstein;
 pub mod extrema;
 pub mod ladder;
 pub mod roots;
+
+/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
+pub(crate) fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
+    let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
+    let mut j = N;
+    while j > 0 {
+        j -= 1;
+        dd = dd * x + 2.0 * d;
+        d = d * x + p;
+        p = p * x + c[j];
+    }
+    (p, d, dd)
+}
 
 #[cfg(test)]
 mod ladder_test;
