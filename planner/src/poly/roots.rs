@@ -55,7 +55,7 @@ fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
 
 /// Largest real root of the monic cubic `m^3 + a m^2 + b m + c` (it always has one),
 /// by the trigonometric or Cardano form, polished by two Newton steps.
-#[inline(always)]
+#[inline]
 fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     let a3 = a / 3.0;
     let p = b - a * a3;
@@ -83,9 +83,11 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     } else {
         0.0
     };
-    let m = w - a3;
-    let m = newton_cubic(a, b, c, m);
-    newton_cubic(a, b, c, m)
+    let mut m = w - a3;
+    for _ in 0..2 {
+        m = newton_cubic(a, b, c, m);
+    }
+    m
 }
 
 /// `cos(acos(x) / 3)` for `x` in [-1, 1]: the largest root of Chebyshev's `4c^3 - 3c = x`.
@@ -258,23 +260,15 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
 /// [`polish_unit`] for a quadratic.
 #[inline(always)]
 fn polish_unit2(n: &[f64; 3], x: f64) -> f64 {
-    let x = clamp01(x);
-    let f = (n[2] * x + n[1]) * x + n[0];
-    let d = 2.0 * n[2] * x + n[1];
-    let y = if d != 0.0 { x - f / d } else { x };
-    let fy = (n[2] * y + n[1]) * y + n[0];
-    let x = if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
-        y
-    } else {
-        x
-    };
-    let f = (n[2] * x + n[1]) * x + n[0];
-    let d = 2.0 * n[2] * x + n[1];
-    let y = if d != 0.0 { x - f / d } else { x };
-    let fy = (n[2] * y + n[1]) * y + n[0];
-    clamp01(if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
-        y
-    } else {
-        x
-    })
+    let mut x = clamp01(x);
+    for _ in 0..2 {
+        let f = (n[2] * x + n[1]) * x + n[0];
+        let d = 2.0 * n[2] * x + n[1];
+        let y = if d != 0.0 { x - f / d } else { x };
+        let fy = (n[2] * y + n[1]) * y + n[0];
+        if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
+            x = y;
+        }
+    }
+    clamp01(x)
 }
