@@ -77,10 +77,12 @@ const UNRESOLVED: f64 = 1e-13;
 fn reversed_ends(start: &FlatState, goal: &FlatState) -> (FlatState, FlatState) {
     let flip = |f: &FlatState| {
         let mut r = *f;
-        for k in [1, 3] {
-            r.x[k] = -r.x[k];
-            r.y[k] = -r.y[k];
-        }
+        // Constant indices, not a loop over [1, 3]: no bounds check, no panic path (the
+        // panic-never firmware image).
+        r.x[1] = -r.x[1];
+        r.x[3] = -r.x[3];
+        r.y[1] = -r.y[1];
+        r.y[3] = -r.y[3];
         r.z[1] = -r.z[1];
         r.yaw[1] = -r.yaw[1];
         r

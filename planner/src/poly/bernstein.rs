@@ -86,7 +86,7 @@ fn variations<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
 
 /// `(p(x), p'(x))` by Horner.
 #[inline(always)]
-fn fd<const N1: usize>(a: &[f64; N1], x: f64) -> (f64, f64) {
+fn fd(a: &[f64], x: f64) -> (f64, f64) {
     let mut c = a.iter().rev();
     let mut f = c.next().copied().unwrap_or(0.0);
     let mut d = 0.0f64;
@@ -98,9 +98,10 @@ fn fd<const N1: usize>(a: &[f64; N1], x: f64) -> (f64, f64) {
 }
 
 /// Bracketed Newton in `[lo, hi]` on the power form `a` (Bernstein coefficients `b` on the
-/// cell), where the polynomial has the sign `pos_at_lo` just right of `lo`.
-fn solve<const N1: usize>(a: &[f64; N1], b: &[f64; N1], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
-    let n = (N1 - 1) as f64;
+/// cell), where the polynomial has the sign `pos_at_lo` just right of `lo`. Over slices: one
+/// copy of the code for every degree.
+fn solve(a: &[f64], b: &[f64], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+    let n = b.len().saturating_sub(1) as f64;
     let mut t = 0.5 * n;
     let mut last_i = -1.0f64;
     let mut last_b = 0.0f64;

@@ -44,10 +44,10 @@ fn lad_sort4(x: [f64; 4]) -> [f64; 4] {
     [a, b, c, d]
 }
 
-/// `(p(x), p'(x))` by Horner for `N` coefficients (lowest power first): the highest
-/// coefficient starts both, `p'` takes `j p[j]` down to `j = 1`.
+/// `(p(x), p'(x))` by Horner (coefficients lowest power first): the highest coefficient
+/// starts both, `p'` takes `j p[j]` down to `j = 1`.
 #[inline]
-fn lad_ev<const N: usize>(p: &[f64; N], x: f64) -> (f64, f64) {
+fn lad_ev(p: &[f64], x: f64) -> (f64, f64) {
     let mut it = p.iter().enumerate().rev();
     let (n, &top) = it.next().unwrap_or((0, &0.0));
     let mut f = top;
@@ -109,8 +109,8 @@ fn lad_start(flo: f64, fhi: f64, lo: f64, hi: f64) -> (bool, f64) {
 
 /// The root of `p` on `[lo, hi]`, where `p` is monotone (see the file's comment): a
 /// regula-falsi start, then at most [`NEWTON_STEPS`] safeguarded Newton steps, returning as
-/// soon as a step is below 1e-15.
-fn lad_root<const N: usize>(p: &[f64; N], lo: f64, hi: f64) -> f64 {
+/// soon as a step is below 1e-15. Over a slice: one copy of the code for every degree.
+fn lad_root(p: &[f64], lo: f64, hi: f64) -> f64 {
     let flo = lad_ev(p, lo).0;
     let fhi = lad_ev(p, hi).0;
     let (bracketed, mut x) = lad_start(flo, fhi, lo, hi);
