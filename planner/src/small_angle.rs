@@ -97,7 +97,8 @@ const UNRESOLVED: f64 = 1e-13;
 fn reversed_ends(start: &FlatState, goal: &FlatState) -> (FlatState, FlatState) {
     let flip = |f: &FlatState| {
         let mut r = *f;
-        // Constant indices: no bounds check (the panic-never image links).
+        // Constant indices, not a loop over [1, 3]: no bounds check, no panic path (the
+        // panic-never firmware image).
         r.x[1] = -r.x[1];
         r.x[3] = -r.x[3];
         r.y[1] = -r.y[1];
