@@ -6,7 +6,11 @@ fn main() {
     };
     let m = planner::Mission::table_i(d);
     let mut acc = 0.0;
-    for _ in 0..100_000 {
+    let n: usize = std::env::args()
+        .nth(2)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(100_000);
+    for _ in 0..n {
         acc += planner::plan_min_time(std::hint::black_box(&m)).unwrap().tf;
     }
     println!("{acc}");

@@ -20,6 +20,7 @@ use crate::error::{Constraint, PlanError, Side};
 use crate::kernel::{Kernel, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::poly::extrema::Extremum;
+use crate::poly::lanes::{four, l, L};
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
@@ -294,6 +295,96 @@ fn grid_extremes<const N: usize>(c: &[f64; N]) -> ((f64, f64), (f64, f64)) {
     (refine(c, hi.0, true), refine(c, lo.0, false))
 }
 
+/// [`eval2`] of four polynomials (one per lane, `c[j]` the coefficients of `tau^j`) at `x`.
+#[inline(always)]
+fn eval2_4<const N: usize>(c: &[L; N], x: L) -> (L, L, L) {
+    let (mut p, mut d, mut dd) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let mut j = N;
+    while j > 0 {
+        j -= 1;
+        let cj = c.get(j).copied().unwrap_or([0.0; 4]);
+        dd = l(|k| dd[k] * x[k] + 2.0 * d[k]);
+        d = l(|k| d[k] * x[k] + p[k]);
+        p = l(|k| p[k] * x[k] + cj[k]);
+    }
+    (p, d, dd)
+}
+
+/// [`refine`] of four polynomials in lanes (bit-for-bit the scalar one per lane).
+#[inline(always)]
+fn refine4<const N: usize>(c: &[L; N], tau: L, upper: bool) -> (L, L) {
+    let sign = if upper { 1.0 } else { -1.0 };
+    let (mut x, (mut v, mut d, mut dd)) = (tau, eval2_4(c, tau));
+    for _ in 0..2 {
+        let y = l(|k| (x[k] - d[k] / dd[k]).clamp(0.0, 1.0));
+        let e = eval2_4(c, y);
+        let take = |k: usize| sign * dd[k] < 0.0 && sign * e.0[k] > sign * v[k];
+        let t = four(take);
+        x = l(|k| if t[k] { y[k] } else { x[k] });
+        v = l(|k| if t[k] { e.0[k] } else { v[k] });
+        d = l(|k| if t[k] { e.1[k] } else { d[k] });
+        dd = l(|k| if t[k] { e.2[k] } else { dd[k] });
+    }
+    (x, v)
+}
+
+/// [`grid_extremes`] of four polynomials in lanes: `((tau, max), (tau, min))` per lane.
+fn grid_extremes4<const N: usize>(c: &[L; N]) -> ((L, L), (L, L)) {
+    let (mut hi, mut lo) = (
+        ([0.0; 4], [f64::NEG_INFINITY; 4]),
+        ([0.0; 4], [f64::INFINITY; 4]),
+    );
+    for k in 0..=8 {
+        let x = k as f64 / 8.0;
+        // The value part of `eval2` (the same operations).
+        let mut v = [0.0; 4];
+        for cj in c.iter().rev() {
+            v = l(|i| v[i] * x + cj[i]);
+        }
+        let up = four(|i| v[i] > hi.1[i]);
+        hi = (
+            l(|i| if up[i] { x } else { hi.0[i] }),
+            l(|i| if up[i] { v[i] } else { hi.1[i] }),
+        );
+        let down = four(|i| v[i] < lo.1[i]);
+        lo = (
+            l(|i| if down[i] { x } else { lo.0[i] }),
+            l(|i| if down[i] { v[i] } else { lo.1[i] }),
+        );
+    }
+    (refine4(c, hi.0, true), refine4(c, lo.0, false))
+}
+
+/// The highest power of `s` in rotor `i`'s thrust (0: none), and the four rotors' extremes
+/// over `tau` of the coefficient polynomial of that power, `((tau, max), (tau, min))` in lanes
+/// (closed form for a cubic, else a 9-point grid refined by Newton).
+fn thrust_tops<K: Kernel<NT>, const NT: usize>(
+    c: &ThrustCoeffs<NT>,
+) -> ([usize; 4], (L, L), (L, L)) {
+    let tops = four(|i| {
+        let mut top = 0;
+        for pw in 1..NS {
+            if c[i].iter().any(|row| row[pw] != 0.0) {
+                top = pw;
+            }
+        }
+        top
+    });
+    let tp: [[f64; NT]; 4] =
+        four(|i| core::array::from_fn(|j| c[i][j].get(tops[i]).copied().unwrap_or(0.0)));
+    if NT <= 4 {
+        // Cubics: their closed-form extrema are cheaper than a grid.
+        let e = K::extrema4(&tp);
+        let hi = (l(|i| e[i].at_max), l(|i| e[i].max));
+        let lo = (l(|i| e[i].at_min), l(|i| e[i].min));
+        (tops, hi, lo)
+    } else {
+        let cols: [L; NT] = core::array::from_fn(|j| l(|i| tp[i][j]));
+        let (hi, lo) = grid_extremes4(&cols);
+        (tops, hi, lo)
+    }
+}
+
 /// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
 pub(crate) struct Family<'a, K, const NT: usize, const NA: usize> {
     f: &'a Feasible<NT, NA>,
@@ -348,7 +439,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Family<'_, K, NT, 
     #[inline]
     fn evaluate(&self, at: &mut At<NT, NA>) -> Eval {
         let t = self.thrusts(at);
-        let thrust = core::array::from_fn(|i| K::extrema(&t[i]));
+        let thrust = K::extrema4(t);
         let f = self.f;
         let angle = if f.angles_bounded() {
             let a = self.angles(at);
@@ -452,6 +543,7 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
         let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
         let mut n = 0;
         let mut moving = false;
+        let (tops, thi, tlo) = thrust_tops::<K, NT>(&f.p.c);
         for idx in 0..6 {
             let angle = idx >= 4;
             if angle && !f.amax[(idx - 4) & 1].is_finite() {
@@ -469,10 +561,14 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             let nj = if angle { NA } else { NT };
             let base = if angle { 2 } else { 0 };
             let mut top = 0;
-            for pw in 1..NS {
-                if (0..nj).any(|j| coef(j, pw) != 0.0) {
-                    top = pw;
+            if angle {
+                for pw in 1..NS {
+                    if (0..nj).any(|j| coef(j, pw) != 0.0) {
+                        top = pw;
+                    }
                 }
+            } else {
+                top = tops[idx & 3];
             }
             if !angle && top > 0 {
                 moving = true;
@@ -482,12 +578,9 @@ impl<K: FullKernel<NT, NA>, const NT: usize, const NA: usize> Constraints
             }
             let (hi, lo) = if angle {
                 grid_extremes(&core::array::from_fn::<f64, NA, _>(|j| coef(j, top)))
-            } else if NT <= 4 {
-                // A cubic: its closed-form extrema are cheaper than a grid.
-                let e = K::extrema(&core::array::from_fn(|j| coef(j, top)));
-                ((e.at_max, e.max), (e.at_min, e.min))
             } else {
-                grid_extremes(&core::array::from_fn::<f64, NT, _>(|j| coef(j, top)))
+                let i = idx & 3;
+                ((thi.0[i], thi.1[i]), (tlo.0[i], tlo.1[i]))
             };
             let upper_finite = angle || f.p.upper[idx].is_finite();
             for (ok, upper, (tau, val)) in [

@@ -32,6 +32,10 @@ impl Kernel<6> for D59 {
         code::d59::extrema(p)
     }
     #[inline]
+    fn extrema4(t: &[[f64; 6]; 4]) -> [Extremum; 4] {
+        crate::poly::lanes::extrema_quintic4(t)
+    }
+    #[inline]
     fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {
         code::d59::flat_coeffs(start, goal, tf)
     }
@@ -49,6 +53,10 @@ impl Kernel<4> for D37 {
     #[inline]
     fn extrema(p: &[f64; 4]) -> Extremum {
         code::d37::extrema(p)
+    }
+    #[inline]
+    fn extrema4(t: &[[f64; 4]; 4]) -> [Extremum; 4] {
+        crate::poly::lanes::extrema_cubic4(t)
     }
     #[inline]
     fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {

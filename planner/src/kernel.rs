@@ -19,6 +19,12 @@ pub trait Kernel<const NT: usize> {
     fn thrust_at(c: &ThrustCoeffs<NT>, s: f64) -> [[f64; NT]; 4];
     /// Extrema over `tau` in `[0, 1]` of a polynomial with `NT` coefficients.
     fn extrema(p: &[f64; NT]) -> Extremum;
+    /// [`Kernel::extrema`] of the four rotors' polynomials at once (in lanes where the degree
+    /// pair has them, `poly::lanes`): bit-for-bit four calls of it.
+    #[inline]
+    fn extrema4(t: &[[f64; NT]; 4]) -> [Extremum; 4] {
+        core::array::from_fn(|i| Self::extrema(&t[i]))
+    }
     /// Coefficients in `tau` of z, x, y, yaw (lowest first, 10 slots) at duration `tf`.
     fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4];
 }

@@ -20,13 +20,7 @@ pub(crate) fn all_extrema<K: Kernel<NT>, const NT: usize>(
     p: &Prepared<NT>,
     s: f64,
 ) -> [Extremum; 4] {
-    let t = K::thrust_at(&p.c, s);
-    [
-        K::extrema(&t[0]),
-        K::extrema(&t[1]),
-        K::extrema(&t[2]),
-        K::extrema(&t[3]),
-    ]
+    K::extrema4(&K::thrust_at(&p.c, s))
 }
 
 /// The constraint with the largest violation (or smallest slack) at these extrema.
