@@ -114,6 +114,117 @@ fn check_shapes(v: &serde_json::Value, format: Format) -> Result<(), MissionFile
     Ok(())
 }
 
+/// `true` only if `text` (JSON) has every shape [`check_shapes`] requires, seen on the bytes
+/// without building a value: an object at the top whose keys are plain (no escapes), the
+/// tables of [`TABLES`] objects, no `waypoints`, and `objective` a string or an object whose
+/// first key is `"weighted"` (serde then takes no other key). `false` proves nothing (the
+/// caller checks the parsed value); syntax is left to the parser.
+fn plain_shapes(text: &[u8]) -> bool {
+    /// The bytes that start a string, open or close a list or object, or separate members.
+    const STRUCTURAL: [bool; 256] = {
+        let mut t = [false; 256];
+        let mut k = 0;
+        let bytes = *b"\"{}[],";
+        while k < bytes.len() {
+            t[bytes[k] as usize] = true;
+            k += 1;
+        }
+        t
+    };
+    let ws = |b: u8| matches!(b, b' ' | b'\t' | b'\n' | b'\r');
+    let skip_ws = |mut i: usize| {
+        while text.get(i).is_some_and(|&b| ws(b)) {
+            i += 1;
+        }
+        i
+    };
+    // The end of the string that starts at `i` (after its closing quote), and whether it
+    // had an escape.
+    let string_end = |mut i: usize| {
+        let mut escaped = false;
+        i += 1;
+        while let Some(&b) = text.get(i) {
+            match b {
+                b'"' => return Some((i + 1, escaped)),
+                b'\\' => {
+                    escaped = true;
+                    i += 2;
+                }
+                _ => i += 1,
+            }
+        }
+        None
+    };
+    let mut i = skip_ws(0);
+    if text.get(i) != Some(&b'{') {
+        return false;
+    }
+    // Walk the top object's members: key, colon, value (skipped by depth).
+    i += 1;
+    loop {
+        i = skip_ws(i);
+        match text.get(i) {
+            Some(b'}') => return true,
+            Some(b',') => {
+                i = skip_ws(i + 1);
+            }
+            _ => {}
+        }
+        if text.get(i) != Some(&b'"') {
+            return false;
+        }
+        let Some((end, escaped)) = string_end(i) else {
+            return false;
+        };
+        if escaped {
+            return false;
+        }
+        let key = &text[i + 1..end - 1];
+        i = skip_ws(end);
+        if text.get(i) != Some(&b':') {
+            return false;
+        }
+        i = skip_ws(i + 1);
+        let first = text.get(i).copied();
+        let ok = match key {
+            b"vehicle" | b"start" | b"goal" | b"limits" => first == Some(b'{'),
+            b"waypoints" => false,
+            b"objective" => match first {
+                Some(b'"') => true,
+                Some(b'{') => text[skip_ws(i + 1)..].starts_with(b"\"weighted\""),
+                _ => false,
+            },
+            _ => true,
+        };
+        if !ok {
+            return false;
+        }
+        // Skip the value: to the next `,` or `}` at this depth.
+        let mut depth = 0usize;
+        loop {
+            // Straight to the next byte that matters.
+            while text.get(i).is_some_and(|&b| !STRUCTURAL[usize::from(b)]) {
+                i += 1;
+            }
+            match text.get(i) {
+                None => return false,
+                Some(b'"') => match string_end(i) {
+                    Some((end, _)) => {
+                        i = end;
+                        continue;
+                    }
+                    None => return false,
+                },
+                Some(b'{' | b'[') => depth += 1,
+                Some(b'}' | b']') if depth > 0 => depth -= 1,
+                Some(b',' | b'}') if depth == 0 => break,
+                _ => {}
+            }
+            i += 1;
+        }
+    }
+}
+
 /// A leading byte-order mark, which some editors write, is skipped (TOML and JSON alike).
 fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
@@ -166,6 +277,18 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     // structs would take it as a sequence of fields. Most missions then decode from the
     // parsed value; only a failing one is decoded again from the text, tracking the path
     // of the field and its line for the message.
+    // Most missions: the shapes proved on the text (`plain_shapes`), then decoded straight
+    // from it; whatever that refuses takes the way below, which gives every error.
+    if plain_shapes(text.as_bytes()) {
+        if let Ok(file) = serde_json::from_str::<MissionFile>(text) {
+            return Ok(file);
+        }
+    }
+    decode_json_checked(text)
+}
+
+/// [`decode_json`] through the parsed value: the shapes checked on it, every error.
+fn decode_json_checked(text: &str) -> Result<MissionFile, MissionFileError> {
     if let Ok(v) = serde_json::from_str::<serde_json::Value>(text) {
         check_shapes(&v, Format::Json)?;
         if let Ok(file) = MissionFile::deserialize(&v) {
@@ -259,5 +382,55 @@ mod tests {
         assert_eq!(line_column("ab\ncd", 0), (1, 1));
         assert_eq!(line_column("ab\ncd", 4), (2, 2));
         assert_eq!(line_column("ab", 99), (1, 3));
+    }
+
+    /// The fast way through `plain_shapes` answers exactly as the checked way: random missions
+    /// (`validate`'s generator) and variants of them that break a shape, a key or the syntax.
+    #[test]
+    fn the_fast_json_decoding_answers_as_the_checked_one() {
+        let mut texts = Vec::new();
+        for i in 0..300 {
+            let file = crate::mission_file::to_file(&crate::cli::validate::random_mission(3, i));
+            texts.push(serde_json::to_string(&file).unwrap());
+            texts.push(serde_json::to_string_pretty(&file).unwrap());
+        }
+        let base = r#"{"goal": {"x": [1.0]}, "limits": {"margin": 0.2}}"#;
+        let variants = [
+            base,
+            r#"[{"goal": {"x": [1.0]}}]"#,
+            r#"{"goal": [[1.0]]}"#,
+            r#"{"goal": {"x": [1.0]}, "limits": [0.2]}"#,
+            r#"{"goal": {"x": [1.0]}, "vehicle": null}"#,
+            r#"{"goal": {"x": [1.0]}, "start": "rest"}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": "energy"}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {"weighted": 0.5}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {"weighted": 0.5, "time": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {"time": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {"energy": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": 3}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": ["time"]}"#,
+            r#"{"goal": {"x": [1.0]}, "\u006fbjective": {"time": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "\u006cimits": [0.2]}"#,
+            r#"{"goal": {"x": [1.0]}, "waypoints": [{"x": [2.0]}]}"#,
+            r#"{"goal": {"x": [1.0]}, "waypoints": [[2.0]]}"#,
+            r#"{"goal": {"x": [1.0]}, "goal": {"x": [2.0]}}"#,
+            r#"{"goal": {"x": [1.0]}, "horizon": 12345678901234567890123}"#,
+            r#"{"goal": {"x": [-0, 1e400]}}"#,
+            r#"{"goal": {"x": [1.0]},}"#,
+            r#"{"goal": {"x": [1.0]}} x"#,
+            r#"{"goal": {"x": [1.0]}, "pad": "a\"b}"}"#,
+            r#"{"goal": {"x": [1.0]}"#,
+            r#"  {"goal" : { "x" : [ 1.0 ] } , "limits" :{"margin":0.1} }  "#,
+            "",
+            "{}",
+            "null",
+        ];
+        texts.extend(variants.iter().map(|v| v.to_string()));
+        for t in &texts {
+            let fast = decode_json(t);
+            let checked = decode_json_checked(t);
+            assert_eq!(fast, checked, "{t}");
+        }
     }
 }
