@@ -168,6 +168,18 @@ fn worst<const NT: usize, const NA: usize>(
     w
 }
 
+/// `sum_j rows[j] tau^j` (Horner in `tau`, every power of `s` at once: the lanes of a row).
+#[inline(always)]
+fn horner_rows<const N: usize>(rows: &[[f64; NS]; N], tau: f64) -> [f64; NS] {
+    let mut acc = [0.0; NS];
+    for row in rows.iter().rev() {
+        for (a, &c) in acc.iter_mut().zip(row) {
+            *a = *a * tau + c;
+        }
+    }
+    acc
+}
+
 /// `sign * (T_i(tau, s) - bound)` in powers of `s`.
 fn thrust_witness<const NT: usize>(
     c: &ThrustCoeffs<NT>,
@@ -176,15 +188,7 @@ fn thrust_witness<const NT: usize>(
     bound: f64,
     sign: f64,
 ) -> [f64; NS] {
-    let i = i & 3;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for j in (0..NT).rev() {
-            acc = acc * tau + c[i][j][p];
-        }
-        *qp = sign * acc;
-    }
+    let mut q = horner_rows(&c[i & 3], tau).map(|v| sign * v);
     q[0] -= sign * bound;
     q
 }
@@ -197,15 +201,7 @@ fn angle_witness<const NA: usize>(
     bound: f64,
     sign: f64,
 ) -> [f64; NS] {
-    let k = k & 1;
-    let mut q = [0.0; NS];
-    for (p, qp) in q.iter_mut().enumerate() {
-        let mut acc = 0.0;
-        for j in (0..NA).rev() {
-            acc = acc * tau + a[k][j][p];
-        }
-        *qp = sign * acc;
-    }
+    let mut q = horner_rows(&a[k & 1], tau).map(|v| sign * v);
     q[2] -= bound;
     q
 }

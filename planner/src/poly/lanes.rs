@@ -12,10 +12,7 @@
 use super::extrema::Extremum;
 #[cfg(doc)]
 use super::extrema::{extrema_cubic, extrema_quintic};
-use super::roots::{
-    clamp01, cos_third_acos, eval4, max_abs, newton_cubic, polish4, unit_roots_quadratic,
-    unit_roots_quartic, EPS_LEAD,
-};
+use super::roots::{cos_third_acos, max_abs, unit_roots_quadratic, unit_roots_quartic, EPS_LEAD};
 
 /// One value per lane.
 pub type L = [f64; 4];
@@ -61,7 +58,10 @@ fn quadratic_real_parts(b2: L, b1: L, b0: L) -> [L; 2] {
     let real = |k: usize| disc[k] >= 0.0;
     let re = l(|k| -0.5 * b1[k] / b2[k]);
     let r1 = l(|k| t[k] / b2[k]);
-    let r2 = l(|k| if t[k] != 0.0 { b0[k] / t[k] } else { r1[k] });
+    // Every division in all lanes, then the select: a division under a condition stays a
+    // scalar branch.
+    let q = l(|k| b0[k] / t[k]);
+    let r2 = l(|k| if t[k] != 0.0 { q[k] } else { r1[k] });
     [
         l(|k| if real(k) { r1[k] } else { re[k] }),
         l(|k| if real(k) { r2[k] } else { re[k] }),
@@ -85,13 +85,8 @@ fn cubic_largest_root(a: L, b: L, c: L) -> L {
             0.0
         }
     });
-    let cardano = l(|k| {
-        if u[k] != 0.0 {
-            u[k] - p[k] / (3.0 * u[k])
-        } else {
-            0.0
-        }
-    });
+    let pu = l(|k| p[k] / (3.0 * u[k]));
+    let cardano = l(|k| if u[k] != 0.0 { u[k] - pu[k] } else { 0.0 });
     // Trigonometric (h <= 0, p < 0).
     let r = sqrt(l(|k| -p[k] / 3.0));
     let arg = l(|k| -0.5 * q[k] / (r[k] * r[k] * r[k]));
@@ -115,8 +110,24 @@ fn cubic_largest_root(a: L, b: L, c: L) -> L {
         }
     });
     let m = l(|k| w[k] - a3[k]);
-    let m = l(|k| newton_cubic(a[k], b[k], c[k], m[k]));
-    l(|k| newton_cubic(a[k], b[k], c[k], m[k]))
+    newton_cubic(a, b, c, newton_cubic(a, b, c, m))
+}
+
+/// `newton_cubic` of `roots` in lanes: one guarded Newton step on `m^3 + a m^2 + b m + c`.
+#[inline(always)]
+fn newton_cubic(a: L, b: L, c: L, m: L) -> L {
+    let f = l(|k| ((m[k] + a[k]) * m[k] + b[k]) * m[k] + c[k]);
+    let d = l(|k| (3.0 * m[k] + 2.0 * a[k]) * m[k] + b[k]);
+    let fd = l(|k| f[k] / d[k]);
+    let n = l(|k| if d[k] != 0.0 { m[k] - fd[k] } else { m[k] });
+    let fnew = l(|k| ((n[k] + a[k]) * n[k] + b[k]) * n[k] + c[k]);
+    l(|k| {
+        if n[k].is_finite() && fnew[k].abs() < f[k].abs() {
+            n[k]
+        } else {
+            m[k]
+        }
+    })
 }
 
 /// `quartic_real_parts` of `roots` in lanes: the four (real parts of the) roots of the monic
@@ -158,14 +169,42 @@ fn quartic_real_parts(b: L, c: L, d: L, e: L) -> [L; 4] {
     ]
 }
 
-/// `polish_unit` of `roots` in lanes: clamp, one guarded Newton step, clamp.
+/// `clamp01` of `roots` in lanes: into [0, 1], NaN to 0.
 #[inline(always)]
-fn polish_unit(n: &[L; 5], x: L) -> L {
+fn clamp01_4(v: L) -> L {
     l(|k| {
-        let nk = [n[0][k], n[1][k], n[2][k], n[3][k], n[4][k]];
-        let x = clamp01(x[k]);
-        clamp01(polish4(&nk, (x, eval4(&nk, x))).0)
+        if v[k] >= 1.0 {
+            1.0
+        } else if v[k] > 0.0 {
+            v[k]
+        } else {
+            0.0
+        }
     })
+}
+
+/// `eval4` of `roots` in lanes.
+#[inline(always)]
+fn eval4_4(a: &[L; 5], x: L) -> L {
+    l(|k| (((a[4][k] * x[k] + a[3][k]) * x[k] + a[2][k]) * x[k] + a[1][k]) * x[k] + a[0][k])
+}
+
+/// `polish_unit` of `roots` in lanes: clamp, one guarded Newton step (`polish4`), clamp.
+#[inline(always)]
+fn polish_unit(a: &[L; 5], x: L) -> L {
+    let x = clamp01_4(x);
+    let f = eval4_4(a, x);
+    let d = l(|k| ((4.0 * a[4][k] * x[k] + 3.0 * a[3][k]) * x[k] + 2.0 * a[2][k]) * x[k] + a[1][k]);
+    let fd = l(|k| f[k] / d[k]);
+    let n = l(|k| if d[k] != 0.0 { x[k] - fd[k] } else { x[k] });
+    let fnew = eval4_4(a, n);
+    clamp01_4(l(|k| {
+        if n[k].is_finite() && fnew[k].abs() < f[k].abs() {
+            n[k]
+        } else {
+            x[k]
+        }
+    }))
 }
 
 /// [`unit_roots_quartic`] of four quartics at once: `a[lane]` the coefficients (lowest first),
@@ -180,7 +219,8 @@ pub fn unit_roots_quartic4(a: &[[f64; 5]; 4]) -> [[f64; 4]; 4] {
             c[4][k],
         )
     });
-    let inv = l(|k| if m[k] > 0.0 { 1.0 / m[k] } else { 0.0 });
+    let im = l(|k| 1.0 / m[k]);
+    let inv = l(|k| if m[k] > 0.0 { im[k] } else { 0.0 });
     let nj = |j: usize| l(|k| c[j][k] * inv[k]);
     let n: [L; 5] = [nj(0), nj(1), nj(2), nj(3), nj(4)];
     let i4 = l(|k| 1.0 / n[4][k]);
@@ -190,7 +230,12 @@ pub fn unit_roots_quartic4(a: &[[f64; 5]; 4]) -> [[f64; 4]; 4] {
         l(|k| n[1][k] * i4[k]),
         l(|k| n[0][k] * i4[k]),
     );
-    let r: [L; 4] = four(|i| polish_unit(&n, raw[i]));
+    let r = [
+        polish_unit(&n, raw[0]),
+        polish_unit(&n, raw[1]),
+        polish_unit(&n, raw[2]),
+        polish_unit(&n, raw[3]),
+    ];
     let mut out: [[f64; 4]; 4] = four(|k| [r[0][k], r[1][k], r[2][k], r[3][k]]);
     for (k, o) in out.iter_mut().enumerate() {
         // The degraded cases (and NaN): the scalar code's lower-degree formulas.
@@ -264,11 +309,12 @@ pub fn extrema_cubic4(p: &[[f64; 4]; 4]) -> [Extremum; 4] {
     // unit_roots_quadratic of the derivative, in lanes.
     let d = [pc[1], l(|k| 2.0 * pc[2][k]), l(|k| 3.0 * pc[3][k])];
     let m = l(|k| max_abs(max_abs(d[0][k].abs(), d[1][k]), d[2][k]));
-    let inv = l(|k| if m[k] > 0.0 { 1.0 / m[k] } else { 0.0 });
+    let im = l(|k| 1.0 / m[k]);
+    let inv = l(|k| if m[k] > 0.0 { im[k] } else { 0.0 });
     let nj = |j: usize| l(|k| d[j][k] * inv[k]);
     let n: [L; 3] = [nj(0), nj(1), nj(2)];
     let [r0, r1] = quadratic_real_parts(n[2], n[1], n[0]);
-    let mut x = [l(|k| clamp01(r0[k])), l(|k| clamp01(r1[k]))];
+    let mut x = [clamp01_4(r0), clamp01_4(r1)];
     for k in 0..4 {
         // The degraded (linear) case: the scalar code.
         if !(n[2][k].abs() >= EPS_LEAD) {

@@ -26,7 +26,7 @@ pub(super) fn max_abs(m: f64, x: f64) -> f64 {
 
 /// Clamp to [0, 1]; NaN goes to 0.
 #[inline(always)]
-pub(super) fn clamp01(v: f64) -> f64 {
+fn clamp01(v: f64) -> f64 {
     if v >= 1.0 {
         1.0
     } else if v > 0.0 {
@@ -106,7 +106,7 @@ pub(super) fn cos_third_acos(x: f64) -> f64 {
 }
 
 #[inline(always)]
-pub(super) fn newton_cubic(a: f64, b: f64, c: f64, m: f64) -> f64 {
+fn newton_cubic(a: f64, b: f64, c: f64, m: f64) -> f64 {
     let f = ((m + a) * m + b) * m + c;
     let d = (3.0 * m + 2.0 * a) * m + b;
     let n = if d != 0.0 { m - f / d } else { m };
@@ -151,14 +151,14 @@ fn quartic_real_parts(b: f64, c: f64, d: f64, e: f64) -> [f64; 4] {
 
 /// `p(x)` for `p = a0 + a1 x + a2 x^2 + a3 x^3 + a4 x^4`.
 #[inline(always)]
-pub(super) fn eval4(a: &[f64; 5], x: f64) -> f64 {
+fn eval4(a: &[f64; 5], x: f64) -> f64 {
     (((a[4] * x + a[3]) * x + a[2]) * x + a[1]) * x + a[0]
 }
 
 /// One guarded Newton step on `a0 + a1 x + ... + a4 x^4` from `(x, p(x))`: taken only if it
 /// lowers |p| and stays finite. Returns the new point and `p` there.
 #[inline(always)]
-pub(super) fn polish4(a: &[f64; 5], (x, f): (f64, f64)) -> (f64, f64) {
+fn polish4(a: &[f64; 5], (x, f): (f64, f64)) -> (f64, f64) {
     let d = ((4.0 * a[4] * x + 3.0 * a[3]) * x + 2.0 * a[2]) * x + a[1];
     let n = if d != 0.0 { x - f / d } else { x };
     let fnew = eval4(a, n);
