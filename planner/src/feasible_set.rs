@@ -171,6 +171,7 @@ fn worst<const NT: usize, const NA: usize>(
 
 /// `sign * (T_i(tau, s) - bound)` in powers of `s`, and the magnitudes its coefficients were
 /// summed from (see [`search::witness_step`]).
+#[inline(always)]
 fn thrust_witness<const NT: usize>(
     c: &ThrustCoeffs<NT>,
     i: usize,
@@ -186,6 +187,7 @@ fn thrust_witness<const NT: usize>(
 
 /// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll), and
 /// its coefficients' magnitudes.
+#[inline(always)]
 fn angle_witness<const NA: usize>(
     a: &AngleCoeffs<NA>,
     k: usize,
@@ -200,6 +202,7 @@ fn angle_witness<const NA: usize>(
 }
 
 /// `sign * sum_j c[j][p] tau^j` for every power `p` of `s`, and `sum_j |c[j][p]| tau^j`.
+#[inline(always)]
 fn in_s<const N: usize>(c: &[[f64; NS]; N], tau: f64, sign: f64) -> ([f64; NS], [f64; NS]) {
     // Row by row (Horner in `tau`), every power of `s` at once: the same operations per `p`.
     let mut acc = [0.0; NS];
@@ -242,6 +245,7 @@ impl<const NT: usize, const NA: usize> Feasible<NT, NA> {
 
     /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`, and
     /// the magnitudes its coefficients were summed from.
+    #[inline(always)]
     fn quartic(&self, w: &Witness) -> ([f64; NS], [f64; NS]) {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
