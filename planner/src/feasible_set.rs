@@ -357,17 +357,20 @@ fn grid_extremes4<const N: usize>(c: &[L; N]) -> ((L, L), (L, L)) {
 fn thrust_tops<K: Kernel<NT>, const NT: usize>(
     c: &ThrustCoeffs<NT>,
 ) -> ([usize; 4], (L, L), (L, L)) {
-    let tops = four(|i| {
-        let mut top = 0;
+    // Iterators, not indices: no bounds check is left to the inliner (opt-level "s" on the
+    // firmware keeps `array::from_fn`'s closures, and with them a panic path).
+    let mut tops = [0usize; 4];
+    let mut tp = [[0.0; NT]; 4];
+    for ((top, t), ci) in tops.iter_mut().zip(tp.iter_mut()).zip(c) {
         for pw in 1..NS {
-            if c[i].iter().any(|row| row[pw] != 0.0) {
-                top = pw;
+            if ci.iter().any(|row| row[pw] != 0.0) {
+                *top = pw;
             }
         }
-        top
-    });
-    let tp: [[f64; NT]; 4] =
-        four(|i| core::array::from_fn(|j| c[i][j].get(tops[i]).copied().unwrap_or(0.0)));
+        for (x, row) in t.iter_mut().zip(ci) {
+            *x = row.get(*top).copied().unwrap_or(0.0);
+        }
+    }
     if NT <= 4 {
         // Cubics: their closed-form extrema are cheaper than a grid.
         let e = K::extrema4(&tp);
@@ -375,7 +378,12 @@ fn thrust_tops<K: Kernel<NT>, const NT: usize>(
         let lo = (l(|i| e[i].at_min), l(|i| e[i].min));
         (tops, hi, lo)
     } else {
-        let cols: [L; NT] = core::array::from_fn(|j| l(|i| tp[i][j]));
+        let mut cols = [[0.0; 4]; NT];
+        for (i, t) in tp.iter().enumerate() {
+            for (col, &v) in cols.iter_mut().zip(t) {
+                col[i & 3] = v;
+            }
+        }
         let (hi, lo) = grid_extremes4(&cols);
         (tops, hi, lo)
     }

@@ -23,7 +23,13 @@ pub trait Kernel<const NT: usize> {
     /// pair has them, `poly::lanes`): bit-for-bit four calls of it.
     #[inline]
     fn extrema4(t: &[[f64; NT]; 4]) -> [Extremum; 4] {
-        core::array::from_fn(|i| Self::extrema(&t[i]))
+        let [a, b, c, d] = t;
+        [
+            Self::extrema(a),
+            Self::extrema(b),
+            Self::extrema(c),
+            Self::extrema(d),
+        ]
     }
     /// Coefficients in `tau` of z, x, y, yaw (lowest first, 10 slots) at duration `tf`.
     fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4];
