@@ -1,8 +1,8 @@
 //! Four polynomials at once, one per lane (the four rotors' thrusts at one `s`): the closed
 //! forms of [`super::roots`] and the extrema of [`super::extrema`] over `[f64; 4]`. Every
 //! branch of the scalar code is a per-lane select here (both arms computed, one kept), so
-//! LLVM keeps the lanes in vector registers: two per register on baseline x86-64 (SSE2), four
-//! with AVX2. Each lane computes exactly the floating-point operations of the scalar code, so
+//! LLVM keeps the lanes in vector registers: two per register on baseline x86-64 (SSE2; the
+//! `-C target-cpu=native` build of this AVX-512 machine was slower, README "Speed"). Each lane computes exactly the floating-point operations of the scalar code, so
 //! the results are bit-for-bit those of [`super::roots::unit_roots_quartic`] and
 //! [`super::extrema::extrema_quintic`] (tested). The rare paths stay scalar: a lane whose
 //! leading coefficient is below `EPS_LEAD` (the degraded formulas) is recomputed by the scalar
