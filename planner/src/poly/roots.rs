@@ -11,11 +11,11 @@
 /// formula then gives starting points for the roots in [0, 1] (the root the leading term
 /// adds lies far outside), which extra Newton steps on the full polynomial refine. Above it
 /// the closed form is well conditioned enough (monic coefficients below 1e3) for two steps.
-const EPS_LEAD: f64 = 1e-3;
+pub(super) const EPS_LEAD: f64 = 1e-3;
 
 /// `max(m, |x|)` for `m >= 0` (NaN in `x` is ignored).
 #[inline(always)]
-fn max_abs(m: f64, x: f64) -> f64 {
+pub(super) fn max_abs(m: f64, x: f64) -> f64 {
     let a = libm::fabs(x);
     if a > m {
         a
@@ -95,7 +95,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
 /// interpolant at Chebyshev nodes is within 4e-9 of it, and the caller polishes the cubic's
 /// root by Newton steps. Cheaper than `acos` and `cos`.
 #[inline(always)]
-fn cos_third_acos(x: f64) -> f64 {
+pub(super) fn cos_third_acos(x: f64) -> f64 {
     let u = libm::sqrt(0.5 * (1.0 + x));
     0.5000000037331843
         + u * (0.5773496613984053
