@@ -34,6 +34,11 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
     let (nt, na) = (lit(pair.nt()), lit(crate::angles::na(pair)));
     let (np, nn, nd, nx) = (lit(np), lit(nn), lit(shape.nd), lit(shape.nx));
     let dmin = d_min(shape.nd);
+    // The four rotors' extrema in lanes (planner::poly::lanes).
+    let ext4 = match pair {
+        Pair::D59 => format_ident!("extrema_quintic4"),
+        Pair::D37 => format_ident!("extrema_cubic4"),
+    };
     let doc = format!(
         " Degrees {}: the generated modules behind the runtime's interface.",
         pair.name()
@@ -43,6 +48,7 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
         impl crate::kernel::DegreePair for crate::kernel::#ty {
             type Thrust = [f64; #nt];
             type ThrustS = [[f64; 5]; #nt];
+            type ThrustLanes = [[f64; 4]; #nt];
             type Angle = [f64; #na];
             type AngleS = [[f64; 5]; #na];
             type SaCoeffs = #sa::SaCoeffs;
@@ -61,6 +67,10 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
             #[inline]
             fn thrust_extrema(p: &[f64; #nt]) -> Extremum {
                 #m::extrema(p)
+            }
+            #[inline]
+            fn thrust_extrema4(t: &[[f64; #nt]; 4]) -> [Extremum; 4] {
+                crate::poly::lanes::#ext4(t)
             }
             #[inline]
             fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4] {

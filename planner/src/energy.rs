@@ -329,6 +329,9 @@ impl fmt::Display for EnergyOptimum {
 /// ```
 pub fn unconstrained_energy_optimum(mission: &Mission) -> Result<EnergyOptimum, PlanError> {
     input_checks(mission)?;
+    if !crate::features::ENERGY {
+        return Err(crate::features::energy_disabled());
+    }
     struct Unconstrained<'a>(&'a Mission);
     impl PairFn for Unconstrained<'_> {
         type Output = Result<EnergyOptimum, PlanError>;

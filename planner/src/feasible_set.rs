@@ -16,10 +16,12 @@
 use crate::angles;
 use crate::build;
 use crate::error::{Constraint, PlanError, Side};
+use crate::features::ANGLES;
 use crate::kernel::{fill, AngleCoeffs, Coeffs, DegreePair, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
+use crate::poly::lanes::{four, l, L};
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
@@ -38,15 +40,21 @@ pub(crate) struct Feasible<K: DegreePair> {
 }
 
 impl<K: DegreePair> Feasible<K> {
+    /// Whether pitch (`k = 0`) or roll (`k = 1`) is bounded; never without the feature
+    /// `angles` (a constant then: the angle code is left out of the image).
+    fn bounded(&self, k: usize) -> bool {
+        ANGLES && self.amax[k & 1].is_finite()
+    }
+
     fn angles_bounded(&self) -> bool {
-        self.amax[0].is_finite() || self.amax[1].is_finite()
+        self.bounded(0) || self.bounded(1)
     }
 }
 
 pub(crate) fn prepare<K: DegreePair>(m: &Mission) -> Feasible<K> {
     let amax = angles::bounds(m);
     // The angle coefficients only when an angle is bounded (they are not used otherwise).
-    let a = if amax[0].is_finite() || amax[1].is_finite() {
+    let a = if ANGLES && (amax[0].is_finite() || amax[1].is_finite()) {
         angles::prepare::<K>(m)
     } else {
         [K::AngleS::ZERO; 2]
@@ -112,7 +120,7 @@ fn worst<K: DegreePair>(f: &Feasible<K>, thrust: &[Extremum; 4], angle: &[Extrem
     };
     for (k, x) in angle.iter().enumerate() {
         let b = f.amax[k];
-        if !b.is_finite() {
+        if !f.bounded(k) {
             continue;
         }
         let mk = |side| {
@@ -146,6 +154,7 @@ fn worst<K: DegreePair>(f: &Feasible<K>, thrust: &[Extremum; 4], angle: &[Extrem
 
 /// `sign * (T_i(tau, s) - bound)` in powers of `s`, and the magnitudes its coefficients were
 /// summed from (see [`search::witness_step`]).
+#[inline(always)]
 fn thrust_witness<K: DegreePair>(
     c: &ThrustCoeffs<K>,
     i: usize,
@@ -161,6 +170,7 @@ fn thrust_witness<K: DegreePair>(
 
 /// `sign * s^2 theta*(tau, s) - bound s^2` in powers of `s` (angle `k`: 0 pitch, 1 roll), and
 /// its coefficients' magnitudes.
+#[inline(always)]
 fn angle_witness<K: DegreePair>(
     a: &AngleCoeffs<K>,
     k: usize,
@@ -175,20 +185,19 @@ fn angle_witness<K: DegreePair>(
 }
 
 /// `sign * sum_j c[j][p] tau^j` for every power `p` of `s`, and `sum_j |c[j][p]| tau^j`.
+#[inline(always)]
 fn in_s<C: Coeffs<[f64; NS]>>(c: &C, tau: f64, sign: f64) -> ([f64; NS], [f64; NS]) {
-    let mut q = [0.0; NS];
-    let mut mag = [0.0; NS];
+    // Row by row (Horner in `tau`), every power of `s` at once: the same operations per `p`.
+    let mut acc = [0.0; NS];
+    let mut abs = [0.0; NS];
     let t = libm::fabs(tau);
-    for p in 0..NS {
-        let (mut acc, mut abs) = (0.0, 0.0);
-        for cj in c.as_ref().iter().rev() {
-            acc = acc * tau + cj[p];
-            abs = abs * t + libm::fabs(cj[p]);
+    for row in c.as_ref().iter().rev() {
+        for p in 0..NS {
+            acc[p] = acc[p] * tau + row[p];
+            abs[p] = abs[p] * t + libm::fabs(row[p]);
         }
-        q[p] = sign * acc;
-        mag[p] = abs;
     }
-    (q, mag)
+    (acc.map(|v| sign * v), abs)
 }
 
 /// A constraint found violated at a known `tau`, carried to the next step of a search:
@@ -219,10 +228,11 @@ impl<K: DegreePair> Feasible<K> {
 
     /// The witness quartic in `s`, positive where the tightened bound fails at `w.tau`, and
     /// the magnitudes its coefficients were summed from.
+    #[inline(always)]
     fn quartic(&self, w: &Witness) -> ([f64; NS], [f64; NS]) {
         let (sign, b) = self.tight(w);
         let idx = w.idx as usize;
-        if idx < 4 {
+        if idx < 4 || !ANGLES {
             thrust_witness::<K>(&self.p.c, idx, w.tau, sign * b, sign)
         } else {
             angle_witness::<K>(&self.a, idx - 4, w.tau, b, sign)
@@ -262,6 +272,102 @@ fn grid_extremes<C: Coeffs<f64>>(c: &C) -> ((f64, f64), (f64, f64)) {
         }
     }
     (refine(c, hi.0, true), refine(c, lo.0, false))
+}
+
+/// [`eval2`] of four polynomials (one per lane, `c[j]` the coefficients of `tau^j`) at `x`.
+#[inline(always)]
+fn eval2_4<C: Coeffs<L>>(c: &C, x: L) -> (L, L, L) {
+    let (mut p, mut d, mut dd) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let mut j = C::LEN;
+    while j > 0 {
+        j -= 1;
+        let cj = c.as_ref().get(j).copied().unwrap_or([0.0; 4]);
+        dd = l(|k| dd[k] * x[k] + 2.0 * d[k]);
+        d = l(|k| d[k] * x[k] + p[k]);
+        p = l(|k| p[k] * x[k] + cj[k]);
+    }
+    (p, d, dd)
+}
+
+/// [`refine`] of four polynomials in lanes (bit-for-bit the scalar one per lane).
+#[inline(always)]
+fn refine4<C: Coeffs<L>>(c: &C, tau: L, upper: bool) -> (L, L) {
+    let sign = if upper { 1.0 } else { -1.0 };
+    let (mut x, (mut v, mut d, mut dd)) = (tau, eval2_4(c, tau));
+    for _ in 0..2 {
+        let y = l(|k| (x[k] - d[k] / dd[k]).clamp(0.0, 1.0));
+        let e = eval2_4(c, y);
+        let take = |k: usize| sign * dd[k] < 0.0 && sign * e.0[k] > sign * v[k];
+        let t = four(take);
+        x = l(|k| if t[k] { y[k] } else { x[k] });
+        v = l(|k| if t[k] { e.0[k] } else { v[k] });
+        d = l(|k| if t[k] { e.1[k] } else { d[k] });
+        dd = l(|k| if t[k] { e.2[k] } else { dd[k] });
+    }
+    (x, v)
+}
+
+/// [`grid_extremes`] of four polynomials in lanes: `((tau, max), (tau, min))` per lane.
+fn grid_extremes4<C: Coeffs<L>>(c: &C) -> ((L, L), (L, L)) {
+    let (mut hi, mut lo) = (
+        ([0.0; 4], [f64::NEG_INFINITY; 4]),
+        ([0.0; 4], [f64::INFINITY; 4]),
+    );
+    for k in 0..=8 {
+        let x = k as f64 / 8.0;
+        // The value part of `eval2` (the same operations).
+        let mut v = [0.0; 4];
+        for cj in c.as_ref().iter().rev() {
+            v = l(|i| v[i] * x + cj[i]);
+        }
+        let up = four(|i| v[i] > hi.1[i]);
+        hi = (
+            l(|i| if up[i] { x } else { hi.0[i] }),
+            l(|i| if up[i] { v[i] } else { hi.1[i] }),
+        );
+        let down = four(|i| v[i] < lo.1[i]);
+        lo = (
+            l(|i| if down[i] { x } else { lo.0[i] }),
+            l(|i| if down[i] { v[i] } else { lo.1[i] }),
+        );
+    }
+    (refine4(c, hi.0, true), refine4(c, lo.0, false))
+}
+
+/// The highest power of `s` in rotor `i`'s thrust (0: none), and the four rotors' extremes
+/// over `tau` of the coefficient polynomial of that power, `((tau, max), (tau, min))` in lanes
+/// (closed form for a cubic, else a 9-point grid refined by Newton).
+fn thrust_tops<K: DegreePair>(c: &ThrustCoeffs<K>) -> ([usize; 4], (L, L), (L, L)) {
+    // Iterators, not indices: no bounds check is left to the inliner (opt-level "s" on the
+    // firmware keeps `array::from_fn`'s closures, and with them a panic path).
+    let mut tops = [0usize; 4];
+    let mut tp = [K::Thrust::ZERO; 4];
+    for ((top, t), ci) in tops.iter_mut().zip(tp.iter_mut()).zip(c) {
+        for pw in 1..NS {
+            if ci.as_ref().iter().any(|row| row[pw] != 0.0) {
+                *top = pw;
+            }
+        }
+        for (x, row) in t.as_mut().iter_mut().zip(ci.as_ref()) {
+            *x = row.get(*top).copied().unwrap_or(0.0);
+        }
+    }
+    if K::Thrust::LEN <= 4 {
+        // Cubics: their closed-form extrema are cheaper than a grid.
+        let e = K::thrust_extrema4(&tp);
+        let hi = (l(|i| e[i].at_max), l(|i| e[i].max));
+        let lo = (l(|i| e[i].at_min), l(|i| e[i].min));
+        (tops, hi, lo)
+    } else {
+        let mut cols = K::ThrustLanes::ZERO;
+        for (i, t) in tp.iter().enumerate() {
+            for (col, &v) in cols.as_mut().iter_mut().zip(t.as_ref()) {
+                col[i & 3] = v;
+            }
+        }
+        let (hi, lo) = grid_extremes4(&cols);
+        (tops, hi, lo)
+    }
 }
 
 /// The constraints of (32)/(47) as a family for the certified search ([`crate::search`]).
@@ -317,12 +423,12 @@ impl<K: DegreePair> Family<'_, K> {
     #[inline]
     fn evaluate(&self, at: &mut At<K>) -> Eval {
         let t = self.thrusts(at);
-        let thrust = core::array::from_fn(|i| K::thrust_extrema(&t[i]));
+        let thrust = K::thrust_extrema4(t);
         let f = self.f;
         let angle = if f.angles_bounded() {
             let a = self.angles(at);
             let e = |k: usize| {
-                if f.amax[k].is_finite() {
+                if f.bounded(k) {
                     K::angle_extrema(&a[k])
                 } else {
                     NONE
@@ -358,7 +464,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     #[inline]
     fn refine(&self, at: &mut At<K>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
-        let (tau, v) = if idx < 4 {
+        let (tau, v) = if idx < 4 || !ANGLES {
             refine(&self.thrusts(at)[idx & 3], w.tau, w.upper)
         } else {
             refine(&self.angles(at)[(idx - 4) & 1], w.tau, w.upper)
@@ -393,7 +499,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
             }
             for k in 0..2 {
                 let (b, x) = (f.amax[k], &e.angle[k]);
-                if b.is_finite() {
+                if f.bounded(k) {
                     add(4 + k, true, x.at_max, x.max > b);
                     add(4 + k, false, x.at_min, x.min < -b);
                 }
@@ -417,9 +523,10 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         let mut cands = [(NO_WITNESS, [0.0; NS], 0.0, 0usize); MAX_W];
         let mut n = 0;
         let mut moving = false;
+        let (tops, thi, tlo) = thrust_tops::<K>(&f.p.c);
         for idx in 0..6 {
             let angle = idx >= 4;
-            if angle && !f.amax[(idx - 4) & 1].is_finite() {
+            if angle && !f.bounded(idx - 4) {
                 continue;
             }
             // `get`: j runs to the angle's or the thrust's length by the kind of constraint (no panic path).
@@ -434,10 +541,14 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
             let nj = if angle { K::Angle::LEN } else { K::Thrust::LEN };
             let base = if angle { 2 } else { 0 };
             let mut top = 0;
-            for pw in 1..NS {
-                if (0..nj).any(|j| coef(j, pw) != 0.0) {
-                    top = pw;
+            if angle {
+                for pw in 1..NS {
+                    if (0..nj).any(|j| coef(j, pw) != 0.0) {
+                        top = pw;
+                    }
                 }
+            } else {
+                top = tops[idx & 3];
             }
             if !angle && top > 0 {
                 moving = true;
@@ -447,12 +558,9 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
             }
             let (hi, lo) = if angle {
                 grid_extremes(&fill::<K::Angle>(|j| coef(j, top)))
-            } else if K::Thrust::LEN <= 4 {
-                // A cubic: its closed-form extrema are cheaper than a grid.
-                let e = K::thrust_extrema(&fill::<K::Thrust>(|j| coef(j, top)));
-                ((e.at_max, e.max), (e.at_min, e.min))
             } else {
-                grid_extremes(&fill::<K::Thrust>(|j| coef(j, top)))
+                let i = idx & 3;
+                ((thi.0[i], thi.1[i]), (tlo.0[i], tlo.1[i]))
             };
             let upper_finite = angle || f.p.upper[idx].is_finite();
             for (ok, upper, (tau, val)) in [

@@ -9,4 +9,5 @@ mod code {
     include!(concat!(env!("OUT_DIR"), "/generated.rs"));
 }
 
+#[cfg(feature = "small-angle")]
 pub(crate) use code::{bern8, GAUSS_LEGENDRE};

@@ -9,6 +9,9 @@
 //! function through it, and [`ByPair`] holds prepared data of either pair for the public
 //! types that keep it ([`crate::ThrustConstraints`], [`crate::AngleConstraints`]).
 
+// The model-(5) items are used by `small_angle` only (feature `small-angle`).
+#![cfg_attr(not(feature = "small-angle"), allow(dead_code))]
+
 use crate::poly::extrema::Extremum;
 use crate::{Degrees, FlatState, Mission};
 
@@ -46,6 +49,11 @@ impl<const N: usize> Coeffs<[f64; NS]> for [[f64; NS]; N] {
     const LEN: usize = N;
 }
 
+impl<const N: usize> Coeffs<[f64; 4]> for [[f64; 4]; N] {
+    const ZERO: Self = [[0.0; 4]; N];
+    const LEN: usize = N;
+}
+
 /// The coefficients `f(0), f(1), ..` (`core::array::from_fn` for a pair's size).
 #[inline]
 pub(crate) fn fill<C: Coeffs<f64>>(f: impl Fn(usize) -> f64) -> C {
@@ -71,6 +79,8 @@ pub trait DegreePair {
     type Thrust: Coeffs<f64>;
     /// A thrust's coefficients in `tau^j s^p` (`[[f64; NS]; NT]`).
     type ThrustS: Coeffs<[f64; NS]>;
+    /// The four rotors' thrust coefficients in `tau`, in lanes (`[[f64; 4]; NT]`).
+    type ThrustLanes: Coeffs<[f64; 4]>;
     /// An angle's coefficients in `tau` at one `s` (`[f64; NA]`).
     type Angle: Coeffs<f64>;
     /// An angle's coefficients in `tau^j s^p` (`[[f64; NS]; NA]`).
@@ -93,6 +103,18 @@ pub trait DegreePair {
     fn thrust_at(c: &ThrustCoeffs<Self>, s: f64) -> [Self::Thrust; 4];
     /// Exact extrema over `tau` in `[0, 1]` of a thrust.
     fn thrust_extrema(p: &Self::Thrust) -> Extremum;
+    /// [`DegreePair::thrust_extrema`] of the four rotors' thrusts at once (in lanes where the
+    /// degree pair has them, `poly::lanes`): bit-for-bit four calls of it.
+    #[inline]
+    fn thrust_extrema4(t: &[Self::Thrust; 4]) -> [Extremum; 4] {
+        let [a, b, c, d] = t;
+        [
+            Self::thrust_extrema(a),
+            Self::thrust_extrema(b),
+            Self::thrust_extrema(c),
+            Self::thrust_extrema(d),
+        ]
+    }
     /// Coefficients in `tau` of z, x, y, yaw (lowest first, 10 slots) at duration `tf`.
     fn flat_coeffs(start: &FlatState, goal: &FlatState, tf: f64) -> [[f64; 10]; 4];
 

@@ -33,6 +33,7 @@ mod build;
 mod energy;
 mod error;
 mod feasible_set;
+mod features;
 mod generated;
 mod kernel;
 mod legs;
@@ -41,6 +42,7 @@ mod plan;
 mod planning;
 mod poly;
 mod search;
+#[cfg(feature = "small-angle")]
 mod small_angle;
 mod thrust;
 mod thrust_bounds;

@@ -4,9 +4,11 @@
 //! (`energy`) -> one assembly of the [`Plan`] (`build`).
 
 use crate::kernel::{with_pair, ByPair, DegreePair, PairFn, PairMake, PairVisit, PerPair};
+#[cfg(feature = "small-angle")]
+use crate::small_angle;
 use crate::validate as checks;
 use crate::{
-    build, energy, feasible_set, poly, small_angle, thrust_bounds, Mission, Model, Objective, Plan,
+    build, energy, feasible_set, features, poly, thrust_bounds, Mission, Model, Objective, Plan,
     PlanError, RotorExtrema,
 };
 
@@ -23,6 +25,11 @@ pub fn plan(mission: &Mission) -> Result<Plan, PlanError> {
 
 fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
     checks::mission(mission)?;
+    features::check(mission)?;
+    // A constant: without the feature `energy` the objectives are left out of the image.
+    if !features::ENERGY {
+        return Err(features::energy_disabled());
+    }
     checks::hover_model_only(
         mission,
         "the energy objectives (39)-(40) under the small-angle model (5)",
@@ -46,6 +53,7 @@ fn plan_weighted(mission: &Mission, alpha: f64) -> Result<Plan, PlanError> {
 /// sweep that finds it, and its residual risk. `t_f` is found to about 1e-12 relative.
 pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     checks::mission(mission)?;
+    features::check(mission)?;
     let angles = mission.limits.pitch_max.is_some() || mission.limits.roll_max.is_some();
     if mission.model == Model::SmallAngle && angles {
         return Err(PlanError::Unsupported {
@@ -56,13 +64,25 @@ pub fn plan_min_time(mission: &Mission) -> Result<Plan, PlanError> {
     impl PairFn for MinTime<'_> {
         type Output = Result<Plan, PlanError>;
         fn call<K: DegreePair>(self) -> Self::Output {
-            match self.0.model {
-                Model::SmallAngle => small_angle::min_time::<K>(self.0),
-                Model::Hover => feasible_set::min_time::<K>(self.0),
+            #[cfg(feature = "small-angle")]
+            if self.0.model == Model::SmallAngle {
+                return apart(small_angle::min_time::<K>, self.0);
             }
+            apart(feasible_set::min_time::<K>, self.0)
         }
     }
     with_pair(mission.degrees, MinTime(mission))
+}
+
+/// `plan(mission)` in a frame of its own (never inlined): each model and degree pair's search
+/// keeps its state on the stack only while it runs, so a plan's stack is the deepest of them
+/// rather than their sum (measured by `firmware/run.sh`).
+#[inline(never)]
+fn apart(
+    plan: fn(&Mission) -> Result<Plan, PlanError>,
+    mission: &Mission,
+) -> Result<Plan, PlanError> {
+    plan(mission)
 }
 
 /// The input checks of [`plan`], [`plan_min_time`] and [`evaluate_at`], on their own: every
@@ -98,14 +118,16 @@ pub fn evaluate_at(mission: &Mission, tf: f64) -> Result<Plan, PlanError> {
             requirement: "finite and > 0",
         });
     }
+    features::check(mission)?;
     struct At<'a>(&'a Mission, f64);
     impl PairFn for At<'_> {
         type Output = Result<Plan, PlanError>;
         fn call<K: DegreePair>(self) -> Self::Output {
-            match self.0.model {
-                Model::SmallAngle => small_angle::at::<K>(self.0, self.1),
-                Model::Hover => Ok(feasible_set::at::<K>(self.0, self.1)),
+            #[cfg(feature = "small-angle")]
+            if self.0.model == Model::SmallAngle {
+                return small_angle::at::<K>(self.0, self.1);
             }
+            Ok(feasible_set::at::<K>(self.0, self.1))
         }
     }
     with_pair(mission.degrees, At(mission, 1.0 / tf))
@@ -133,6 +155,7 @@ impl PerPair for Prepared {
 #[allow(clippy::large_enum_variant)]
 enum Thrusts<K: DegreePair> {
     Hover(thrust_bounds::Prepared<K>),
+    #[cfg(feature = "small-angle")]
     SmallAngle(small_angle::Prepared<K>),
 }
 
@@ -140,6 +163,8 @@ impl ThrustConstraints {
     /// Validate `mission` and prepare its constraints.
     pub fn new(mission: &Mission) -> Result<Self, PlanError> {
         checks::mission(mission)?;
+        features::check(mission)?;
+        #[cfg(feature = "small-angle")]
         if mission.model == Model::SmallAngle {
             // The precondition of (5) first (an error, not data).
             small_angle::check_ends(mission)?;
@@ -147,12 +172,11 @@ impl ThrustConstraints {
         struct Prepare<'a>(&'a Mission);
         impl PairMake<Prepared> for Prepare<'_> {
             fn make<K: DegreePair>(self) -> Thrusts<K> {
-                match self.0.model {
-                    Model::Hover => Thrusts::Hover(thrust_bounds::prepare::<K>(self.0)),
-                    Model::SmallAngle => {
-                        Thrusts::SmallAngle(small_angle::prepare_checked::<K>(self.0))
-                    }
+                #[cfg(feature = "small-angle")]
+                if self.0.model == Model::SmallAngle {
+                    return Thrusts::SmallAngle(small_angle::prepare_checked::<K>(self.0));
                 }
+                Thrusts::Hover(thrust_bounds::prepare::<K>(self.0))
             }
         }
         let inner = ByPair::new(mission.degrees, Prepare(mission));
@@ -168,6 +192,7 @@ impl ThrustConstraints {
             fn visit<K: DegreePair>(self, p: &Thrusts<K>) -> Self::Output {
                 match p {
                     Thrusts::Hover(p) => thrust_bounds::all_extrema::<K>(p, self.0),
+                    #[cfg(feature = "small-angle")]
                     Thrusts::SmallAngle(p) => small_angle::extrema_at::<K>(p, self.0),
                 }
             }

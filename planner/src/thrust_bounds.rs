@@ -42,13 +42,7 @@ pub(crate) fn prepare<K: DegreePair>(m: &Mission) -> Prepared<K> {
 
 /// Every rotor's exact thrust extrema over `tau` at `s`.
 pub(crate) fn all_extrema<K: DegreePair>(p: &Prepared<K>, s: f64) -> [Extremum; 4] {
-    let t = K::thrust_at(&p.c, s);
-    [
-        K::thrust_extrema(&t[0]),
-        K::thrust_extrema(&t[1]),
-        K::thrust_extrema(&t[2]),
-        K::thrust_extrema(&t[3]),
-    ]
+    K::thrust_extrema4(&K::thrust_at(&p.c, s))
 }
 
 /// The constraint with the largest violation (or smallest slack) at these extrema.

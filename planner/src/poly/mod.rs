@@ -1,12 +1,16 @@
 //! Hand-written run-time polynomial tools on `[0, 1]`, called by the generated constraint
 //! code (the generator emits only what it derives, as prost-build's output calls into the
 //! `prost` runtime): closed-form real roots to degree 4 ([`roots`]), extrema from them
-//! ([`extrema`]), and the derivative ladder for degrees 5 to 8 ([`ladder`]); [`eval2`], a
-//! polynomial with its first two derivatives. No allocation, no panics.
+//! ([`extrema`]), the same for four polynomials at once in lanes ([`lanes`]), the derivative
+//! ladder for degrees 5 to 8 ([`ladder`]), and the Bernstein subdivision behind the generated
+//! `bern{n}` modules ([`bernstein`]); [`eval2`], a polynomial with its first two derivatives.
+//! Bounded time (straight-line, or loops with constant trip counts), no allocation, no panics.
 #![allow(clippy::all)]
 
+pub mod bernstein;
 pub mod extrema;
 pub mod ladder;
+pub mod lanes;
 pub mod roots;
 
 /// `(p, p', p'')` at `x` for a polynomial (coefficients lowest first; an array of the degree

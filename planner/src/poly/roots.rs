@@ -1,21 +1,21 @@
-//! Closed-form real roots of polynomials of degree <= 4 on the unit interval, straight-line.
+//! Closed-form real roots of polynomials of degree <= 4 on the unit interval, in bounded time.
 //!
 //! Every function here takes coefficients lowest power first and returns *candidates*:
 //! points of [0, 1] that include (to rounding) every real root of the polynomial in [0, 1].
 //! A complex pair contributes its real part, so a near-double real root that rounding turned
 //! complex is never lost; a candidate that is no root is harmless to a caller that evaluates a
 //! function there. Each candidate is polished by guarded Newton steps on the original
-//! polynomial. No loops, no allocation, no panics.
+//! polynomial (a loop of constant bound). No allocation, no panics.
 
 /// Relative size under which a leading coefficient is treated as zero: the lower-degree
 /// formula then gives starting points for the roots in [0, 1] (the root the leading term
 /// adds lies far outside), which extra Newton steps on the full polynomial refine. Above it
 /// the closed form is well conditioned enough (monic coefficients below 1e3) for two steps.
-const EPS_LEAD: f64 = 1e-3;
+pub(super) const EPS_LEAD: f64 = 1e-3;
 
 /// `max(m, |x|)` for `m >= 0` (NaN in `x` is ignored).
 #[inline(always)]
-fn max_abs(m: f64, x: f64) -> f64 {
+pub(super) fn max_abs(m: f64, x: f64) -> f64 {
     let a = libm::fabs(x);
     if a > m {
         a
@@ -55,7 +55,7 @@ fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
 
 /// Largest real root of the monic cubic `m^3 + a m^2 + b m + c` (it always has one),
 /// by the trigonometric or Cardano form, polished by two Newton steps.
-#[inline(always)]
+#[inline]
 fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     let a3 = a / 3.0;
     let p = b - a * a3;
@@ -83,9 +83,11 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     } else {
         0.0
     };
-    let m = w - a3;
-    let m = newton_cubic(a, b, c, m);
-    newton_cubic(a, b, c, m)
+    let mut m = w - a3;
+    for _ in 0..2 {
+        m = newton_cubic(a, b, c, m);
+    }
+    m
 }
 
 /// `cos(acos(x) / 3)` for `x` in [-1, 1]: the largest root of Chebyshev's `4c^3 - 3c = x`.
@@ -93,7 +95,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
 /// interpolant at Chebyshev nodes is within 4e-9 of it, and the caller polishes the cubic's
 /// root by Newton steps. Cheaper than `acos` and `cos`.
 #[inline(always)]
-fn cos_third_acos(x: f64) -> f64 {
+pub(super) fn cos_third_acos(x: f64) -> f64 {
     let u = libm::sqrt(0.5 * (1.0 + x));
     0.5000000037331843
         + u * (0.5773496613984053
@@ -195,23 +197,16 @@ pub fn unit_roots_quartic(a: &[f64; 5]) -> [f64; 4] {
     } else {
         [0.0; 4]
     };
-    let degraded = libm::fabs(n[4]) < EPS_LEAD;
-    let r = [
-        polish_unit(&n, raw[0]),
-        polish_unit(&n, raw[1]),
-        polish_unit(&n, raw[2]),
-        polish_unit(&n, raw[3]),
-    ];
-    if degraded {
-        [
-            polish_unit(&n, polish_unit(&n, r[0])),
-            polish_unit(&n, polish_unit(&n, r[1])),
-            polish_unit(&n, polish_unit(&n, r[2])),
-            polish_unit(&n, polish_unit(&n, r[3])),
-        ]
-    } else {
-        r
+    // One polishing step per candidate, three in the degraded cases (a loop of constant
+    // bound: one copy of the step in flash).
+    let passes = if libm::fabs(n[4]) < EPS_LEAD { 3 } else { 1 };
+    let mut r = raw;
+    for _ in 0..passes {
+        for x in r.iter_mut() {
+            *x = polish_unit(&n, *x);
+        }
     }
+    r
 }
 
 /// Clamp into [0, 1], then one guarded Newton step (the closed form is accurate enough that
@@ -265,23 +260,15 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
 /// [`polish_unit`] for a quadratic.
 #[inline(always)]
 fn polish_unit2(n: &[f64; 3], x: f64) -> f64 {
-    let x = clamp01(x);
-    let f = (n[2] * x + n[1]) * x + n[0];
-    let d = 2.0 * n[2] * x + n[1];
-    let y = if d != 0.0 { x - f / d } else { x };
-    let fy = (n[2] * y + n[1]) * y + n[0];
-    let x = if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
-        y
-    } else {
-        x
-    };
-    let f = (n[2] * x + n[1]) * x + n[0];
-    let d = 2.0 * n[2] * x + n[1];
-    let y = if d != 0.0 { x - f / d } else { x };
-    let fy = (n[2] * y + n[1]) * y + n[0];
-    clamp01(if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
-        y
-    } else {
-        x
-    })
+    let mut x = clamp01(x);
+    for _ in 0..2 {
+        let f = (n[2] * x + n[1]) * x + n[0];
+        let d = 2.0 * n[2] * x + n[1];
+        let y = if d != 0.0 { x - f / d } else { x };
+        let fy = (n[2] * y + n[1]) * y + n[0];
+        if y.is_finite() && libm::fabs(fy) < libm::fabs(f) {
+            x = y;
+        }
+    }
+    clamp01(x)
 }
