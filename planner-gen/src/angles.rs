@@ -11,12 +11,12 @@
 //! quartic roots of its derivative) and 7 under 5/9 (extrema from the degree-6 derivative,
 //! isolated through the derivative ladder of the runtime, `planner::poly::ladder`).
 
-use codegen::{q, Graph, NodeId, Poly};
+use codegen::{q, Graph, Poly};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use crate::emit::{array_literal, inputs, lower, sparse_horner};
 use crate::hermite::time_derivative;
-use crate::kernel::{array_literal, inputs, lower};
 use crate::model::{Pair, Syms};
 
 /// Number of coefficients in `tau` of `theta*` for `pair`: `2 k_xy`.
@@ -92,19 +92,7 @@ fn emit_at(pair: Pair, a: &[Vec<[Poly; 5]>]) -> TokenStream {
     let mut outs = Vec::new();
     for (k, ak) in a.iter().enumerate() {
         for (j, aj) in ak.iter().enumerate() {
-            let mut acc: Option<NodeId> = None;
-            for p in (0..5).rev() {
-                if let Some(x) = acc {
-                    acc = Some(g.mul(x, s));
-                }
-                if !aj[p].is_zero() {
-                    let t = g.input(&format!("a[{k}][{j}][{p}]"));
-                    acc = Some(match acc {
-                        Some(x) => g.add(x, t),
-                        None => t,
-                    });
-                }
-            }
+            let acc = sparse_horner(&mut g, aj, s, |p| format!("a[{k}][{j}][{p}]"));
             let v = match acc {
                 Some(x) => g.mul(x, is2),
                 None => g.constant(0.0),
@@ -134,11 +122,11 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
     let at = emit_at(pair, &a);
     let (ext, ext_doc) = match pair {
         Pair::D59 => (
-            quote! { super::super::ladder::extrema_septic(p) },
+            quote! { crate::poly::ladder::extrema_septic(p) },
             " Extrema over tau in [0, 1] of an angle septic (31): the roots of its degree-6 derivative by the derivative ladder.",
         ),
         Pair::D37 => (
-            quote! { super::super::extrema::extrema_quintic(p) },
+            quote! { crate::poly::extrema::extrema_quintic(p) },
             " Extrema over tau in [0, 1] of an angle quintic (31): the closed-form quartic roots of its derivative.",
         ),
     };
@@ -152,7 +140,7 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
             #coeffs
             #at
             #[doc = #ext_doc]
-            pub fn angle_extrema(p: &[f64; #n]) -> super::super::extrema::Extremum {
+            pub fn angle_extrema(p: &[f64; #n]) -> crate::poly::extrema::Extremum {
                 #ext
             }
         }

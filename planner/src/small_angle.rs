@@ -57,19 +57,22 @@
 // `!(x > 0.0)` is meant: NaN fails the test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::build;
 use crate::error::{Constraint, PlanError, Side};
-use crate::generated::{bern8, extrema_cubic, sa37, sa59, Extremum, GAUSS_LEGENDRE};
-use crate::plan::{Binding, FlatSample, Plan};
+use crate::generated::{bern8, GAUSS_LEGENDRE};
+use crate::kernel::{weights, Coeffs, DegreePair, SaPieces, ND1, ND3, NW};
+use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
+use crate::poly::extrema::Extremum;
 use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
 use crate::thrust::nominal_thrusts;
-use crate::{FlatState, Model, Vehicle};
+use crate::{FlatSample, FlatState, Model, Vehicle};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
 /// 3776 of seed 0), and no step stalls on a witness within rounding (mission 2599).
 pub(crate) const GUARD: f64 = 1e-10;
-/// The margin a plan under (5) keeps after the push past the walk's (`p59::push`): every
+/// The margin a plan under (5) keeps after the push past the walk's ([`push`]): every
 /// bound by at least `FINAL_GUARD / 2` in its computed extrema.
 const FINAL_GUARD: f64 = 2e-12;
 /// The push's first probe beyond the walk's answer (relative in `s`).
@@ -82,14 +85,14 @@ const PUSH_MAX: f64 = 1e-4;
 const PUSH_STEPS: usize = 4;
 /// The walk's tightening under (5): [`GUARD`] and the search's own.
 const TIGHTEN: f64 = GUARD + crate::search::TIGHTEN;
-use crate::thrust_bounds::worst;
-use crate::{Degrees, Mission};
+use crate::thrust_bounds::{self, worst};
+use crate::Mission;
 
 /// Smallest admissible collective thrust `D = F1'' + g`, relative to `g`: the precondition
 /// `D > 0` of (5) is enforced as `D >= D_MIN_REL g`.
 pub const D_MIN_REL: f64 = 1e-9;
 
-/// A witness step shorter than this (relative) is no step ([`p59::Family`]'s `step`).
+/// A witness step shorter than this (relative) is no step ([`Family`]'s `step`).
 const UNRESOLVED: f64 = 1e-13;
 
 /// The reversed move (goal to start, in `1 - tau`) relative to the goal: odd derivatives
@@ -120,7 +123,7 @@ fn reversed_ends(start: &FlatState, goal: &FlatState) -> (FlatState, FlatState) 
 }
 
 /// A piece and its first two `tau`-derivatives at `tau`.
-fn piece_at<const N: usize>(c: &[f64; N], tau: f64) -> [f64; 3] {
+fn piece_at<C: AsRef<[f64]>>(c: &C, tau: f64) -> [f64; 3] {
     let (v, v1, v2) = eval2(c, tau);
     [v, v1, v2]
 }
@@ -133,9 +136,6 @@ const POLISH_STEPS: usize = 56;
 const SMALL_D: f64 = 0.25;
 /// Cells of that grid.
 const GRID_SMALL_D: usize = 64;
-
-/// Degree of the witness polynomials in `s`.
-const NW: usize = 9;
 
 fn horner_s(q: &[f64; NW], x: f64) -> f64 {
     let mut acc = 0.0;
@@ -200,9 +200,9 @@ fn largest_root_below(q: &[f64; NW], scale: f64) -> f64 {
     r
 }
 
-fn horner_s7(q: &[f64; 7], x: f64) -> f64 {
+fn horner_s7(q: &[f64; ND3], x: f64) -> f64 {
     let mut acc = 0.0;
-    let mut j = 7;
+    let mut j = ND3;
     while j > 0 {
         j -= 1;
         acc = acc * x + q[j];
@@ -290,7 +290,7 @@ fn deflate_d2(q: &[f64; NW], d1: &[f64; 3], s: f64) -> Option<[f64; NW]> {
 }
 
 /// `D_MIN - D(tau, s)` as a witness polynomial in `s` (degree 2, padded).
-fn d_witness(d1: &[f64; 3], d_min: f64) -> [f64; NW] {
+fn d_witness(d1: &[f64; ND1], d_min: f64) -> [f64; NW] {
     let mut q = [0.0; NW];
     q[0] = d_min - d1[0];
     q[1] = -d1[1];
@@ -299,7 +299,7 @@ fn d_witness(d1: &[f64; 3], d_min: f64) -> [f64; NW] {
 }
 
 /// `sign (P(tau, s) - bound D(tau, s)^3)` in `s`.
-fn thrust_witness(p: &[f64; NW], d3: &[f64; 7], bound: f64, sign: f64) -> [f64; NW] {
+fn thrust_witness(p: &[f64; NW], d3: &[f64; ND3], bound: f64, sign: f64) -> [f64; NW] {
     let mut q = [0.0; NW];
     for k in 0..NW {
         let b = if k < 7 { d3[k] } else { 0.0 };
@@ -409,705 +409,668 @@ pub(crate) struct Witness {
     tau: f64,
 }
 
-macro_rules! small_angle_pair {
-    ($m:ident, $code:ident, $kernel:ty, $nk:literal, $dmin:expr) => {
-        /// One degree pair's small-angle planner.
-        pub(crate) mod $m {
-            use super::*;
-            use $code::{SaCoeffs, ND, NN, NP};
-
-            /// A mission's prepared constraints.
-            pub(crate) struct Prepared {
-                pub c: SaCoeffs,
-                /// The pieces of the reversed move ([`reversed_ends`]), in `1 - tau`.
-                pub rev: SaCoeffs,
-                pub vehicle: Vehicle,
-                pub w: [f64; 6],
-                pub lower: f64,
-                pub upper: [f64; 4],
-                pub d_min: f64,
-            }
-
-            /// Everything at one `s`.
-            pub(crate) struct At {
-                /// `D`, `X`, `Y` and `Psi` in `tau`.
-                pub pc: $code::SaPieces,
-                /// The same in `1 - tau` (exact at the goal).
-                pub rev: $code::SaPieces,
-                pub d: [f64; ND],
-                pub p: [[f64; NP]; 4],
-                pub n: [[f64; NN]; 4],
-            }
-
-            pub(crate) fn prepare(m: &Mission) -> Prepared {
-                let l = &m.limits;
-                let mut upper = [f64::INFINITY; 4];
-                for (i, u) in upper.iter_mut().enumerate() {
-                    if !l.skip_upper[i] {
-                        *u = l.thrust_bounds(i).1;
-                    }
-                }
-                let w = crate::build::weights(m);
-                let (start, goal) = m.relative_ends();
-                let (rs, rg) = reversed_ends(&start, &goal);
-                Prepared {
-                    c: $code::sa_coeffs(&start, &goal, &w),
-                    rev: $code::sa_coeffs(&rs, &rg, &w),
-                    w,
-                    vehicle: m.vehicle,
-                    lower: l.margin,
-                    upper,
-                    d_min: D_MIN_REL * m.vehicle.gravity,
-                }
-            }
-
-            pub(crate) fn at(p: &Prepared, s: f64) -> At {
-                let pc = $code::sa_pieces(&p.c, s);
-                let (pp, n) = $code::sa_at(&pc, s, &p.w);
-                At {
-                    pc,
-                    rev: $code::sa_pieces(&p.rev, s),
-                    d: pc.d,
-                    p: pp,
-                    n,
-                }
-            }
-
-            /// Smallest `D` over tau in [0, 1] and where.
-            pub(crate) fn d_min(a: &At) -> (f64, f64) {
-                let f: fn(&[f64; ND]) -> (f64, f64) = $dmin;
-                f(&a.d)
-            }
-
-            const ZERO_PIECES: $code::SaPieces = $code::SaPieces {
-                d: [0.0; ND],
-                x: [0.0; $code::NX],
-                y: [0.0; $code::NX],
-                psi: [0.0; ND],
-            };
-
-            /// `D`, `X`, `Y`, `Psi` with their `tau`-derivatives at `tau`, from the expansion
-            /// about the nearer end: its values there are the boundary state's own, where the
-            /// other's coefficients (up to 5e4 seen) cancel to noise that (20) then divides by
-            /// `D^3` (4e-7 in `T_i` at `D = 0.002 g`, item 2 of issue 13).
-            fn pieces_at(a: &At, tau: f64) -> [[f64; 3]; 4] {
-                let (pc, x, sign) = if tau <= 0.5 {
-                    (&a.pc, tau, 1.0)
-                } else {
-                    (&a.rev, 1.0 - tau, -1.0)
-                };
-                let flip = |v: [f64; 3]| [v[0], sign * v[1], v[2]];
-                [
-                    flip(piece_at(&pc.d, x)),
-                    flip(piece_at(&pc.x, x)),
-                    flip(piece_at(&pc.y, x)),
-                    flip(piece_at(&pc.psi, x)),
-                ]
-            }
-
-            /// The thrusts (23) under (5) at `tau` from the pieces ([`pieces_at`];
-            /// `d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
-            fn thrusts_at(p: &Prepared, a: &At, s: f64, tau: f64) -> [f64; 4] {
-                let [d, x, y, psi] = pieces_at(a, tau);
-                let s2 = s * s;
-                let f = FlatSample {
-                    x: [0.0, 0.0, x[0], s * x[1], s2 * x[2]],
-                    y: [0.0, 0.0, y[0], s * y[1], s2 * y[2]],
-                    z: [0.0, 0.0, d[0] - p.vehicle.gravity, s * d[1], s2 * d[2]],
-                    yaw: [0.0, 0.0, psi[0], 0.0, 0.0],
-                };
-                nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
-            }
-
-            /// The exact extrema at `s`: where they are from the roots of `N_i`, their values
-            /// from the pieces ([`thrusts_at`]) and the ends (`P_i / D^3` in powers of `tau`
-            /// cancels: its values were off by up to 1.6e-8, issue 13); near a bound, polished.
-            pub(crate) fn extrema(p: &Prepared, a: &At, s: f64) -> [Extremum; 4] {
-                let mut e: [Extremum; 4] =
-                    core::array::from_fn(|i| $code::sa_extrema(&a.p[i], &a.d, &a.n[i]));
-                for (i, x) in e.iter_mut().enumerate() {
-                    x.min = thrusts_at(p, a, s, x.at_min)[i];
-                    x.max = thrusts_at(p, a, s, x.at_max)[i];
-                }
-                // The ends; and where `D` is small (the roots of `N_i` lose their digits), a
-                // grid of the accurate thrusts as well.
-                let (dm, _) = d_min(a);
-                let small_d = dm < SMALL_D * p.vehicle.gravity;
-                let k = if small_d { GRID_SMALL_D } else { 1 };
-                // Elsewhere the roots of `N_i` are where the extrema are (the failures seen
-                // there were off in value, from `P_i / D^3`, not in place).
-                let near = if small_d { POLISH_SMALL_D } else { -1.0 };
-                for j in 0..=k {
-                    let tau = j as f64 / k as f64;
-                    let t = thrusts_at(p, a, s, tau);
-                    for (x, &ti) in e.iter_mut().zip(t.iter()) {
-                        if ti < x.min {
-                            (x.min, x.at_min) = (ti, tau);
-                        }
-                        if ti > x.max {
-                            (x.max, x.at_max) = (ti, tau);
-                        }
-                    }
-                }
-                for (i, x) in e.iter_mut().enumerate() {
-                    if x.min - p.lower < near {
-                        (x.at_min, x.min) = polish(p, a, s, i, x.at_min, x.min, -1.0);
-                    }
-                    if p.upper[i] - x.max < near {
-                        (x.at_max, x.max) = polish(p, a, s, i, x.at_max, x.max, 1.0);
-                    }
-                }
-                e
-            }
-
-            /// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
-            /// golden section on [`thrusts_at`] within a grid cell either side: where `D` is
-            /// small the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen).
-            /// The most extreme value evaluated is kept.
-            fn polish(
-                p: &Prepared,
-                a: &At,
-                s: f64,
-                i: usize,
-                tau: f64,
-                v: f64,
-                sign: f64,
-            ) -> (f64, f64) {
-                let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
-                let h = 1.0 / GRID_SMALL_D as f64;
-                let (mut lo, mut hi) = ((tau - h).max(0.0), (tau + h).min(1.0));
-                let mut best = (tau, sign * v);
-                let r = 0.618_033_988_749_894_9;
-                let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
-                let (mut f1, mut f2) = (f(x1), f(x2));
-                for _ in 0..POLISH_STEPS {
-                    for (x, fx) in [(x1, f1), (x2, f2)] {
-                        if fx > best.1 {
-                            best = (x, fx);
-                        }
-                    }
-                    if f1 > f2 {
-                        hi = x2;
-                        (x2, f2) = (x1, f1);
-                        x1 = hi - r * (hi - lo);
-                        f1 = f(x1);
-                    } else {
-                        lo = x1;
-                        (x1, f1) = (x2, f2);
-                        x2 = lo + r * (hi - lo);
-                        f2 = f(x2);
-                    }
-                }
-                (best.0, sign * best.1)
-            }
-
-            /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
-            fn witness_polys(p: &Prepared, tau: f64) -> ([[f64; NW]; 4], [f64; 7], [f64; 3]) {
-                let a = $code::sa_atoms(&p.c, tau);
-                $code::sa_witness(&a, &p.w)
-            }
-
-            /// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
-            /// the start's witnesses, and the thrust witnesses that still fail there.
-            ///
-            /// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
-            /// positive is positive beyond its largest root. Per candidate (the `D` bound,
-            /// each rotor and side), the grid point with the smallest root bound is kept; only
-            /// the candidate with the smallest bound overall gets its largest root isolated
-            /// (any one certifies `(root, inf)`). Every other thrust candidate that still
-            /// fails at `s_0` is handed to the sweep's first step.
-            fn start(p: &Prepared) -> Option<(f64, Carry<Witness>)> {
-                // Every grid point's candidates and `D^3`; per candidate the grid point with
-                // the smallest root bound.
-                let mut d3s = [[0.0; 7]; START_GRID];
-                let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
-                    let (pw, d3, d1) = witness_polys(p, start_tau(g));
-                    d3s[g] = d3;
-                    start_candidates(p, &pw, &d3, &d1)
-                });
-                let mut best = [(f64::INFINITY, 0usize); 9];
-                for (g, cands) in grid.iter().enumerate() {
-                    for (k, q) in cands.iter().enumerate() {
-                        if let Some(l) = asymptotic_log_bound(q) {
-                            if l < best[k].0 {
-                                best[k] = (l, g);
-                            }
-                        }
-                    }
-                }
-                // The candidate with the smallest bound that checks out.
-                let (s0, _) = loop {
-                    let mut first = 0;
-                    for k in 1..9 {
-                        if best[k].0 < best[first].0 {
-                            first = k;
-                        }
-                    }
-                    let (l, g0) = best[first];
-                    if !(l < f64::INFINITY) {
-                        return None;
-                    }
-                    let q = grid.get(g0).and_then(|row| row.get(first))?;
-                    match bound_from_log(q, l) {
-                        Some(b) => break (largest_root_below(q, b), first),
-                        None => best[first].0 = f64::INFINITY,
-                    }
-                };
-                // Carry, per rotor and side, the grid point violating the bound most at s0,
-                // with its witness polynomial (positive at s0: it certifies the first step).
-                let none = Witness {
-                    rotor: 0,
-                    upper: true,
-                    tau: 0.0,
-                };
-                let mut carry = [none; 8];
-                let mut qs = [[0.0; NW]; 8];
-                let mut n = 0;
-                for k in 1..9 {
-                    let mut top = (0.0, 0usize);
-                    for g in 0..START_GRID {
-                        let d3 = horner_s7(&d3s[g], s0);
-                        let q = horner_s(&grid[g][k], s0);
-                        if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
-                            top = (q / d3, g);
-                        }
-                    }
-                    // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
-                    if let (true, Some(c), Some(qn)) =
-                        (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n))
-                    {
-                        *c = Witness {
-                            rotor: (k - 1) / 2,
-                            upper: k % 2 == 0,
-                            tau: start_tau(top.1),
-                        };
-                        *qn = grid[top.1][k];
-                        n += 1;
-                    }
-                }
-                // The carried witnesses come with their grid polynomials, positive at s0: they
-                // certify the first step as they are (refined from the next step on).
-                let mut s1 = s0;
-                for q in qs.iter().take(n) {
-                    s1 = s1.min(largest_root_below(q, s0));
-                }
-                if s1 >= s0 {
-                    s1 = s0 * (1.0 - 1e-15);
-                }
-                let mut c = Carry::empty(none);
-                for w in carry.iter().take(n) {
-                    c.push(*w);
-                }
-                Some((s1, c))
-            }
-
-            /// `(N, N')` of `n` at `x`.
-            fn eval_n(n: &[f64; NN], x: f64) -> (f64, f64) {
-                let (mut v, mut d) = (0.0, 0.0);
-                let mut j = NN;
-                while j > 0 {
-                    j -= 1;
-                    d = d * x + v;
-                    v = v * x + n[j];
-                }
-                (v, d)
-            }
-
-            /// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
-            /// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
-            /// `D > 0`); returns the point and `T_i` there.
-            fn refine(a: &At, w: &Witness) -> (f64, f64) {
-                let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
-                let sign = if w.upper { 1.0 } else { -1.0 };
-                let mut x = w.tau;
-                let mut v = $code::t_at(pi, &a.d, x);
-                for _ in 0..2 {
-                    let (f, df) = eval_n(ni, x);
-                    // Towards the extremum where the curvature has the right sign.
-                    if sign * df < 0.0 {
-                        let y = x - f / df;
-                        let y = if y > 1.0 {
-                            1.0
-                        } else if y > 0.0 {
-                            y
-                        } else {
-                            0.0
-                        };
-                        let vy = $code::t_at(pi, &a.d, y);
-                        if sign * vy > sign * v {
-                            x = y;
-                            v = vy;
-                        }
-                    }
-                }
-                (x, v)
-            }
-
-            /// The witnesses of the D bound and of every thrust bound at one tau.
-            fn start_candidates(
-                p: &Prepared,
-                pw: &[[f64; NW]; 4],
-                d3: &[f64; 7],
-                d1: &[f64; 3],
-            ) -> [[f64; NW]; 9] {
-                let mut cands = [[0.0; NW]; 9];
-                cands[0] = d_witness(d1, p.d_min);
-                for i in 0..4 {
-                    cands[1 + 2 * i] = thrust_witness(&pw[i], d3, p.lower + TIGHTEN, -1.0);
-                    cands[2 + 2 * i] = if p.upper[i].is_finite() {
-                        thrust_witness(&pw[i], d3, p.upper[i] - TIGHTEN, 1.0)
-                    } else {
-                        [0.0; NW]
-                    };
-                }
-                cands
-            }
-
-            /// True if no thrust depends on `s` (start and goal at rest at the same point).
-            fn no_motion(p: &Prepared) -> bool {
-                let (pw, d3, _) = witness_polys(p, 0.5);
-                let (pa, _, _) = witness_polys(p, 0.25);
-                let flat = |q: &[f64; NW], d: &[f64; 7]| {
-                    // P / D^3 constant in s: P proportional to D^3.
-                    let r = if d[0] != 0.0 { q[0] / d[0] } else { 0.0 };
-                    (1..NW).all(|k| {
-                        let dk = if k < 7 { d[k] } else { 0.0 };
-                        (q[k] - r * dk).abs() <= 1e-14 * (1.0 + q[0].abs())
-                    })
-                };
-                let (_, d3a, _) = witness_polys(p, 0.25);
-                (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
-            }
-
-            /// The thrust bounds under (5) and the precondition `D > 0` as a family for the
-            /// certified search ([`crate::search`]).
-            pub(crate) struct Family<'a>(pub &'a Prepared);
-
-            /// Everything at one `s`, the witness polynomials of the last `tau` used
-            /// (witnesses often share it), and the exact extrema once checked.
-            pub(crate) struct AtS {
-                pub a: At,
-                cached: Option<(f64, [[f64; NW]; 4], [f64; 7], [f64; 3])>,
-                pub ext: Option<[Extremum; 4]>,
-            }
-
-            impl AtS {
-                /// Nothing evaluated yet.
-                fn empty() -> Self {
-                    let a = At {
-                        pc: ZERO_PIECES,
-                        rev: ZERO_PIECES,
-                        d: [0.0; ND],
-                        p: [[0.0; NP]; 4],
-                        n: [[0.0; NN]; 4],
-                    };
-                    AtS {
-                        a,
-                        cached: None,
-                        ext: None,
-                    }
-                }
-            }
-
-            impl Family<'_> {
-                fn bound(&self, w: &Witness) -> (f64, f64) {
-                    if w.upper {
-                        (self.0.upper[w.rotor & 3] - TIGHTEN, 1.0)
-                    } else {
-                        (self.0.lower + TIGHTEN, -1.0)
-                    }
-                }
-            }
-
-            impl Constraints for Family<'_> {
-                type Witness = Witness;
-                type At = AtS;
-
-                fn at(&self, s: f64) -> AtS {
-                    AtS {
-                        a: at(self.0, s),
-                        cached: None,
-                        ext: None,
-                    }
-                }
-
-                /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
-                fn singular(&self, at: &mut AtS, s: f64, _end: f64) -> Option<Step> {
-                    let (dm, tdm) = d_min(&at.a);
-                    if dm < self.0.d_min {
-                        let (_, _, d1) = witness_polys(self.0, tdm);
-                        return Some(Step::To(largest_root_below(
-                            &d_witness(&d1, self.0.d_min),
-                            s,
-                        )));
-                    }
-                    None
-                }
-
-                fn refine(&self, at: &mut AtS, w: &Witness) -> Option<Witness> {
-                    let (tau, v) = refine(&at.a, w);
-                    let (b, sign) = self.bound(w);
-                    (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
-                }
-
-                /// A witness whose sign at `s` is lost in rounding refutes nothing.
-                fn step(&self, at: &mut AtS, w: &Witness, s: f64, _end: f64) -> Step {
-                    let (pw, d3, d1) = match at.cached {
-                        Some((t, pw, d3, d1)) if t == w.tau => (pw, d3, d1),
-                        _ => {
-                            let (pw, d3, d1) = witness_polys(self.0, w.tau);
-                            at.cached = Some((w.tau, pw, d3, d1));
-                            (pw, d3, d1)
-                        }
-                    };
-                    let (b, sign) = self.bound(w);
-                    let q = thrust_witness(&pw[w.rotor & 3], &d3, b, sign);
-                    let mut r = largest_root_below(&q, s);
-                    // A double root of `D` just above `s` (at a boundary at rest under 3/7,
-                    // `P_i` has the factor `D^2`, `T_i ~ 1/D`) hides the root below: the
-                    // quotient by `D^2` has the same sign where `D > 0`.
-                    if !(r < s * (1.0 - UNRESOLVED)) {
-                        if let Some(qd) = deflate_d2(&q, &d1, s) {
-                            r = largest_root_below(&qd, s);
-                        }
-                    }
-                    // A root within rounding of `s` (an unresolved cell at its end) is no
-                    // progress: the walk's growing stall steps take over.
-                    if r < s * (1.0 - UNRESOLVED) {
-                        Step::To(r)
-                    } else {
-                        Step::Stay
-                    }
-                }
-
-                fn check(&self, at: &mut AtS, s: f64, out: &mut Carry<Witness>) -> bool {
-                    let p = self.0;
-                    let ext = extrema(p, &at.a, s);
-                    let (_c, v, _t) = worst(p.lower, &p.upper, &ext);
-                    #[cfg(feature = "trace")]
-                    {
-                        extern crate std;
-                        std::eprintln!(
-                            "check s={s:e} worst {_c:?} v={v:e} tau={_t} ext={ext:?} dmin={:?}",
-                            d_min(&at.a)
-                        );
-                    }
-                    at.ext = Some(ext);
-                    if v <= -0.5 * GUARD {
-                        return true;
-                    }
-                    for (i, e) in ext.iter().enumerate() {
-                        for (upper, tau, val) in [(true, e.at_max, e.max), (false, e.at_min, e.min)]
-                        {
-                            let w = Witness {
-                                rotor: i,
-                                upper,
-                                tau,
-                            };
-                            let (b, sign) = self.bound(&w);
-                            if sign * (val - b) > 0.0 {
-                                out.push(w);
-                            }
-                        }
-                    }
-                    false
-                }
-
-                fn start(&self) -> Start<Witness> {
-                    match start(self.0) {
-                        Some((s1, carry)) => Start::At(s1, carry),
-                        None if no_motion(self.0) => Start::NoMotion,
-                        None => Start::Unresolved,
-                    }
-                }
-            }
-
-            /// Past the walk's margin: the walk stops [`GUARD`] inside the bounds, a long way
-            /// in `t_f` where the binding thrust barely depends on it (5e-6 relative, seen).
-            /// Secant steps on the worst slack towards `-FINAL_GUARD`, each `s` taken only if
-            /// the exact check keeps every bound by `FINAL_GUARD / 2` there and `D` its
-            /// minimum; not where `D` is small (the extrema's values are less accurate there).
-            fn push(p: &Prepared, s: f64, a: At, ext: [Extremum; 4]) -> (f64, At, [Extremum; 4]) {
-                let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
-                let small_d = |a: &At| d_min(a).0 < SMALL_D * p.vehicle.gravity;
-                if small_d(&a) {
-                    return (s, a, ext);
-                }
-                let (constraint, v, tau) = worst(p.lower, &p.upper, &ext);
-                // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
-                // where the margin costs less than `PUSH_GAIN` of `s`.
-                if let Constraint::Thrust { rotor, side } = constraint {
-                    let i = usize::from(rotor & 3);
-                    let sign = if side == Side::Upper { 1.0 } else { -1.0 };
-                    let s1 = s * (1.0 + PUSH_PROBE);
-                    let pc = $code::sa_pieces(&p.c, s1);
-                    let probe = At {
-                        pc,
-                        rev: $code::sa_pieces(&p.rev, s1),
-                        d: pc.d,
-                        p: [[0.0; NP]; 4],
-                        n: [[0.0; NN]; 4],
-                    };
-                    let t0 = thrusts_at(p, &a, s, tau)[i];
-                    let t1 = thrusts_at(p, &probe, s1, tau)[i];
-                    let rate = sign * (t1 - t0) / (s1 - s);
-                    if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
-                        return (s, a, ext);
-                    }
-                }
-                let (mut s0, mut v0) = (s, v);
-                let mut best = (s, a, ext);
-                let mut s1 = s * (1.0 + PUSH_PROBE);
-                for _ in 0..PUSH_STEPS {
-                    let a1 = at(p, s1);
-                    if small_d(&a1) {
-                        break;
-                    }
-                    let e1 = extrema(p, &a1, s1);
-                    let v1 = slack(&e1);
-                    if v1 <= -0.5 * FINAL_GUARD && s1 > best.0 {
-                        best = (s1, a1, e1);
-                    }
-                    if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
-                        break;
-                    }
-                    let next = s1 + (-FINAL_GUARD - v1) * (s1 - s0) / (v1 - v0);
-                    if !(next > s && next < s * (1.0 + PUSH_MAX)) {
-                        break;
-                    }
-                    (s0, v0, s1) = (s1, v1, next);
-                }
-                best
-            }
-
-            /// The plan at `s`, or the precondition's error.
-            pub(crate) fn assemble(m: &Mission, p: &Prepared, s: f64) -> Result<Plan, PlanError> {
-                let a = at(p, s);
-                let (dm, _) = d_min(&a);
-                if !(dm > 0.0) {
-                    return Err(PlanError::CollectiveThrustNotPositive {
-                        tf: 1.0 / s,
-                        value: dm,
-                    });
-                }
-                let ext = extrema(p, &a, s);
-                Ok(assemble_at(m, p, s, &a, &ext))
-            }
-
-            /// The plan at `s` from everything computed there (`D > 0` checked).
-            fn assemble_at(m: &Mission, p: &Prepared, s: f64, a: &At, ext: &[Extremum; 4]) -> Plan {
-                let tf = 1.0 / s;
-                let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, &ext);
-                let (value, bound) = match constraint {
-                    Constraint::Thrust { rotor, side } => {
-                        let r = usize::from(rotor & 3);
-                        let e = &ext[r];
-                        match side {
-                            Side::Lower => (e.min, p.lower),
-                            Side::Upper => (e.max, p.upper[r]),
-                        }
-                    }
-                    _ => (slack_neg, 0.0),
-                };
-                // J = t_f int_0^1 sum_i T_i^2 dtau (34), by Gauss-Legendre quadrature.
-                let mut j = 0.0;
-                for &(x, wq) in GAUSS_LEGENDRE.iter() {
-                    for pi in &a.p {
-                        let t = $code::t_at(pi, &a.d, x);
-                        j += wq * t * t;
-                    }
-                }
-                let f = crate::build::flat_coeffs::<$kernel, $nk>(m, tf);
-                crate::build::plan_from(
-                    m,
-                    tf,
-                    &f,
-                    &ext,
-                    Binding {
-                        constraint,
-                        time: at_tau * tf,
-                        value,
-                        bound,
-                    },
-                    j * tf,
-                )
-            }
-
-            pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
-                let p = prepare(m);
-                let s_min = 1.0 / m.horizon;
-                let mut last = AtS::empty();
-                match largest(&Family(&p), s_min, &mut last) {
-                    Largest::Found(s) => {
-                        let ext = match last.ext {
-                            Some(ext) => ext,
-                            None => extrema(&p, &last.a, s),
-                        };
-                        let (s, a, ext) = push(&p, s, last.a, ext);
-                        Ok(assemble_at(m, &p, s, &a, &ext))
-                    }
-                    Largest::NoMotion => Err(PlanError::NoMotion),
-                    Largest::Infeasible => {
-                        let a = at(&p, s_min);
-                        let (dm, _) = d_min(&a);
-                        if !(dm > 0.0) {
-                            return Err(PlanError::CollectiveThrustNotPositive {
-                                tf: m.horizon,
-                                value: dm,
-                            });
-                        }
-                        let ext = extrema(&p, &a, s_min);
-                        let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
-                        Err(PlanError::NoFeasibleTime {
-                            horizon: m.horizon,
-                            constraint,
-                            violation,
-                        })
-                    }
-                    Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
-                }
-            }
-
-            /// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
-            pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
-                let a = at(p, s);
-                let (dm, _) = d_min(&a);
-                if !(dm > 0.0) {
-                    let nan = Extremum {
-                        min: f64::NAN,
-                        at_min: f64::NAN,
-                        max: f64::NAN,
-                        at_max: f64::NAN,
-                    };
-                    return [nan; 4];
-                }
-                extrema(p, &a, s)
-            }
-        }
-    };
+/// A mission's prepared constraints under (5).
+pub(crate) struct Prepared<K: DegreePair> {
+    pub c: K::SaCoeffs,
+    /// The pieces of the reversed move ([`reversed_ends`]), in `1 - tau`.
+    pub rev: K::SaCoeffs,
+    pub vehicle: Vehicle,
+    pub w: [f64; 6],
+    pub lower: f64,
+    pub upper: [f64; 4],
+    pub d_min: f64,
 }
 
-/// Minimum of the cubic `D` (5/9) on [0, 1].
-fn d_min_cubic(d: &[f64; 4]) -> (f64, f64) {
-    let e = extrema_cubic(d);
-    (e.min, e.at_min)
+/// Everything at one `s`.
+pub(crate) struct At<K: DegreePair> {
+    /// `D`, `X`, `Y` and `Psi` in `tau`.
+    pub pc: SaPieces<K>,
+    /// The same in `1 - tau` (exact at the goal).
+    pub rev: SaPieces<K>,
+    pub p: [K::SaP; 4],
+    pub n: [K::SaN; 4],
 }
 
-/// Minimum of the linear `D` (3/7) on [0, 1].
-fn d_min_linear(d: &[f64; 2]) -> (f64, f64) {
-    let v1 = d[0] + d[1];
-    if v1 < d[0] {
-        (v1, 1.0)
-    } else {
-        (d[0], 0.0)
+/// The prepared constraints of `m` under (5) (its ends checked: [`check_ends`]).
+pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
+    let (lower, upper) = thrust_bounds::bounds(m);
+    let w = weights(m);
+    let (start, goal) = m.relative_ends();
+    let (rs, rg) = reversed_ends(&start, &goal);
+    Prepared {
+        c: K::sa_coeffs(&start, &goal, &w),
+        rev: K::sa_coeffs(&rs, &rg, &w),
+        vehicle: m.vehicle,
+        w,
+        lower,
+        upper,
+        d_min: D_MIN_REL * m.vehicle.gravity,
     }
 }
 
-small_angle_pair!(p59, sa59, crate::generated::D59, 6, d_min_cubic);
-small_angle_pair!(p37, sa37, crate::generated::D37, 4, d_min_linear);
+fn at_s<K: DegreePair>(p: &Prepared<K>, s: f64) -> At<K> {
+    let (pc, pp, n) = K::sa_at(&p.c, s, &p.w);
+    At {
+        pc,
+        rev: K::sa_pieces(&p.rev, s),
+        p: pp,
+        n,
+    }
+}
+
+/// Smallest `D` over tau in [0, 1] and where.
+fn d_min<K: DegreePair>(a: &At<K>) -> (f64, f64) {
+    K::sa_d_min(&a.pc.d)
+}
+
+/// `D`, `X`, `Y`, `Psi` with their `tau`-derivatives at `tau`, from the expansion
+/// about the nearer end: its values there are the boundary state's own, where the
+/// other's coefficients (up to 5e4 seen) cancel to noise that (20) then divides by
+/// `D^3` (4e-7 in `T_i` at `D = 0.002 g`, item 2 of issue 13).
+fn pieces_at<K: DegreePair>(a: &At<K>, tau: f64) -> [[f64; 3]; 4] {
+    let (pc, x, sign) = if tau <= 0.5 {
+        (&a.pc, tau, 1.0)
+    } else {
+        (&a.rev, 1.0 - tau, -1.0)
+    };
+    let flip = |v: [f64; 3]| [v[0], sign * v[1], v[2]];
+    [
+        flip(piece_at(&pc.d, x)),
+        flip(piece_at(&pc.x, x)),
+        flip(piece_at(&pc.y, x)),
+        flip(piece_at(&pc.psi, x)),
+    ]
+}
+
+/// The thrusts (23) under (5) at `tau` from the pieces ([`pieces_at`];
+/// `d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
+fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f64; 4] {
+    let [d, x, y, psi] = pieces_at(a, tau);
+    let s2 = s * s;
+    let f = FlatSample {
+        x: [0.0, 0.0, x[0], s * x[1], s2 * x[2]],
+        y: [0.0, 0.0, y[0], s * y[1], s2 * y[2]],
+        z: [0.0, 0.0, d[0] - p.vehicle.gravity, s * d[1], s2 * d[2]],
+        yaw: [0.0, 0.0, psi[0], 0.0, 0.0],
+    };
+    nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
+}
+
+/// The exact extrema at `s`: where they are from the roots of `N_i`, their values
+/// from the pieces ([`thrusts_at`]) and the ends (`P_i / D^3` in powers of `tau`
+/// cancels: its values were off by up to 1.6e-8, issue 13); near a bound, polished.
+fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
+    let mut e: [Extremum; 4] = core::array::from_fn(|i| K::sa_extrema(&a.p[i], &a.pc.d, &a.n[i]));
+    for (i, x) in e.iter_mut().enumerate() {
+        x.min = thrusts_at(p, a, s, x.at_min)[i];
+        x.max = thrusts_at(p, a, s, x.at_max)[i];
+    }
+    // The ends; and where `D` is small (the roots of `N_i` lose their digits), a
+    // grid of the accurate thrusts as well.
+    let (dm, _) = d_min(a);
+    let small_d = dm < SMALL_D * p.vehicle.gravity;
+    let k = if small_d { GRID_SMALL_D } else { 1 };
+    // Elsewhere the roots of `N_i` are where the extrema are (the failures seen
+    // there were off in value, from `P_i / D^3`, not in place).
+    let near = if small_d { POLISH_SMALL_D } else { -1.0 };
+    for j in 0..=k {
+        let tau = j as f64 / k as f64;
+        let t = thrusts_at(p, a, s, tau);
+        for (x, &ti) in e.iter_mut().zip(t.iter()) {
+            if ti < x.min {
+                (x.min, x.at_min) = (ti, tau);
+            }
+            if ti > x.max {
+                (x.max, x.at_max) = (ti, tau);
+            }
+        }
+    }
+    for (i, x) in e.iter_mut().enumerate() {
+        if x.min - p.lower < near {
+            (x.at_min, x.min) = polish(p, a, s, i, x.at_min, x.min, -1.0);
+        }
+        if p.upper[i] - x.max < near {
+            (x.at_max, x.max) = polish(p, a, s, i, x.at_max, x.max, 1.0);
+        }
+    }
+    e
+}
+
+/// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
+/// golden section on [`thrusts_at`] within a grid cell either side: where `D` is
+/// small the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen).
+/// The most extreme value evaluated is kept.
+fn polish<K: DegreePair>(
+    p: &Prepared<K>,
+    a: &At<K>,
+    s: f64,
+    i: usize,
+    tau: f64,
+    v: f64,
+    sign: f64,
+) -> (f64, f64) {
+    let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
+    let h = 1.0 / GRID_SMALL_D as f64;
+    let (mut lo, mut hi) = ((tau - h).max(0.0), (tau + h).min(1.0));
+    let mut best = (tau, sign * v);
+    let r = 0.618_033_988_749_894_9;
+    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..POLISH_STEPS {
+        for (x, fx) in [(x1, f1), (x2, f2)] {
+            if fx > best.1 {
+                best = (x, fx);
+            }
+        }
+        if f1 > f2 {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - r * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + r * (hi - lo);
+            f2 = f(x2);
+        }
+    }
+    (best.0, sign * best.1)
+}
+
+/// `P_i(tau, s)`, `D(tau, s)^3` and `D(tau, s)` in `s` at one `tau`.
+type WitnessPolys = ([[f64; NW]; 4], [f64; ND3], [f64; ND1]);
+
+/// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
+fn witness_polys<K: DegreePair>(p: &Prepared<K>, tau: f64) -> WitnessPolys {
+    K::sa_witness(&p.c, tau, &p.w)
+}
+
+/// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
+/// the start's witnesses, and the thrust witnesses that still fail there.
+///
+/// At 9 fixed `tau`, every witness polynomial whose leading coefficient is
+/// positive is positive beyond its largest root. Per candidate (the `D` bound,
+/// each rotor and side), the grid point with the smallest root bound is kept; only
+/// the candidate with the smallest bound overall gets its largest root isolated
+/// (any one certifies `(root, inf)`). Every other thrust candidate that still
+/// fails at `s_0` is handed to the sweep's first step.
+// `k` indexes a candidate in every grid row.
+#[allow(clippy::needless_range_loop)]
+#[inline(never)]
+fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
+    // Every grid point's candidates and `D^3`; per candidate the grid point with
+    // the smallest root bound.
+    let mut d3s = [[0.0; 7]; START_GRID];
+    let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
+        let (pw, d3, d1) = witness_polys(p, start_tau(g));
+        d3s[g] = d3;
+        start_candidates((p.d_min, p.lower, &p.upper), &pw, &d3, &d1)
+    });
+    let mut best = [(f64::INFINITY, 0usize); 9];
+    for (g, cands) in grid.iter().enumerate() {
+        for (k, q) in cands.iter().enumerate() {
+            if let Some(l) = asymptotic_log_bound(q) {
+                if l < best[k].0 {
+                    best[k] = (l, g);
+                }
+            }
+        }
+    }
+    // The candidate with the smallest bound that checks out.
+    let (s0, _) = loop {
+        let mut first = 0;
+        for k in 1..9 {
+            if best[k].0 < best[first].0 {
+                first = k;
+            }
+        }
+        let (l, g0) = best[first];
+        if !(l < f64::INFINITY) {
+            return None;
+        }
+        let q = grid.get(g0).and_then(|row| row.get(first))?;
+        match bound_from_log(q, l) {
+            Some(b) => break (largest_root_below(q, b), first),
+            None => best[first].0 = f64::INFINITY,
+        }
+    };
+    // Carry, per rotor and side, the grid point violating the bound most at s0,
+    // with its witness polynomial (positive at s0: it certifies the first step).
+    let none = Witness {
+        rotor: 0,
+        upper: true,
+        tau: 0.0,
+    };
+    let mut carry = [none; 8];
+    let mut qs = [[0.0; NW]; 8];
+    let mut n = 0;
+    for k in 1..9 {
+        let mut top = (0.0, 0usize);
+        for g in 0..START_GRID {
+            let d3 = horner_s7(&d3s[g], s0);
+            let q = horner_s(&grid[g][k], s0);
+            if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
+                top = (q / d3, g);
+            }
+        }
+        // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
+        if let (true, Some(c), Some(qn)) = (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n)) {
+            *c = Witness {
+                rotor: (k - 1) / 2,
+                upper: k % 2 == 0,
+                tau: start_tau(top.1),
+            };
+            *qn = grid[top.1][k];
+            n += 1;
+        }
+    }
+    // The carried witnesses come with their grid polynomials, positive at s0: they
+    // certify the first step as they are (refined from the next step on).
+    let mut s1 = s0;
+    for q in qs.iter().take(n) {
+        s1 = s1.min(largest_root_below(q, s0));
+    }
+    if s1 >= s0 {
+        s1 = s0 * (1.0 - 1e-15);
+    }
+    let mut c = Carry::empty(none);
+    for w in carry.iter().take(n) {
+        c.push(*w);
+    }
+    Some((s1, c))
+}
+
+/// `(N, N')` of `n` at `x`.
+fn eval_n<C: Coeffs<f64>>(n: &C, x: f64) -> (f64, f64) {
+    let (mut v, mut d) = (0.0, 0.0);
+    for &nj in n.as_ref().iter().rev() {
+        d = d * x + v;
+        v = v * x + nj;
+    }
+    (v, d)
+}
+
+/// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
+/// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
+/// `D > 0`); returns the point and `T_i` there.
+fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
+    let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
+    let sign = if w.upper { 1.0 } else { -1.0 };
+    let mut x = w.tau;
+    let mut v = K::sa_thrust(pi, &a.pc.d, x);
+    for _ in 0..2 {
+        let (f, df) = eval_n(ni, x);
+        // Towards the extremum where the curvature has the right sign.
+        if sign * df < 0.0 {
+            let y = x - f / df;
+            let y = if y > 1.0 {
+                1.0
+            } else if y > 0.0 {
+                y
+            } else {
+                0.0
+            };
+            let vy = K::sa_thrust(pi, &a.pc.d, y);
+            if sign * vy > sign * v {
+                x = y;
+                v = vy;
+            }
+        }
+    }
+    (x, v)
+}
+
+/// The witnesses of the D bound and of every thrust bound at one tau.
+#[inline(always)]
+fn start_candidates(
+    (d_min, lower, upper): (f64, f64, &[f64; 4]),
+    pw: &[[f64; NW]; 4],
+    d3: &[f64; ND3],
+    d1: &[f64; ND1],
+) -> [[f64; NW]; 9] {
+    let mut cands = [[0.0; NW]; 9];
+    cands[0] = d_witness(d1, d_min);
+    for i in 0..4 {
+        cands[1 + 2 * i] = thrust_witness(&pw[i], d3, lower + TIGHTEN, -1.0);
+        cands[2 + 2 * i] = if upper[i].is_finite() {
+            thrust_witness(&pw[i], d3, upper[i] - TIGHTEN, 1.0)
+        } else {
+            [0.0; NW]
+        };
+    }
+    cands
+}
+
+/// True if no thrust depends on `s` (start and goal at rest at the same point).
+fn no_motion<K: DegreePair>(p: &Prepared<K>) -> bool {
+    let (pw, d3, _) = witness_polys(p, 0.5);
+    let (pa, _, _) = witness_polys(p, 0.25);
+    let flat = |q: &[f64; NW], d: &[f64; 7]| {
+        // P / D^3 constant in s: P proportional to D^3.
+        let r = if d[0] != 0.0 { q[0] / d[0] } else { 0.0 };
+        (1..NW).all(|k| {
+            let dk = if k < 7 { d[k] } else { 0.0 };
+            (q[k] - r * dk).abs() <= 1e-14 * (1.0 + q[0].abs())
+        })
+    };
+    let (_, d3a, _) = witness_polys(p, 0.25);
+    (0..4).all(|i| flat(&pw[i], &d3) && flat(&pa[i], &d3a))
+}
+
+/// The thrust bounds under (5) and the precondition `D > 0` as a family for the
+/// certified search ([`crate::search`]).
+struct Family<'a, K: DegreePair>(&'a Prepared<K>);
+
+/// Everything at one `s`, the witness polynomials of the last `tau` used
+/// (witnesses often share it), and the exact extrema once checked.
+struct AtS<K: DegreePair> {
+    a: At<K>,
+    cached: Option<(f64, WitnessPolys)>,
+    ext: Option<[Extremum; 4]>,
+}
+
+impl<K: DegreePair> AtS<K> {
+    /// Nothing evaluated yet.
+    fn empty() -> Self {
+        let a = At {
+            pc: SaPieces::ZERO,
+            rev: SaPieces::ZERO,
+            p: [K::SaP::ZERO; 4],
+            n: [K::SaN::ZERO; 4],
+        };
+        AtS {
+            a,
+            cached: None,
+            ext: None,
+        }
+    }
+}
+
+impl<K: DegreePair> Family<'_, K> {
+    fn bound(&self, w: &Witness) -> (f64, f64) {
+        if w.upper {
+            (self.0.upper[w.rotor & 3] - TIGHTEN, 1.0)
+        } else {
+            (self.0.lower + TIGHTEN, -1.0)
+        }
+    }
+}
+
+impl<K: DegreePair> Constraints for Family<'_, K> {
+    type Witness = Witness;
+    type At = AtS<K>;
+
+    fn at(&self, s: f64) -> AtS<K> {
+        AtS {
+            a: at_s(self.0, s),
+            cached: None,
+            ext: None,
+        }
+    }
+
+    /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
+    fn singular(&self, at: &mut AtS<K>, s: f64, _end: f64) -> Option<Step> {
+        let (dm, tdm) = d_min(&at.a);
+        if dm < self.0.d_min {
+            let (_, _, d1) = witness_polys(self.0, tdm);
+            return Some(Step::To(largest_root_below(
+                &d_witness(&d1, self.0.d_min),
+                s,
+            )));
+        }
+        None
+    }
+
+    fn refine(&self, at: &mut AtS<K>, w: &Witness) -> Option<Witness> {
+        let (tau, v) = refine(&at.a, w);
+        let (b, sign) = self.bound(w);
+        (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
+    }
+
+    /// A witness whose sign at `s` is lost in rounding refutes nothing.
+    fn step(&self, at: &mut AtS<K>, w: &Witness, s: f64, _end: f64) -> Step {
+        let (pw, d3, d1) = match at.cached {
+            Some((t, polys)) if t == w.tau => polys,
+            _ => {
+                let polys = witness_polys(self.0, w.tau);
+                at.cached = Some((w.tau, polys));
+                polys
+            }
+        };
+        let (b, sign) = self.bound(w);
+        let q = thrust_witness(&pw[w.rotor & 3], &d3, b, sign);
+        let mut r = largest_root_below(&q, s);
+        // A double root of `D` just above `s` (at a boundary at rest under 3/7,
+        // `P_i` has the factor `D^2`, `T_i ~ 1/D`) hides the root below: the
+        // quotient by `D^2` has the same sign where `D > 0`.
+        if !(r < s * (1.0 - UNRESOLVED)) {
+            if let Some(qd) = deflate_d2(&q, &d1, s) {
+                r = largest_root_below(&qd, s);
+            }
+        }
+        // A root within rounding of `s` (an unresolved cell at its end) is no
+        // progress: the walk's growing stall steps take over.
+        if r < s * (1.0 - UNRESOLVED) {
+            Step::To(r)
+        } else {
+            Step::Stay
+        }
+    }
+
+    fn check(&self, at: &mut AtS<K>, s: f64, out: &mut Carry<Witness>) -> bool {
+        let p = self.0;
+        let ext = extrema(p, &at.a, s);
+        let (_c, v, _t) = worst(p.lower, &p.upper, &ext);
+        #[cfg(feature = "trace")]
+        {
+            extern crate std;
+            std::eprintln!(
+                "check s={s:e} worst {_c:?} v={v:e} tau={_t} ext={ext:?} dmin={:?}",
+                d_min(&at.a)
+            );
+        }
+        at.ext = Some(ext);
+        if v <= -0.5 * GUARD {
+            return true;
+        }
+        for (i, e) in ext.iter().enumerate() {
+            for (upper, tau, val) in [(true, e.at_max, e.max), (false, e.at_min, e.min)] {
+                let w = Witness {
+                    rotor: i,
+                    upper,
+                    tau,
+                };
+                let (b, sign) = self.bound(&w);
+                if sign * (val - b) > 0.0 {
+                    out.push(w);
+                }
+            }
+        }
+        false
+    }
+
+    fn start(&self) -> Start<Witness> {
+        match start(self.0) {
+            Some((s1, carry)) => Start::At(s1, carry),
+            None if no_motion(self.0) => Start::NoMotion,
+            None => Start::Unresolved,
+        }
+    }
+}
+
+/// Past the walk's margin: the walk stops [`GUARD`] inside the bounds, a long way
+/// in `t_f` where the binding thrust barely depends on it (5e-6 relative, seen).
+/// Secant steps on the worst slack towards `-FINAL_GUARD`, each `s` taken only if
+/// the exact check keeps every bound by `FINAL_GUARD / 2` there and `D` its
+/// minimum; not where `D` is small (the extrema's values are less accurate there).
+fn push<K: DegreePair>(
+    p: &Prepared<K>,
+    s: f64,
+    a: At<K>,
+    ext: [Extremum; 4],
+) -> (f64, At<K>, [Extremum; 4]) {
+    let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
+    let small_d = |a: &At<K>| d_min(a).0 < SMALL_D * p.vehicle.gravity;
+    if small_d(&a) {
+        return (s, a, ext);
+    }
+    let (constraint, v, tau) = worst(p.lower, &p.upper, &ext);
+    // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
+    // where the margin costs less than `PUSH_GAIN` of `s`.
+    if let Constraint::Thrust { rotor, side } = constraint {
+        let i = usize::from(rotor & 3);
+        let sign = if side == Side::Upper { 1.0 } else { -1.0 };
+        let s1 = s * (1.0 + PUSH_PROBE);
+        let probe = At {
+            pc: K::sa_pieces(&p.c, s1),
+            rev: K::sa_pieces(&p.rev, s1),
+            p: [K::SaP::ZERO; 4],
+            n: [K::SaN::ZERO; 4],
+        };
+        let t0 = thrusts_at(p, &a, s, tau)[i];
+        let t1 = thrusts_at(p, &probe, s1, tau)[i];
+        let rate = sign * (t1 - t0) / (s1 - s);
+        if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
+            return (s, a, ext);
+        }
+    }
+    let (mut s0, mut v0) = (s, v);
+    let mut best = (s, a, ext);
+    let mut s1 = s * (1.0 + PUSH_PROBE);
+    for _ in 0..PUSH_STEPS {
+        let a1 = at_s(p, s1);
+        if small_d(&a1) {
+            break;
+        }
+        let e1 = extrema(p, &a1, s1);
+        let v1 = slack(&e1);
+        if v1 <= -0.5 * FINAL_GUARD && s1 > best.0 {
+            best = (s1, a1, e1);
+        }
+        if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
+            break;
+        }
+        let next = s1 + (-FINAL_GUARD - v1) * (s1 - s0) / (v1 - v0);
+        if !(next > s && next < s * (1.0 + PUSH_MAX)) {
+            break;
+        }
+        (s0, v0, s1) = (s1, v1, next);
+    }
+    best
+}
+
+/// The plan at `s`, or the precondition's error.
+fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan, PlanError> {
+    let a = at_s(p, s);
+    let (dm, _) = d_min(&a);
+    if !(dm > 0.0) {
+        return Err(PlanError::CollectiveThrustNotPositive {
+            tf: 1.0 / s,
+            value: dm,
+        });
+    }
+    let ext = extrema(p, &a, s);
+    Ok(assemble_at(m, p, s, &a, &ext))
+}
+
+/// The plan at `s` from everything computed there (`D > 0` checked).
+fn assemble_at<K: DegreePair>(
+    m: &Mission,
+    p: &Prepared<K>,
+    s: f64,
+    a: &At<K>,
+    ext: &[Extremum; 4],
+) -> Plan {
+    let tf = 1.0 / s;
+    let (constraint, slack_neg, at_tau) = worst(p.lower, &p.upper, ext);
+    let (value, bound) = match constraint {
+        Constraint::Thrust { rotor, side } => {
+            let r = usize::from(rotor & 3);
+            let e = &ext[r];
+            match side {
+                Side::Lower => (e.min, p.lower),
+                Side::Upper => (e.max, p.upper[r]),
+            }
+        }
+        _ => (slack_neg, 0.0),
+    };
+    // J = t_f int_0^1 sum_i T_i^2 dtau (34), by Gauss-Legendre quadrature.
+    let mut j = 0.0;
+    for &(x, wq) in GAUSS_LEGENDRE.iter() {
+        for pi in &a.p {
+            let t = K::sa_thrust(pi, &a.pc.d, x);
+            j += wq * t * t;
+        }
+    }
+    build::plan_from::<K>(
+        m,
+        tf,
+        ext,
+        Binding {
+            constraint,
+            time: at_tau * tf,
+            value,
+            bound,
+        },
+        j * tf,
+    )
+}
+
+/// Minimal-time plan under (5) (mission already validated).
+pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
+    check_ends(m)?;
+    let p = prepare_checked::<K>(m);
+    let s_min = 1.0 / m.horizon;
+    let mut last = AtS::empty();
+    match largest(&Family(&p), s_min, &mut last) {
+        Largest::Found(s) => {
+            let ext = match last.ext {
+                Some(ext) => ext,
+                None => extrema(&p, &last.a, s),
+            };
+            let (s, a, ext) = push(&p, s, last.a, ext);
+            Ok(assemble_at(m, &p, s, &a, &ext))
+        }
+        Largest::NoMotion => Err(PlanError::NoMotion),
+        Largest::Infeasible => {
+            let a = at_s(&p, s_min);
+            let (dm, _) = d_min(&a);
+            if !(dm > 0.0) {
+                return Err(PlanError::CollectiveThrustNotPositive {
+                    tf: m.horizon,
+                    value: dm,
+                });
+            }
+            let ext = extrema(&p, &a, s_min);
+            let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+            Err(PlanError::NoFeasibleTime {
+                horizon: m.horizon,
+                constraint,
+                violation,
+            })
+        }
+        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    }
+}
+
+/// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
+pub(crate) fn extrema_at<K: DegreePair>(p: &Prepared<K>, s: f64) -> [Extremum; 4] {
+    let a = at_s(p, s);
+    let (dm, _) = d_min(&a);
+    if !(dm > 0.0) {
+        let nan = Extremum {
+            min: f64::NAN,
+            at_min: f64::NAN,
+            max: f64::NAN,
+            at_max: f64::NAN,
+        };
+        return [nan; 4];
+    }
+    extrema(p, &a, s)
+}
 
 /// The collective thrust at the ends is `start.z[2] + g` and `goal.z[2] + g`, whatever `t_f`.
-fn check_ends(m: &Mission) -> Result<(), PlanError> {
+pub(crate) fn check_ends(m: &Mission) -> Result<(), PlanError> {
     let g = m.vehicle.gravity;
     for (field, v) in [("start.z", m.start.z[2]), ("goal.z", m.goal.z[2])] {
         if !(v + g > D_MIN_REL * g) {
@@ -1122,50 +1085,17 @@ fn check_ends(m: &Mission) -> Result<(), PlanError> {
     Ok(())
 }
 
-/// Minimal-time plan under (5) (mission already validated).
-pub(crate) fn min_time(m: &Mission) -> Result<Plan, PlanError> {
-    check_ends(m)?;
-    match m.degrees {
-        Degrees::D5_9 => p59::min_time(m),
-        Degrees::D3_7 => p37::min_time(m),
-    }
-}
-
 /// The plan at `t_f = 1/s` under (5), bounds not enforced; `D > 0` is.
-pub(crate) fn at(m: &Mission, s: f64) -> Result<Plan, PlanError> {
+pub(crate) fn at<K: DegreePair>(m: &Mission, s: f64) -> Result<Plan, PlanError> {
     check_ends(m)?;
-    match m.degrees {
-        Degrees::D5_9 => p59::assemble(m, &p59::prepare(m), s),
-        Degrees::D3_7 => p37::assemble(m, &p37::prepare(m), s),
-    }
-}
-
-/// Prepared constraints under (5), for [`crate::ThrustConstraints`].
-#[allow(clippy::large_enum_variant)]
-pub(crate) enum Prepared {
-    D59(p59::Prepared),
-    D37(p37::Prepared),
-}
-
-pub(crate) fn prepare(m: &Mission) -> Result<Prepared, PlanError> {
-    check_ends(m)?;
-    Ok(match m.degrees {
-        Degrees::D5_9 => Prepared::D59(p59::prepare(m)),
-        Degrees::D3_7 => Prepared::D37(p37::prepare(m)),
-    })
-}
-
-pub(crate) fn extrema_at(p: &Prepared, s: f64) -> [Extremum; 4] {
-    match p {
-        Prepared::D59(p) => p59::extrema_at(p, s),
-        Prepared::D37(p) => p37::extrema_at(p, s),
-    }
+    assemble(m, &prepare_checked::<K>(m), s)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Model;
+    use crate::kernel::D59;
+    use crate::{Degrees, Model};
 
     /// The witness polynomials in `s` (at one tau) agree with the tau-polynomials at one `s`.
     #[test]
@@ -1175,18 +1105,17 @@ mod tests {
         m.model = Model::SmallAngle;
         m.start.z[1] = 0.7;
         m.start.x[3] = -0.4;
-        let p = p59::prepare(&m);
+        let p = prepare_checked::<D59>(&m);
         for &tau in &[0.0, 0.3327, 0.81, 1.0] {
-            let a = sa59::sa_atoms(&p.c, tau);
-            let (pw, d3, _) = sa59::sa_witness(&a, &p.w);
+            let (pw, d3, _) = witness_polys(&p, tau);
             for &s in &[0.1, 0.1453, 0.2, 0.5] {
-                let at = p59::at(&p, s);
+                let at = at_s(&p, s);
                 let mut dd3 = 0.0;
                 for k in (0..7).rev() {
                     dd3 = dd3 * s + d3[k];
                 }
                 for i in 0..4 {
-                    let t = sa59::t_at(&at.p[i], &at.d, tau);
+                    let t = D59::sa_thrust(&at.p[i], &at.pc.d, tau);
                     let tw = horner_s(&pw[i], s) / dd3;
                     assert!((t - tw).abs() < 1e-9 * (1.0 + t.abs()), "{t} {tw}");
                 }
@@ -1204,9 +1133,9 @@ mod tests {
         m.goal.x[1] = 0.3;
         m.goal.y[2] = -0.2;
         m.goal.z[1] = 0.1;
-        let p = p59::prepare(&m);
+        let p = prepare_checked::<D59>(&m);
         for &s in &[0.1, 0.1453, 0.5] {
-            let at = p59::at(&p, s);
+            let at = at_s(&p, s);
             for &tau in &[0.0, 0.3, 0.5, 0.51, 0.8, 1.0] {
                 let fwd: [[f64; 3]; 4] = [
                     piece_at(&at.pc.d, tau),

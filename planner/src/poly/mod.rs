@@ -13,15 +13,15 @@ pub mod ladder;
 pub mod lanes;
 pub mod roots;
 
-/// `(p, p', p'')` at `x` for a polynomial with `N` coefficients.
-pub(crate) fn eval2<const N: usize>(c: &[f64; N], x: f64) -> (f64, f64, f64) {
+/// `(p, p', p'')` at `x` for a polynomial (coefficients lowest first; an array of the degree
+/// pair's size).
+#[inline]
+pub(crate) fn eval2<C: AsRef<[f64]>>(c: &C, x: f64) -> (f64, f64, f64) {
     let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
-    let mut j = N;
-    while j > 0 {
-        j -= 1;
+    for &cj in c.as_ref().iter().rev() {
         dd = dd * x + 2.0 * d;
         d = d * x + p;
-        p = p * x + c[j];
+        p = p * x + cj;
     }
     (p, d, dd)
 }
