@@ -14,6 +14,15 @@ use super::extrema::Extremum;
 use super::extrema::{extrema_cubic, extrema_quintic};
 use super::roots::{cos_third_acos, max_abs, unit_roots_quadratic, unit_roots_quartic, EPS_LEAD};
 
+/// Whether the target has f64 vectors for the lanes to fill (x86 SSE2, AArch64 NEON); elsewhere
+/// (Cortex-M: no f64 SIMD, soft or scalar FPU) the lanes' entry points run the scalar code, bit
+/// for bit the same answers, in a fraction of the flash.
+const SIMD: bool = cfg!(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    target_arch = "aarch64"
+));
+
 /// One value per lane.
 pub type L = [f64; 4];
 
@@ -283,6 +292,10 @@ fn pick_extrema<const R: usize>(v0: L, v1: L, w: &[L; R], x: &[L; R]) -> [Extrem
 /// [`extrema_quintic`] of four quintics at once (the 5/9 thrusts of the four rotors).
 #[inline]
 pub fn extrema_quintic4(p: &[[f64; 6]; 4]) -> [Extremum; 4] {
+    if !SIMD {
+        // No f64 vectors to fill (Cortex-M): the scalar code, the same answers, less flash.
+        return p.each_ref().map(super::extrema::extrema_quintic);
+    }
     let d: [[f64; 5]; 4] = four(|k| {
         let p = &p[k];
         [p[1], 2.0 * p[2], 3.0 * p[3], 4.0 * p[4], 5.0 * p[5]]
@@ -305,6 +318,9 @@ pub fn extrema_quintic4(p: &[[f64; 6]; 4]) -> [Extremum; 4] {
 /// [`extrema_cubic`] of four cubics at once (the 3/7 thrusts of the four rotors).
 #[inline]
 pub fn extrema_cubic4(p: &[[f64; 4]; 4]) -> [Extremum; 4] {
+    if !SIMD {
+        return p.each_ref().map(super::extrema::extrema_cubic);
+    }
     let pc: [L; 4] = four(|j| l(|k| p[k][j]));
     // unit_roots_quadratic of the derivative, in lanes.
     let d = [pc[1], l(|k| 2.0 * pc[2][k]), l(|k| 3.0 * pc[3][k])];
