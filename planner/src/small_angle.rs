@@ -467,11 +467,11 @@ fn d_min<K: DegreePair>(a: &At<K>) -> (f64, f64) {
 /// about the nearer end: its values there are the boundary state's own, where the
 /// other's coefficients (up to 5e4 seen) cancel to noise that (20) then divides by
 /// `D^3` (4e-7 in `T_i` at `D = 0.002 g`, item 2 of issue 13).
-fn pieces_at<K: DegreePair>(a: &At<K>, tau: f64) -> [[f64; 3]; 4] {
+fn pieces_at<K: DegreePair>(pc: &SaPieces<K>, rev: &SaPieces<K>, tau: f64) -> [[f64; 3]; 4] {
     let (pc, x, sign) = if tau <= 0.5 {
-        (&a.pc, tau, 1.0)
+        (pc, tau, 1.0)
     } else {
-        (&a.rev, 1.0 - tau, -1.0)
+        (rev, 1.0 - tau, -1.0)
     };
     let flip = |v: [f64; 3]| [v[0], sign * v[1], v[2]];
     [
@@ -482,10 +482,21 @@ fn pieces_at<K: DegreePair>(a: &At<K>, tau: f64) -> [[f64; 3]; 4] {
     ]
 }
 
-/// The thrusts (23) under (5) at `tau` from the pieces ([`pieces_at`];
+/// The thrusts (23) under (5) at `tau` from the pieces at `s` ([`pieces_at`];
 /// `d/dt = s d/dtau`), by [`crate::thrust::nominal_thrusts`].
 fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f64; 4] {
-    let [d, x, y, psi] = pieces_at(a, tau);
+    thrusts_from_pieces(p, &a.pc, &a.rev, s, tau)
+}
+
+/// [`thrusts_at`] from the two expansions of the pieces at `s` alone.
+fn thrusts_from_pieces<K: DegreePair>(
+    p: &Prepared<K>,
+    pc: &SaPieces<K>,
+    rev: &SaPieces<K>,
+    s: f64,
+    tau: f64,
+) -> [f64; 4] {
+    let [d, x, y, psi] = pieces_at(pc, rev, tau);
     let s2 = s * s;
     let f = FlatSample {
         x: [0.0, 0.0, x[0], s * x[1], s2 * x[2]],
@@ -494,6 +505,12 @@ fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f
         yaw: [0.0, 0.0, psi[0], 0.0, 0.0],
     };
     nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
+}
+
+/// `D < SMALL_D g` somewhere on `[0, 1]`: the roots of `N_i` lose their place, and the
+/// extrema's values their accuracy.
+fn d_is_small<K: DegreePair>(p: &Prepared<K>, a: &At<K>) -> bool {
+    d_min(a).0 < SMALL_D * p.vehicle.gravity
 }
 
 /// The exact extrema at `s`: where they are from the roots of `N_i`, their values
@@ -507,8 +524,7 @@ fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
     }
     // The ends; and where `D` is small (the roots of `N_i` lose their digits), a
     // grid of the accurate thrusts as well.
-    let (dm, _) = d_min(a);
-    let small_d = dm < SMALL_D * p.vehicle.gravity;
+    let small_d = d_is_small(p, a);
     let k = if small_d { GRID_SMALL_D } else { 1 };
     // Elsewhere the roots of `N_i` are where the extrema are (the failures seen
     // there were off in value, from `P_i / D^3`, not in place).
@@ -910,8 +926,7 @@ fn push<K: DegreePair>(
     ext: [Extremum; 4],
 ) -> (f64, At<K>, [Extremum; 4]) {
     let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
-    let small_d = |a: &At<K>| d_min(a).0 < SMALL_D * p.vehicle.gravity;
-    if small_d(&a) {
+    if d_is_small(p, &a) {
         return (s, a, ext);
     }
     let (constraint, v, tau) = worst(p.lower, &p.upper, &ext);
@@ -921,14 +936,9 @@ fn push<K: DegreePair>(
         let i = usize::from(rotor & 3);
         let sign = if side == Side::Upper { 1.0 } else { -1.0 };
         let s1 = s * (1.0 + PUSH_PROBE);
-        let probe = At {
-            pc: K::sa_pieces(&p.c, s1),
-            rev: K::sa_pieces(&p.rev, s1),
-            p: [K::SaP::ZERO; 4],
-            n: [K::SaN::ZERO; 4],
-        };
+        let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
         let t0 = thrusts_at(p, &a, s, tau)[i];
-        let t1 = thrusts_at(p, &probe, s1, tau)[i];
+        let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
         let rate = sign * (t1 - t0) / (s1 - s);
         if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
             return (s, a, ext);
@@ -939,7 +949,7 @@ fn push<K: DegreePair>(
     let mut s1 = s * (1.0 + PUSH_PROBE);
     for _ in 0..PUSH_STEPS {
         let a1 = at_s(p, s1);
-        if small_d(&a1) {
+        if d_is_small(p, &a1) {
             break;
         }
         let e1 = extrema(p, &a1, s1);
