@@ -168,55 +168,58 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
         len: 0,
         unresolved_hi: -1.0,
     };
-    let whole = Cell {
+    // Depth first, left halves first: the left half is the next cell, its right half waits
+    // (at most one per level).
+    let mut cell = Cell {
         b: to_bernstein(a, table),
         lo: 0.0,
         hi: 1.0,
         level: 0,
     };
-    // Depth first, left halves first: at most one right half waits per level.
-    let mut stack = [whole; DEPTH + 1];
-    let mut len = 1usize;
+    let mut waiting = [Cell {
+        b: [0.0; N1],
+        lo: 0.0,
+        hi: 0.0,
+        level: 0,
+    }; DEPTH];
+    let mut len = 0usize;
     for _ in 0..CELLS {
-        let Some(c) = len.checked_sub(1).and_then(|i| stack.get(i).copied()) else {
+        let (v, pos) = variations(&cell.b);
+        if v > 1 && cell.level < DEPTH {
+            let (l, r) = split(&cell.b);
+            let mid = 0.5 * (cell.lo + cell.hi);
+            if l.last().is_some_and(|&x| x == 0.0) {
+                out.push(mid);
+            }
+            let level = cell.level + 1;
+            if let Some(slot) = waiting.get_mut(len) {
+                *slot = Cell {
+                    b: r,
+                    lo: mid,
+                    hi: cell.hi,
+                    level,
+                };
+                len += 1;
+            }
+            cell = Cell {
+                b: l,
+                lo: cell.lo,
+                hi: mid,
+                level,
+            };
+            continue;
+        }
+        if v > 0 {
+            out.push(solve(a, &cell.b, cell.lo, cell.hi, pos));
+            if v > 1 && cell.hi > out.unresolved_hi {
+                out.unresolved_hi = cell.hi;
+            }
+        }
+        let Some(c) = len.checked_sub(1).and_then(|i| waiting.get(i).copied()) else {
             break;
         };
         len -= 1;
-        let (v, pos) = variations(&c.b);
-        if v == 0 {
-            continue;
-        }
-        if v == 1 || c.level == DEPTH {
-            out.push(solve(a, &c.b, c.lo, c.hi, pos));
-            if v > 1 && c.hi > out.unresolved_hi {
-                out.unresolved_hi = c.hi;
-            }
-            continue;
-        }
-        let (l, r) = split(&c.b);
-        let mid = 0.5 * (c.lo + c.hi);
-        if l.last().is_some_and(|&x| x == 0.0) {
-            out.push(mid);
-        }
-        let level = c.level + 1;
-        let right = Cell {
-            b: r,
-            lo: mid,
-            hi: c.hi,
-            level,
-        };
-        let left = Cell {
-            b: l,
-            lo: c.lo,
-            hi: mid,
-            level,
-        };
-        for half in [right, left] {
-            if let Some(slot) = stack.get_mut(len) {
-                *slot = half;
-                len += 1;
-            }
-        }
+        cell = c;
     }
     out
 }
