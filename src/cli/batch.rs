@@ -15,7 +15,7 @@ use std::sync::mpsc::{self, Receiver, TryRecvError};
 use serde::Serialize;
 
 use super::plan::route_error;
-use super::summary::PlanSummary;
+use super::summary::{write_json, PlanSummary};
 use super::EXIT_BAD_INPUT;
 use crate::mission_file;
 use crate::trajectory::Trajectory;
@@ -213,8 +213,7 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
         }
         Ok(route) => match Trajectory::plan(route) {
             Ok(t) => {
-                // Writing into a Vec cannot fail.
-                let _ = serde_json::to_writer(&mut *out, &PlanSummary::from_trajectory(&t));
+                write_json(out, &PlanSummary::from_trajectory(&t));
                 out.push(b'\n');
             }
             Err(e) => {
@@ -230,8 +229,9 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
     }
 }
 
-/// A line of a batch that has no plan.
+/// A line of a batch that has no plan (its schema: [`write_error`] writes it).
 #[derive(Serialize)]
+#[cfg_attr(not(test), allow(dead_code))]
 struct LineError<'a> {
     /// The mission file error or the planner's `Display`.
     error: &'a str,
@@ -241,9 +241,17 @@ struct LineError<'a> {
     line: u64,
 }
 
+/// `serde_json::to_writer` of a [`LineError`], the message through serde_json (escapes), the
+/// rest directly (`tests::errors_are_written_as_serde_json_writes_them`).
 fn write_error(out: &mut Vec<u8>, error: &str, kind: &'static str, line: u64) {
-    let _ = serde_json::to_writer(&mut *out, &LineError { error, kind, line });
-    out.push(b'\n');
+    out.extend_from_slice(b"{\"error\":");
+    // Writing into a Vec cannot fail.
+    let _ = serde_json::to_writer(&mut *out, error);
+    out.extend_from_slice(b",\"kind\":");
+    let _ = serde_json::to_writer(&mut *out, kind);
+    out.extend_from_slice(b",\"line\":");
+    out.extend_from_slice(itoa::Buffer::new().format(line).as_bytes());
+    out.extend_from_slice(b"}\n");
 }
 
 #[cfg(test)]
@@ -309,6 +317,21 @@ mod tests {
             lines[0]
         );
         assert!(lines[1].starts_with("{\"tf\":"), "{}", lines[1]);
+    }
+
+    #[test]
+    fn errors_are_written_as_serde_json_writes_them() {
+        for (error, kind, line) in [
+            ("plain", "input", 1),
+            ("F1'' + g \"quoted\"\n\t\\ \u{1} \u{e9}", "plan", u64::MAX),
+            ("", "plan", 0),
+        ] {
+            let mut out = Vec::new();
+            write_error(&mut out, error, kind, line);
+            let mut serde = serde_json::to_vec(&LineError { error, kind, line }).unwrap();
+            serde.push(b'\n');
+            assert_eq!(out, serde);
+        }
     }
 
     #[test]

@@ -192,3 +192,189 @@ impl PlanSummary {
         s
     }
 }
+
+/// `serde_json::to_writer` of a [`PlanSummary`], written directly: the same bytes (compact
+/// form, fields in declaration order, numbers by serde_json's own formatter `zmij`, a
+/// non-finite number as `null`), without serde's per-field calls and key escaping
+/// (`tests::the_direct_json_is_serde_json_s`).
+pub fn write_json(out: &mut Vec<u8>, s: &PlanSummary) {
+    out.extend_from_slice(b"{\"tf\":");
+    num(out, s.tf);
+    out.extend_from_slice(b",\"energy\":");
+    num(out, s.energy);
+    out.extend_from_slice(b",\"thrust_min\":");
+    nums(out, &s.thrust_min);
+    out.extend_from_slice(b",\"thrust_max\":");
+    nums(out, &s.thrust_max);
+    out.extend_from_slice(b",\"t_thrust_min\":");
+    nums(out, &s.t_thrust_min);
+    out.extend_from_slice(b",\"t_thrust_max\":");
+    nums(out, &s.t_thrust_max);
+    out.extend_from_slice(b",\"thrust_lower\":");
+    nums(out, &s.thrust_lower);
+    out.extend_from_slice(b",\"thrust_upper\":[");
+    for (i, u) in s.thrust_upper.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        match u {
+            Some(v) => num(out, *v),
+            None => out.extend_from_slice(b"null"),
+        }
+    }
+    out.extend_from_slice(b"],\"binding\":");
+    binding(out, &s.binding);
+    out.extend_from_slice(b",\"objective\":");
+    match s.objective {
+        ObjectiveSpec::Time => out.extend_from_slice(b"\"time\""),
+        ObjectiveSpec::Energy => out.extend_from_slice(b"\"energy\""),
+        ObjectiveSpec::Weighted(a) => {
+            out.extend_from_slice(b"{\"weighted\":");
+            num(out, a);
+            out.push(b'}');
+        }
+    }
+    out.extend_from_slice(match s.degrees {
+        DegreesName::D3_7 => b",\"degrees\":\"3/7\"",
+        DegreesName::D5_9 => b",\"degrees\":\"5/9\"",
+    });
+    out.extend_from_slice(match s.model {
+        ModelName::Hover => b",\"model\":\"hover\"".as_slice(),
+        ModelName::SmallAngle => b",\"model\":\"small-angle\"".as_slice(),
+    });
+    out.extend_from_slice(b",\"segments\":[");
+    for (i, g) in s.segments.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        out.extend_from_slice(b"{\"t0\":");
+        num(out, g.t0);
+        out.extend_from_slice(b",\"duration\":");
+        num(out, g.duration);
+        out.extend_from_slice(b",\"x\":");
+        nums(out, &g.x);
+        out.extend_from_slice(b",\"y\":");
+        nums(out, &g.y);
+        out.extend_from_slice(b",\"z\":");
+        nums(out, &g.z);
+        out.extend_from_slice(b",\"yaw\":");
+        nums(out, &g.yaw);
+        out.extend_from_slice(b",\"binding\":");
+        binding(out, &g.binding);
+        out.extend_from_slice(b",\"thrust_min\":");
+        nums(out, &g.thrust_min);
+        out.extend_from_slice(b",\"thrust_max\":");
+        nums(out, &g.thrust_max);
+        out.push(b'}');
+    }
+    out.extend_from_slice(b"]}");
+}
+
+/// A number as serde_json writes an `f64`.
+#[inline]
+fn num(out: &mut Vec<u8>, v: f64) {
+    if v.is_finite() {
+        let mut b = zmij::Buffer::new();
+        out.extend_from_slice(b.format_finite(v).as_bytes());
+    } else {
+        out.extend_from_slice(b"null");
+    }
+}
+
+fn nums(out: &mut Vec<u8>, v: &[f64]) {
+    out.push(b'[');
+    for (i, &x) in v.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        num(out, x);
+    }
+    out.push(b']');
+}
+
+/// A string as serde_json writes it (the plain ones directly, any other through serde_json).
+fn string(out: &mut Vec<u8>, s: &str) {
+    if s.bytes().all(|b| b >= 0x20 && b != b'"' && b != b'\\') {
+        out.push(b'"');
+        out.extend_from_slice(s.as_bytes());
+        out.push(b'"');
+    } else {
+        // Writing into a Vec cannot fail.
+        let _ = serde_json::to_writer(&mut *out, s);
+    }
+}
+
+fn binding(out: &mut Vec<u8>, b: &BindingSummary) {
+    out.extend_from_slice(b"{\"constraint\":");
+    string(out, b.constraint);
+    out.extend_from_slice(b",\"rotor\":");
+    match b.rotor {
+        Some(r) => out.extend_from_slice(itoa::Buffer::new().format(r).as_bytes()),
+        None => out.extend_from_slice(b"null"),
+    }
+    out.extend_from_slice(b",\"side\":");
+    string(out, b.side);
+    out.extend_from_slice(b",\"time\":");
+    num(out, b.time);
+    out.extend_from_slice(b",\"value\":");
+    num(out, b.value);
+    out.extend_from_slice(b",\"bound\":");
+    num(out, b.bound);
+    out.push(b'}');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::validate::random_mission;
+    use crate::mission_file::MissionRoute;
+    use crate::trajectory::Trajectory;
+
+    /// The direct writer gives serde_json's bytes: planned random missions (both degrees and
+    /// models, every objective, angle bounds, faults), and summaries with non-finite numbers,
+    /// angles binding, unbounded rotors and several segments.
+    #[test]
+    fn the_direct_json_is_serde_json_s() {
+        let check = |s: &PlanSummary| {
+            let mut direct = Vec::new();
+            write_json(&mut direct, s);
+            let serde = serde_json::to_vec(s).unwrap();
+            assert_eq!(
+                String::from_utf8(direct).unwrap(),
+                String::from_utf8(serde).unwrap()
+            );
+        };
+        let mut planned = 0;
+        for i in 0..2000 {
+            let route = MissionRoute {
+                mission: random_mission(5, i),
+                waypoints: Vec::new(),
+                goal_duration: None,
+            };
+            if let Ok(t) = Trajectory::plan(route) {
+                let mut s = PlanSummary::from_trajectory(&t);
+                check(&s);
+                planned += 1;
+                if i % 7 == 0 {
+                    s.tf = f64::NAN;
+                    s.energy = f64::INFINITY;
+                    s.thrust_upper[1] = None;
+                    s.objective = ObjectiveSpec::Weighted(0.25);
+                    s.binding = BindingSummary::from_constraint(
+                        planner::Constraint::Pitch {
+                            side: planner::Side::Lower,
+                        },
+                        -0.0,
+                        1e-300,
+                        -1e300,
+                    );
+                    s.segments.push(s.segments[0].clone());
+                    s.segments[1].x.clear();
+                    s.segments[1].binding.constraint = "a \"quoted\"\n\\ name";
+                    check(&s);
+                }
+            }
+        }
+        assert!(planned > 1000, "{planned}");
+    }
+}

@@ -279,6 +279,11 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     // of the field and its line for the message.
     // Most missions: the shapes proved on the text (`plain_shapes`), then decoded straight
     // from it; whatever that refuses takes the way below, which gives every error.
+    // The commonest missions first: decoded straight from the bytes (`fast_json`), which
+    // takes only what serde decodes to the same file.
+    if let Some(file) = super::fast_json::decode(text) {
+        return Ok(file);
+    }
     if plain_shapes(text.as_bytes()) {
         if let Ok(file) = serde_json::from_str::<MissionFile>(text) {
             return Ok(file);
@@ -425,12 +430,37 @@ mod tests {
             "",
             "{}",
             "null",
+            r#"{"goal": {"x": [1.0], "x": [2.0]}}"#,
+            r#"{"goal": {"x": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "vehicle": {"mass": null}}"#,
+            r#"{"goal": {"x": [1.0]}, "limits": {"ignore_upper": [1, 2.0]}}"#,
+            r#"{"goal": {"x": [1.0]}, "limits": {"ignore_upper": [1, -0, 3]}}"#,
+            r#"{"goal": {"x": [1.0]}, "limits": {"ignore_upper": [1, -4, 9223372036854775808]}}"#,
+            r#"{"goal": {"x": [1.0]}, "degrees": "3/7", "model": "small-angle", "vehicle": {}}"#,
+            r#"{"goal": {"x": [1.0]}, "degrees": "3/8"}"#,
+            r#"{"goal": {"x": [1.0]}, "model": "hover", "model": "hover"}"#,
+            r#"{"goal": {"x": [1e5, -0, 1E-3, 0.5e+2, -12]}, "start": {}}"#,
+            r#"{"goal": {"x": [1.0,]}}"#,
+            r#"{"goal": {"x": [1.0 2.0]}}"#,
+            r#"{"goal": {"x": [01.0]}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": "weighted"}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": {"weighted": 1}}"#,
+            r#"{"goal": {"x": [1.0]}, "objective": "tim\u0065"}"#,
+            r#"{"goal": {"x": [1.0]}, "vehicle": {"drag": [0.1, 0.2], "inertia": []}}"#,
+            r#"{"goal": {"x": [1.0], "duration": 3}, "horizon": 1e3}"#,
+            "{\"goal\": {\"x\": [1.0]}}\n\t ",
+            "\t{\r\n\"goal\"\n:\n{\"x\":[1.0]}}",
         ];
         texts.extend(variants.iter().map(|v| v.to_string()));
         for t in &texts {
             let fast = decode_json(t);
             let checked = decode_json_checked(t);
             assert_eq!(fast, checked, "{t}");
+            // The direct decoding takes only what serde decodes alike.
+            if let Some(direct) = super::super::fast_json::decode(t) {
+                assert_eq!(Ok(&direct), checked.as_ref(), "{t}");
+                assert!(plain_shapes(t.as_bytes()), "{t}");
+            }
         }
     }
 }

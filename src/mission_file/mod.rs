@@ -59,6 +59,7 @@
 mod convert;
 mod decode;
 mod errors;
+mod fast_json;
 mod schema;
 
 pub use convert::{to_file, to_route_file, MissionRoute};
