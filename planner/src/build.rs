@@ -24,11 +24,6 @@ pub(crate) fn energy_coeffs<K: DegreePair>(m: &Mission) -> [f64; crate::kernel::
     K::energy_coeffs(&start, &goal, &weights(m))
 }
 
-/// `J(t_f)` of `m` under the hover model by the generated primitive (37).
-pub(crate) fn energy_of<K: DegreePair>(m: &Mission, tf: f64) -> f64 {
-    K::energy_at(&energy_coeffs::<K>(m), tf)
-}
-
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
     let len = 2 * if xy { degrees.k_xy() } else { degrees.k_z() } + 2;
     TauPoly { c: *c, len }

@@ -692,6 +692,17 @@ pub(crate) fn assemble<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64) -> P
 
 /// [`assemble`] with the extrema at `s` known.
 pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, s: f64, e: &Eval) -> Plan {
+    assemble_energy::<K>(m, s, e, &build::energy_coeffs::<K>(m))
+}
+
+/// [`assemble_with`] with the energy index's coefficients known (`build::energy_coeffs` of
+/// `m`): the same plan, bit for bit, without computing them again.
+pub(crate) fn assemble_energy<K: DegreePair>(
+    m: &Mission,
+    s: f64,
+    e: &Eval,
+    energy: &[f64; crate::kernel::NE],
+) -> Plan {
     let tf = 1.0 / s;
     let w = &e.worst;
     let binding = Binding {
@@ -700,8 +711,7 @@ pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, s: f64, e: &Eval) -> Pla
         value: w.value,
         bound: w.bound,
     };
-    let energy = build::energy_of::<K>(m, tf);
-    build::plan_from::<K>(m, tf, &e.thrust, binding, energy)
+    build::plan_from::<K>(m, tf, &e.thrust, binding, K::energy_at(energy, tf))
 }
 
 /// The plan at `s`, bounds not enforced.

@@ -112,6 +112,54 @@ fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(
 
 /// Check everything about `m` that does not depend on `t_f`.
 pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
+    // Nearly every mission passes: the ranges are tested at once, without a branch per
+    // field; only a mission that fails one takes the field-by-field way, which names it.
+    if !numbers_in_range(m) {
+        numbers(m)?;
+    }
+    hover_and_ends(m)
+}
+
+/// `true` only if [`numbers`] accepts `m` (the same tests, combined without a branch or an
+/// error per field: each range's lower end is positive, so `lo <= v <= hi` is also
+/// "finite and > 0", and `|v| <= STATE_MAX` is also "finite"; NaN fails every comparison).
+fn numbers_in_range(m: &Mission) -> bool {
+    let v = &m.vehicle;
+    let within = |x: f64, (lo, hi, _): (f64, f64, &str)| lo <= x && x <= hi;
+    let mut ok = within(v.mass, range::MASS)
+        & within(v.arm, range::ARM)
+        & within(v.inertia[0], range::INERTIA)
+        & within(v.inertia[1], range::INERTIA)
+        & within(v.inertia[2], range::INERTIA)
+        & within(v.yaw_moment, range::YAW_MOMENT)
+        & within(v.thrust_max, range::THRUST_MAX)
+        & within(v.gravity, range::GRAVITY)
+        & within(m.horizon, range::HORIZON);
+    let l = &m.limits;
+    ok &= (0.0..0.5).contains(&l.margin);
+    for d in l.loss {
+        ok &= (0.0..1.0).contains(&d);
+    }
+    for a in [l.pitch_max, l.roll_max] {
+        ok &= !matches!(a, Some(a) if !within(a, range::ANGLE));
+    }
+    if let Objective::Weighted(a) = m.objective {
+        ok &= (0.0..=1.0).contains(&a);
+    }
+    let (kxy, kz) = (m.degrees.k_xy(), m.degrees.k_z());
+    for s in [&m.start, &m.goal] {
+        let axes: [(&[f64], usize); 4] = [(&s.x, kxy), (&s.y, kxy), (&s.z, kz), (&s.yaw, kz)];
+        for (values, k) in axes {
+            for (i, &x) in values.iter().enumerate() {
+                ok &= (libm::fabs(x) <= range::STATE_MAX) & (i <= k || x == 0.0);
+            }
+        }
+    }
+    ok
+}
+
+/// The numbers' checks of [`mission`], field by field: the first that fails is the error.
+fn numbers(m: &Mission) -> Result<(), PlanError> {
     let v = &m.vehicle;
     in_range("vehicle.mass", None, v.mass, range::MASS)?;
     in_range("vehicle.arm", None, v.arm, range::ARM)?;
@@ -166,8 +214,13 @@ pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
         ["goal.x", "goal.y", "goal.z", "goal.yaw"],
         &m.goal,
         m.degrees,
-    )?;
+    )
+}
 
+/// The checks of [`mission`] that need the numbers in range: hover possible with each
+/// rotor's loss, and (5/9, hover model) the boundary thrusts inside their bounds.
+fn hover_and_ends(m: &Mission) -> Result<(), PlanError> {
+    let (v, l) = (&m.vehicle, &m.limits);
     // (46)/(47): steady hover needs rho <= m g / (4 T_max) <= 1 - delta_i - rho.
     let h = v.hover_thrust();
     for i in 0..4 {
@@ -217,4 +270,86 @@ pub(crate) fn hover_model_only(mission: &Mission, what: &'static str) -> Result<
         return Err(PlanError::Unsupported { feature: what });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::boxed::Box;
+    use std::vec::Vec;
+
+    /// One change to a mission: the field set to a value.
+    type Edit = Box<dyn Fn(&mut Mission, f64)>;
+
+    /// The combined test accepts exactly what the field-by-field checks accept: every field
+    /// at, just inside and just outside its range ends, NaN, infinities and zeros, under both
+    /// degree pairs and objectives.
+    #[test]
+    fn the_combined_ranges_are_the_checks() {
+        let values = |lo: f64, hi: f64| {
+            [
+                lo,
+                hi,
+                lo * (1.0 - 1e-16),
+                hi * (1.0 + 1e-15),
+                0.5 * (lo + hi),
+                0.0,
+                -0.0,
+                -1.0,
+                f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                1e300,
+            ]
+        };
+        let mut cases = 0;
+        for d in [Degrees::D5_9, Degrees::D3_7] {
+            let base = Mission::table_i(d);
+            let mut edits: Vec<Edit> = std::vec![
+                Box::new(|m, x| m.vehicle.mass = x),
+                Box::new(|m, x| m.vehicle.arm = x),
+                Box::new(|m, x| m.vehicle.inertia[2] = x),
+                Box::new(|m, x| m.vehicle.yaw_moment = x),
+                Box::new(|m, x| m.vehicle.thrust_max = x),
+                Box::new(|m, x| m.vehicle.gravity = x),
+                Box::new(|m, x| m.horizon = x),
+                Box::new(|m, x| m.limits.margin = x),
+                Box::new(|m, x| m.limits.loss[3] = x),
+                Box::new(|m, x| m.limits.pitch_max = Some(x)),
+                Box::new(|m, x| m.limits.roll_max = Some(x)),
+                Box::new(|m, x| m.objective = Objective::Weighted(x)),
+            ];
+            for k in 0..5 {
+                edits.push(Box::new(move |m, x| m.goal.x[k] = x));
+                edits.push(Box::new(move |m, x| m.start.y[k] = x));
+            }
+            for k in 0..3 {
+                edits.push(Box::new(move |m, x| m.start.z[k] = x));
+                edits.push(Box::new(move |m, x| m.goal.yaw[k] = x));
+            }
+            let ranges = [
+                range::MASS,
+                range::ARM,
+                range::INERTIA,
+                range::YAW_MOMENT,
+                range::THRUST_MAX,
+                range::GRAVITY,
+                range::HORIZON,
+                range::ANGLE,
+            ]
+            .map(|(lo, hi, _)| (lo, hi));
+            let more = [(0.0, 0.5), (0.0, 1.0), (1.0, range::STATE_MAX)];
+            for edit in &edits {
+                for &(lo, hi) in ranges.iter().chain(&more) {
+                    for x in values(lo, hi) {
+                        let mut m = base;
+                        edit(&mut m, x);
+                        assert_eq!(numbers_in_range(&m), numbers(&m).is_ok(), "{x} in {m:?}");
+                        cases += 1;
+                    }
+                }
+            }
+        }
+        assert!(cases > 5000, "{cases}");
+    }
 }
