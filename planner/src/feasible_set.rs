@@ -461,6 +461,15 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         }
     }
 
+    /// Only `s` and the options' tags are written (not a whole `At` of ~600 bytes).
+    #[inline]
+    fn at_in(&self, at: &mut At<K>, s: f64) {
+        at.s = s;
+        at.t = None;
+        at.a = None;
+        at.eval = None;
+    }
+
     #[inline]
     fn refine(&self, at: &mut At<K>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
@@ -667,8 +676,20 @@ pub(crate) fn largest_feasible<K: DegreePair>(
     f: &Feasible<K>,
 ) -> Result<(f64, Eval), PlanError> {
     let mut at = At::new();
-    match search::largest(&Family::<K>::of(f), 1.0 / m.horizon, &mut at) {
-        Largest::Found(s) => Ok((s, at.take_eval(f))),
+    let s = largest_feasible_in::<K>(m, f, &mut at)?;
+    Ok((s, at.take_eval(f)))
+}
+
+/// [`largest_feasible`] into `at` (the walk's last evaluation, the extrema there when the walk
+/// checked them).
+#[inline]
+fn largest_feasible_in<K: DegreePair>(
+    m: &Mission,
+    f: &Feasible<K>,
+    at: &mut At<K>,
+) -> Result<f64, PlanError> {
+    match search::largest(&Family::<K>::of(f), 1.0 / m.horizon, at) {
+        Largest::Found(s) => Ok(s),
         Largest::NoMotion => Err(PlanError::NoMotion),
         Largest::Infeasible => Err(no_feasible::<K>(m, f)),
         Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
@@ -679,8 +700,11 @@ pub(crate) fn largest_feasible<K: DegreePair>(
 pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     angles::check_boundary(m)?;
     let f = prepare::<K>(m);
-    let (s, e) = largest_feasible::<K>(m, &f)?;
-    Ok(assemble_with::<K>(m, s, &e))
+    // The extrema at the answer are used where the walk left them (not moved out).
+    let mut at = At::new();
+    let s = largest_feasible_in::<K>(m, &f, &mut at)?;
+    let e = at.eval.get_or_insert_with(|| eval(&f, s));
+    Ok(assemble_with::<K>(m, s, e))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,

@@ -83,6 +83,12 @@ pub(crate) trait Constraints {
     type At;
     /// The family evaluated at `s`.
     fn at(&self, s: f64) -> Self::At;
+    /// `*at = self.at(s)`, in place (a family whose `At` is large overrides it to write only
+    /// what changes).
+    #[inline]
+    fn at_in(&self, at: &mut Self::At, s: f64) {
+        *at = self.at(s);
+    }
     /// A precondition that fails at `s` (under (5): `D > 0`), and where it takes the walk;
     /// the carried witnesses wait. `None`: it holds.
     fn singular(&self, _at: &mut Self::At, _s: f64, _end: f64) -> Option<Step> {
@@ -179,7 +185,7 @@ pub(crate) fn walk<C: Constraints>(
                 next = r;
             }
         };
-        *at = c.at(s);
+        c.at_in(at, s);
         if let Some(step) = c.singular(at, s, end) {
             match step {
                 Step::To(r) => take(r),
