@@ -10,7 +10,9 @@
 
 use std::fmt::Write as _;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, TryRecvError};
+use std::sync::Mutex;
 
 use serde::Serialize;
 
@@ -120,7 +122,7 @@ fn answer_all<W: Write>(
     threads: usize,
 ) -> io::Result<()> {
     let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK);
-    let mut answers: Vec<Vec<u8>> = (0..threads).map(|_| Vec::new()).collect();
+    let mut answers: Vec<Vec<u8>> = vec![Vec::new()];
     let mut pending: Option<io::Result<Line>> = None;
     loop {
         // Block for the first line, then take whatever else is waiting.
@@ -143,6 +145,7 @@ fn answer_all<W: Write>(
             }
         }
         answer_chunk(&chunk, &mut answers, threads);
+        // (Blocks beyond this chunk's were cleared: empty.)
         for a in &answers {
             out.write_all(a)?;
         }
@@ -157,22 +160,46 @@ fn answer_all<W: Write>(
     }
 }
 
-/// Answers `chunk` into `answers` (one buffer per thread, concatenated in order).
-fn answer_chunk(chunk: &[Line], answers: &mut [Vec<u8>], threads: usize) {
+/// Lines a thread takes at a time from a chunk (small enough to balance the threads when
+/// some missions cost far more than others, large enough to make the taking free).
+pub const BLOCK: usize = 64;
+
+/// Answers `chunk` into `answers` (one buffer per block of [`BLOCK`] lines, concatenated in
+/// order): the threads take the blocks in turn from a shared counter, so none waits while
+/// another still has many lines to answer.
+fn answer_chunk(chunk: &[Line], answers: &mut Vec<Vec<u8>>, threads: usize) {
+    let blocks = chunk.len().div_ceil(BLOCK);
+    answers.resize_with(blocks.max(answers.len()), Vec::new);
     for a in answers.iter_mut() {
         a.clear();
     }
     // Small chunks (interactive use) stay on this thread.
-    let threads = if chunk.len() < 64 { 1 } else { threads };
-    let per = chunk.len().div_ceil(threads);
-    if threads == 1 {
+    let threads = if chunk.len() < BLOCK {
+        1
+    } else {
+        threads.min(blocks)
+    };
+    if threads <= 1 {
         answer_lines(chunk, &mut answers[0]);
         return;
     }
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<&mut Vec<u8>>> = answers.iter_mut().take(blocks).map(Mutex::new).collect();
+    let work = || loop {
+        let b = next.fetch_add(1, Ordering::Relaxed);
+        let lines = chunk.get(b * BLOCK..chunk.len().min((b + 1) * BLOCK));
+        let (Some(lines), Some(slot)) = (lines, slots.get(b)) else {
+            return;
+        };
+        // Each block's slot is taken by one thread only: the lock never waits.
+        let mut out = slot.lock().unwrap_or_else(|e| e.into_inner());
+        answer_lines(lines, &mut out);
+    };
     std::thread::scope(|scope| {
-        for (lines, out) in chunk.chunks(per).zip(answers.iter_mut()) {
-            scope.spawn(move || answer_lines(lines, out));
+        for _ in 1..threads {
+            scope.spawn(work);
         }
+        work();
     });
 }
 

@@ -208,6 +208,11 @@ impl<'a> Parser<'a> {
                 }
             }
             b'1'..=b'9' => {
+                while let Some(d) = eight_digits(b, i) {
+                    m = m.wrapping_mul(100_000_000).wrapping_add(d);
+                    nd += 8;
+                    i += 8;
+                }
                 while at(i).is_ascii_digit() {
                     m = m.wrapping_mul(10).wrapping_add(u64::from(at(i) - b'0'));
                     nd += 1;
@@ -222,9 +227,22 @@ impl<'a> Parser<'a> {
             if !at(i).is_ascii_digit() {
                 return None;
             }
+            if m == 0 {
+                // Leading zeros: not significant.
+                while at(i) == b'0' {
+                    e10 -= 1;
+                    i += 1;
+                }
+            }
+            while let Some(d) = eight_digits(b, i) {
+                m = m.wrapping_mul(100_000_000).wrapping_add(d);
+                nd += 8;
+                e10 -= 8;
+                i += 8;
+            }
             while at(i).is_ascii_digit() {
                 m = m.wrapping_mul(10).wrapping_add(u64::from(at(i) - b'0'));
-                nd += u32::from(m != 0);
+                nd += 1;
                 e10 -= 1;
                 i += 1;
             }
@@ -496,11 +514,42 @@ impl<'a> Parser<'a> {
     }
 }
 
+/// The eight bytes at `i` as the value of eight decimal digits, if they are ASCII digits
+/// (all eight at once in a `u64`, little-endian: the first digit in the lowest byte).
+#[inline]
+fn eight_digits(b: &[u8], i: usize) -> Option<u64> {
+    let chunk: [u8; 8] = b.get(i..i.checked_add(8)?)?.try_into().ok()?;
+    let v = u64::from_le_bytes(chunk);
+    const HIGH: u64 = 0xF0F0_F0F0_F0F0_F0F0;
+    const ZEROS: u64 = 0x3030_3030_3030_3030;
+    // Each byte in 0x30..=0x39: high nibble 3, and still 3 after adding 6.
+    if v & HIGH != ZEROS || v.wrapping_add(0x0606_0606_0606_0606) & HIGH != ZEROS {
+        return None;
+    }
+    let v = v - ZEROS;
+    // Pairs, then fours, then the eight (each step a multiply-add of neighbours).
+    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
+    let lo = (v & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32));
+    let hi = ((v >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32));
+    Some(lo.wrapping_add(hi) >> 32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn eight_digits_at_once() {
+        assert_eq!(eight_digits(b"12345678", 0), Some(12_345_678));
+        assert_eq!(eight_digits(b"x00000009", 1), Some(9));
+        assert_eq!(eight_digits(b"99999999", 0), Some(99_999_999));
+        assert_eq!(eight_digits(b"1234567", 0), None);
+        for bad in [b"1234:678", b"1234/678", b"1234e678", b"\xff2345678"] {
+            assert_eq!(eight_digits(bad, 0), None);
+        }
+    }
 
     /// Numbers of every form JSON allows (and some it does not): each decoded as serde_json
     /// decodes it, or left to serde.
