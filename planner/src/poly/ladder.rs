@@ -44,21 +44,24 @@ fn lad_sort4(x: [f64; 4]) -> [f64; 4] {
     [a, b, c, d]
 }
 
-/// `(p(x), p'(x))` by Horner (coefficients lowest power first): the highest coefficient
-/// starts both, `p'` takes `j p[j]` down to `j = 1`.
+/// `(p(x), p'(x))` by Horner (coefficients lowest power first), `dp` the coefficients of `p'`
+/// ([`lad_deriv`], `dp[j] = (j + 1) p[j + 1]`): side by side, the products `j p[j]` taken
+/// from `dp` rather than formed at every evaluation (the same operations on the same
+/// values, so the same bits).
 #[inline]
-fn lad_ev(p: &[f64], x: f64) -> (f64, f64) {
-    let mut it = p.iter().enumerate().rev();
-    let (n, &top) = it.next().unwrap_or((0, &0.0));
-    let mut f = top;
-    let mut d = n as f64 * top;
-    for (j, &c) in it {
+fn lad_ev(p: &[f64], dp: &[f64], x: f64) -> (f64, f64) {
+    (lad_val(p, x), lad_val(dp, x))
+}
+
+/// `p(x)` by Horner.
+#[inline]
+fn lad_val(p: &[f64], x: f64) -> f64 {
+    let mut it = p.iter().rev();
+    let mut f = it.next().copied().unwrap_or(0.0);
+    for &c in it {
         f = f * x + c;
-        if j > 0 {
-            d = d * x + j as f64 * c;
-        }
     }
-    (f, d)
+    f
 }
 
 /// The coefficients of `p'` (`M = N - 1` of them).
@@ -109,10 +112,11 @@ fn lad_start(flo: f64, fhi: f64, lo: f64, hi: f64) -> (bool, f64) {
 
 /// The root of `p` on `[lo, hi]`, where `p` is monotone (see the file's comment): a
 /// regula-falsi start, then at most [`NEWTON_STEPS`] safeguarded Newton steps, returning as
-/// soon as a step is below 1e-15. Over a slice: one copy of the code for every degree.
-fn lad_root(p: &[f64], lo: f64, hi: f64) -> f64 {
-    let flo = lad_ev(p, lo).0;
-    let fhi = lad_ev(p, hi).0;
+/// soon as a step is below 1e-15. Over a slice: one copy of the code for every degree. `dp`:
+/// the coefficients of `p'`.
+fn lad_root(p: &[f64], dp: &[f64], lo: f64, hi: f64) -> f64 {
+    let flo = lad_val(p, lo);
+    let fhi = lad_val(p, hi);
     let (bracketed, mut x) = lad_start(flo, fhi, lo, hi);
     if !bracketed {
         return x;
@@ -120,7 +124,7 @@ fn lad_root(p: &[f64], lo: f64, hi: f64) -> f64 {
     let neg = flo < 0.0;
     let (mut lo, mut hi) = (lo, hi);
     for _ in 0..NEWTON_STEPS {
-        let (l, h, n, done) = lad_step(lad_ev(p, x), lo, hi, x, neg);
+        let (l, h, n, done) = lad_step(lad_ev(p, dp, x), lo, hi, x, neg);
         if done {
             return n;
         }
@@ -130,14 +134,15 @@ fn lad_root(p: &[f64], lo: f64, hi: f64) -> f64 {
 }
 
 /// One rung: the roots of `p` (`N` coefficients, `R = N - 1` pieces) from the ascending roots
-/// `c` of `p'` (`R - 1` of them), one per monotone piece `[0, c0], [c0, c1], ..., [c_last, 1]`.
+/// `c` of `p'` (`R - 1` of them), one per monotone piece `[0, c0], [c0, c1], ..., [c_last, 1]`;
+/// `dp` the coefficients of `p'`.
 #[inline]
-fn lad_rung<const N: usize, const R: usize>(p: &[f64; N], c: &[f64]) -> [f64; R] {
+fn lad_rung<const N: usize, const R: usize>(p: &[f64; N], dp: &[f64], c: &[f64]) -> [f64; R] {
     let mut out = [0.0; R];
     let mut lo = 0.0;
     for (k, o) in out.iter_mut().enumerate() {
         let hi = c.get(k).copied().unwrap_or(1.0);
-        *o = lad_root(p, lo, hi);
+        *o = lad_root(p, dp, lo, hi);
         lo = hi;
     }
     out
@@ -146,23 +151,27 @@ fn lad_rung<const N: usize, const R: usize>(p: &[f64; N], c: &[f64]) -> [f64; R]
 /// Candidates (ascending) for the real roots in [0, 1] of the quintic `p[0] + ... + p[5] x^5`:
 /// the closed-form roots of its quartic derivative bracket its monotone pieces.
 pub fn unit_roots_quintic(p: &[f64; 6]) -> [f64; 5] {
-    let c = lad_sort4(unit_roots_quartic(&lad_deriv(p)));
-    lad_rung(p, &c)
+    let dp: [f64; 5] = lad_deriv(p);
+    let c = lad_sort4(unit_roots_quartic(&dp));
+    lad_rung(p, &dp, &c)
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the sextic `p[0] + ... + p[6] x^6`.
 pub fn unit_roots_sextic(p: &[f64; 7]) -> [f64; 6] {
-    lad_rung(p, &unit_roots_quintic(&lad_deriv(p)))
+    let dp: [f64; 6] = lad_deriv(p);
+    lad_rung(p, &dp, &unit_roots_quintic(&dp))
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the septic `p[0] + ... + p[7] x^7`.
 pub fn unit_roots_septic(p: &[f64; 8]) -> [f64; 7] {
-    lad_rung(p, &unit_roots_sextic(&lad_deriv(p)))
+    let dp: [f64; 7] = lad_deriv(p);
+    lad_rung(p, &dp, &unit_roots_sextic(&dp))
 }
 
 /// Candidates (ascending) for the real roots in [0, 1] of the octic `p[0] + ... + p[8] x^8`.
 pub fn unit_roots_octic(p: &[f64; 9]) -> [f64; 8] {
-    lad_rung(p, &unit_roots_septic(&lad_deriv(p)))
+    let dp: [f64; 8] = lad_deriv(p);
+    lad_rung(p, &dp, &unit_roots_septic(&dp))
 }
 
 #[inline(always)]
@@ -179,9 +188,9 @@ pub fn extrema_septic(p: &[f64; 8]) -> Extremum {
     let c = unit_roots_sextic(&lad_deriv(p));
     let v0 = p[0];
     let mut b = (v0, 0.0, v0, 0.0);
-    b = lad_keep(b, lad_ev(p, 1.0).0, 1.0);
+    b = lad_keep(b, lad_val(p, 1.0), 1.0);
     for x in c {
-        b = lad_keep(b, lad_ev(p, x).0, x);
+        b = lad_keep(b, lad_val(p, x), x);
     }
     Extremum {
         min: b.0,
