@@ -114,9 +114,8 @@ fn lad_start(flo: f64, fhi: f64, lo: f64, hi: f64) -> (bool, f64) {
 /// regula-falsi start, then at most [`NEWTON_STEPS`] safeguarded Newton steps, returning as
 /// soon as a step is below 1e-15. Over a slice: one copy of the code for every degree. `dp`:
 /// the coefficients of `p'`.
-fn lad_root(p: &[f64], dp: &[f64], lo: f64, hi: f64) -> f64 {
-    let flo = lad_val(p, lo);
-    let fhi = lad_val(p, hi);
+/// `flo`, `fhi`: `p(lo)`, `p(hi)` (each piece's end is the next one's start: evaluated once).
+fn lad_root(p: &[f64], dp: &[f64], (lo, flo): (f64, f64), (hi, fhi): (f64, f64)) -> f64 {
     let (bracketed, mut x) = lad_start(flo, fhi, lo, hi);
     if !bracketed {
         return x;
@@ -139,9 +138,10 @@ fn lad_root(p: &[f64], dp: &[f64], lo: f64, hi: f64) -> f64 {
 #[inline]
 fn lad_rung<const N: usize, const R: usize>(p: &[f64; N], dp: &[f64], c: &[f64]) -> [f64; R] {
     let mut out = [0.0; R];
-    let mut lo = 0.0;
+    let mut lo = (0.0, lad_val(p, 0.0));
     for (k, o) in out.iter_mut().enumerate() {
-        let hi = c.get(k).copied().unwrap_or(1.0);
+        let x = c.get(k).copied().unwrap_or(1.0);
+        let hi = (x, lad_val(p, x));
         *o = lad_root(p, dp, lo, hi);
         lo = hi;
     }
