@@ -311,7 +311,8 @@ impl<'a> Parser<'a> {
     /// A list of `item`s.
     fn list<T>(&mut self, mut item: impl FnMut(&mut Self) -> Option<T>) -> Option<Vec<T>> {
         self.eat(b'[')?;
-        let mut out = Vec::new();
+        // A state's list holds up to 5 numbers: one allocation.
+        let mut out = Vec::with_capacity(5);
         if self.peek()? == b']' {
             self.i += 1;
             return Some(out);
