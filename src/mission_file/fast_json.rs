@@ -290,6 +290,11 @@ impl<'a> Parser<'a> {
             };
             return Some(if negative { -v } else { v });
         }
+        if nd <= 19 {
+            if let Some(v) = exact_decimal(m, e) {
+                return Some(if negative { -v } else { v });
+            }
+        }
         let v: f64 = self.text.get(start..i)?.parse().ok()?;
         v.is_finite().then_some(v)
     }
@@ -515,6 +520,54 @@ impl<'a> Parser<'a> {
     }
 }
 
+/// `m 10^e` correctly rounded to nearest (ties to even), for `m > 0` and `-20 <= e <= 19`
+/// (else `None`), by integer arithmetic: `m 10^e` exactly in a `u128` (`e >= 0`), or the
+/// quotient of `m 2^(64 + z)` (`m` shifted to the top of its word) by `10^-e` with at least
+/// 60 significant bits and the remainder as the sticky bit; then rounded to 53 bits.
+fn exact_decimal(m: u64, e: i32) -> Option<f64> {
+    const P10: [u128; 21] = {
+        let mut t = [1u128; 21];
+        let mut k = 1;
+        while k < 21 {
+            t[k] = t[k - 1] * 10;
+            k += 1;
+        }
+        t
+    };
+    if m == 0 {
+        return None;
+    }
+    let (q, sticky, exp2) = if e >= 0 {
+        // 10^19 < 2^64: the product fits.
+        let p = *P10.get(usize::try_from(e).ok().filter(|&e| e <= 19)?)?;
+        (u128::from(m) * p, false, 0i32)
+    } else {
+        let d = *P10.get(usize::try_from(-e).ok()?)?;
+        let z = m.leading_zeros();
+        let num = u128::from(m << z) << 64;
+        // num >= 2^127 and d <= 10^20 < 2^67: q >= 2^60.
+        (num / d, num % d != 0, -(z as i32) - 64)
+    };
+    let bits = 128 - q.leading_zeros();
+    if bits <= 53 {
+        // Exact (only for e >= 0: the quotient has more bits).
+        return (!sticky).then(|| q as f64 * pow2(exp2));
+    }
+    let drop = bits - 53;
+    let mant = q >> drop;
+    let rem = q & ((1u128 << drop) - 1);
+    let half = 1u128 << (drop - 1);
+    let up = rem > half || (rem == half && (sticky || mant & 1 == 1));
+    // At most 2^53: exact as an f64; the scale is a power of two in the normal range.
+    let mant = (mant + u128::from(up)) as f64;
+    Some(mant * pow2(exp2 + drop as i32))
+}
+
+/// `2^k` for a `k` of a normal double.
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
 /// The eight bytes at `i` as the value of eight decimal digits, if they are ASCII digits
 /// (all eight at once in a `u64`, little-endian: the first digit in the lowest byte).
 #[inline]
@@ -540,6 +593,32 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// The integer rounding agrees with `str::parse` (correctly rounded) everywhere it answers:
+    /// random significands of every size, every exponent it takes, ties and near-ties.
+    #[test]
+    fn exact_decimal_rounds_as_parse() {
+        let mut r = ChaCha8Rng::seed_from_u64(1412);
+        let mut answered = 0;
+        for k in 0..300_000u64 {
+            let m: u64 = match k % 4 {
+                0 => r.gen(),
+                1 => r.gen_range(1..1u64 << 54),
+                // Halfway cases between doubles (m = odd * 2^j around 2^54..2^64).
+                2 => (r.gen_range(1u64 << 53..1u64 << 54) | 1) << r.gen_range(1..10),
+                _ => r.gen_range(1..10_000_000_000_000_000_000),
+            };
+            let e = r.gen_range(-24..24);
+            let want: f64 = format!("{m}e{e}").parse().unwrap();
+            if let Some(v) = exact_decimal(m, e) {
+                assert_eq!(v.to_bits(), want.to_bits(), "{m}e{e}");
+                answered += 1;
+            } else {
+                assert!(!(-20..=19).contains(&e), "{m}e{e}");
+            }
+        }
+        assert!(answered > 200_000, "{answered}");
+    }
 
     #[test]
     fn eight_digits_at_once() {
@@ -616,6 +695,17 @@ mod tests {
                 r.gen_range(-320..310)
             ));
             tokens.push(format!("1{digits}"));
+            let sig: u64 = r.gen_range(1u64 << 53..u64::MAX / 10);
+            let sig = sig.to_string();
+            let cut = r.gen_range(0..sig.len());
+            tokens.push(format!("{}.{}", &sig[..cut.max(1)], &sig[cut.max(1)..]));
+            tokens.push(format!("0.{}{sig}", "0".repeat(r.gen_range(0..4))));
+            tokens.push(format!("{sig}e{}", r.gen_range(-45..25)));
+            tokens.push(format!(
+                "-{}e-{}",
+                &sig[..17.min(sig.len())],
+                r.gen_range(0..22)
+            ));
         }
         for t in &tokens {
             let text =
