@@ -85,30 +85,40 @@ fn cubic_largest_root(a: L, b: L, c: L) -> L {
     let p = l(|k| b[k] - a[k] * a3[k]);
     let q = l(|k| 2.0 * a3[k] * a3[k] * a3[k] - a3[k] * b[k] + c[k]);
     let h = l(|k| 0.25 * q[k] * q[k] + p[k] * p[k] * p[k] / 27.0);
+    // Each form only when a lane takes it (the lanes that take it compute exactly what they
+    // would with both: the same bits, fewer operations in the common case).
     // Cardano (h > 0): cbrt only where taken.
-    let sq = sqrt(h);
-    let u = l(|k| {
-        if h[k] > 0.0 {
-            libm::cbrt(-0.5 * q[k] - if q[k] >= 0.0 { sq[k] } else { -sq[k] })
-        } else {
-            0.0
-        }
-    });
-    let pu = l(|k| p[k] / (3.0 * u[k]));
-    let cardano = l(|k| if u[k] != 0.0 { u[k] - pu[k] } else { 0.0 });
+    let cardano = if h.iter().any(|&h| h > 0.0) {
+        let sq = sqrt(h);
+        let u = l(|k| {
+            if h[k] > 0.0 {
+                libm::cbrt(-0.5 * q[k] - if q[k] >= 0.0 { sq[k] } else { -sq[k] })
+            } else {
+                0.0
+            }
+        });
+        let pu = l(|k| p[k] / (3.0 * u[k]));
+        l(|k| if u[k] != 0.0 { u[k] - pu[k] } else { 0.0 })
+    } else {
+        [0.0; 4]
+    };
     // Trigonometric (h <= 0, p < 0).
-    let r = sqrt(l(|k| -p[k] / 3.0));
-    let arg = l(|k| -0.5 * q[k] / (r[k] * r[k] * r[k]));
-    let arg = l(|k| {
-        if arg[k] > 1.0 {
-            1.0
-        } else if arg[k] < -1.0 {
-            -1.0
-        } else {
-            arg[k]
-        }
-    });
-    let trig = l(|k| 2.0 * r[k] * cos_third_acos(arg[k]));
+    let trig = if (0..4).any(|k| !(h[k] > 0.0) && p[k] < 0.0) {
+        let r = sqrt(l(|k| -p[k] / 3.0));
+        let arg = l(|k| -0.5 * q[k] / (r[k] * r[k] * r[k]));
+        let arg = l(|k| {
+            if arg[k] > 1.0 {
+                1.0
+            } else if arg[k] < -1.0 {
+                -1.0
+            } else {
+                arg[k]
+            }
+        });
+        l(|k| 2.0 * r[k] * cos_third_acos(arg[k]))
+    } else {
+        [0.0; 4]
+    };
     let w = l(|k| {
         if h[k] > 0.0 {
             cardano[k]
@@ -157,18 +167,30 @@ fn quartic_real_parts(b: L, c: L, d: L, e: L) -> [L; 4] {
     let sq = sqrt(l(|k| 2.0 * m[k]));
     let sqr = sqrt(l(|k| r[k].abs()));
     let ferrari = |k: usize| sq[k] > 1e-9 * (1.0 + p[k].abs() + sqr[k]);
-    // Ferrari: two quadratics.
     let one = [1.0; 4];
-    let h = l(|k| 0.5 * p[k] + m[k]);
-    let kk = l(|k| 0.5 * q[k] / sq[k]);
-    let [y1, y2] = quadratic_real_parts(one, l(|k| -sq[k]), l(|k| h[k] + kk[k]));
-    let [y3, y4] = quadratic_real_parts(one, sq, l(|k| h[k] - kk[k]));
+    // Each form only when a lane takes it (as in `cubic_largest_root`).
+    // Ferrari: two quadratics.
+    let [y1, y2, y3, y4] = if (0..4).any(ferrari) {
+        let h = l(|k| 0.5 * p[k] + m[k]);
+        let kk = l(|k| 0.5 * q[k] / sq[k]);
+        let [y1, y2] = quadratic_real_parts(one, l(|k| -sq[k]), l(|k| h[k] + kk[k]));
+        let [y3, y4] = quadratic_real_parts(one, sq, l(|k| h[k] - kk[k]));
+        [y1, y2, y3, y4]
+    } else {
+        [[0.0; 4]; 4]
+    };
     // Biquadratic: y^2 = (-p +- sqrt(p^2 - 4r)) / 2.
-    let [u1, u2] = quadratic_real_parts(one, p, r);
-    let v1 = sqrt(u1);
-    let v2 = sqrt(u2);
-    let v1 = l(|k| if u1[k] > 0.0 { v1[k] } else { 0.0 });
-    let v2 = l(|k| if u2[k] > 0.0 { v2[k] } else { 0.0 });
+    let [v1, v2] = if (0..4).any(|k| !ferrari(k)) {
+        let [u1, u2] = quadratic_real_parts(one, p, r);
+        let v1 = sqrt(u1);
+        let v2 = sqrt(u2);
+        [
+            l(|k| if u1[k] > 0.0 { v1[k] } else { 0.0 }),
+            l(|k| if u2[k] > 0.0 { v2[k] } else { 0.0 }),
+        ]
+    } else {
+        [[0.0; 4]; 2]
+    };
     let pick = |f: L, bi: L| l(|k| if ferrari(k) { f[k] } else { bi[k] } - b4[k]);
     [
         pick(y1, v1),
