@@ -10,12 +10,14 @@
 
 use std::fmt::Write as _;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, TryRecvError};
+use std::sync::Mutex;
 
 use serde::Serialize;
 
 use super::plan::route_error;
-use super::summary::PlanSummary;
+use super::summary::{write_json, PlanSummary};
 use super::EXIT_BAD_INPUT;
 use crate::mission_file;
 use crate::trajectory::Trajectory;
@@ -120,7 +122,7 @@ fn answer_all<W: Write>(
     threads: usize,
 ) -> io::Result<()> {
     let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK);
-    let mut answers: Vec<Vec<u8>> = (0..threads).map(|_| Vec::new()).collect();
+    let mut answers: Vec<Vec<u8>> = vec![Vec::new()];
     let mut pending: Option<io::Result<Line>> = None;
     loop {
         // Block for the first line, then take whatever else is waiting.
@@ -143,6 +145,7 @@ fn answer_all<W: Write>(
             }
         }
         answer_chunk(&chunk, &mut answers, threads);
+        // (Blocks beyond this chunk's were cleared: empty.)
         for a in &answers {
             out.write_all(a)?;
         }
@@ -157,22 +160,46 @@ fn answer_all<W: Write>(
     }
 }
 
-/// Answers `chunk` into `answers` (one buffer per thread, concatenated in order).
-fn answer_chunk(chunk: &[Line], answers: &mut [Vec<u8>], threads: usize) {
+/// Lines a thread takes at a time from a chunk (small enough to balance the threads when
+/// some missions cost far more than others, large enough to make the taking free).
+pub const BLOCK: usize = 64;
+
+/// Answers `chunk` into `answers` (one buffer per block of [`BLOCK`] lines, concatenated in
+/// order): the threads take the blocks in turn from a shared counter, so none waits while
+/// another still has many lines to answer.
+fn answer_chunk(chunk: &[Line], answers: &mut Vec<Vec<u8>>, threads: usize) {
+    let blocks = chunk.len().div_ceil(BLOCK);
+    answers.resize_with(blocks.max(answers.len()), Vec::new);
     for a in answers.iter_mut() {
         a.clear();
     }
     // Small chunks (interactive use) stay on this thread.
-    let threads = if chunk.len() < 64 { 1 } else { threads };
-    let per = chunk.len().div_ceil(threads);
-    if threads == 1 {
+    let threads = if chunk.len() < BLOCK {
+        1
+    } else {
+        threads.min(blocks)
+    };
+    if threads <= 1 {
         answer_lines(chunk, &mut answers[0]);
         return;
     }
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<&mut Vec<u8>>> = answers.iter_mut().take(blocks).map(Mutex::new).collect();
+    let work = || loop {
+        let b = next.fetch_add(1, Ordering::Relaxed);
+        let lines = chunk.get(b * BLOCK..chunk.len().min((b + 1) * BLOCK));
+        let (Some(lines), Some(slot)) = (lines, slots.get(b)) else {
+            return;
+        };
+        // Each block's slot is taken by one thread only: the lock never waits.
+        let mut out = slot.lock().unwrap_or_else(|e| e.into_inner());
+        answer_lines(lines, &mut out);
+    };
     std::thread::scope(|scope| {
-        for (lines, out) in chunk.chunks(per).zip(answers.iter_mut()) {
-            scope.spawn(move || answer_lines(lines, out));
+        for _ in 1..threads {
+            scope.spawn(work);
         }
+        work();
     });
 }
 
@@ -213,8 +240,7 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
         }
         Ok(route) => match Trajectory::plan(route) {
             Ok(t) => {
-                // Writing into a Vec cannot fail.
-                let _ = serde_json::to_writer(&mut *out, &PlanSummary::from_trajectory(&t));
+                write_json(out, &PlanSummary::from_trajectory(&t));
                 out.push(b'\n');
             }
             Err(e) => {
@@ -230,8 +256,9 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
     }
 }
 
-/// A line of a batch that has no plan.
+/// A line of a batch that has no plan (its schema: [`write_error`] writes it).
 #[derive(Serialize)]
+#[cfg_attr(not(test), allow(dead_code))]
 struct LineError<'a> {
     /// The mission file error or the planner's `Display`.
     error: &'a str,
@@ -241,9 +268,17 @@ struct LineError<'a> {
     line: u64,
 }
 
+/// `serde_json::to_writer` of a [`LineError`], the message through serde_json (escapes), the
+/// rest directly (`tests::errors_are_written_as_serde_json_writes_them`).
 fn write_error(out: &mut Vec<u8>, error: &str, kind: &'static str, line: u64) {
-    let _ = serde_json::to_writer(&mut *out, &LineError { error, kind, line });
-    out.push(b'\n');
+    out.extend_from_slice(b"{\"error\":");
+    // Writing into a Vec cannot fail.
+    let _ = serde_json::to_writer(&mut *out, error);
+    out.extend_from_slice(b",\"kind\":");
+    let _ = serde_json::to_writer(&mut *out, kind);
+    out.extend_from_slice(b",\"line\":");
+    out.extend_from_slice(itoa::Buffer::new().format(line).as_bytes());
+    out.extend_from_slice(b"}\n");
 }
 
 #[cfg(test)]
@@ -309,6 +344,21 @@ mod tests {
             lines[0]
         );
         assert!(lines[1].starts_with("{\"tf\":"), "{}", lines[1]);
+    }
+
+    #[test]
+    fn errors_are_written_as_serde_json_writes_them() {
+        for (error, kind, line) in [
+            ("plain", "input", 1),
+            ("F1'' + g \"quoted\"\n\t\\ \u{1} \u{e9}", "plan", u64::MAX),
+            ("", "plan", 0),
+        ] {
+            let mut out = Vec::new();
+            write_error(&mut out, error, kind, line);
+            let mut serde = serde_json::to_vec(&LineError { error, kind, line }).unwrap();
+            serde.push(b'\n');
+            assert_eq!(out, serde);
+        }
     }
 
     #[test]
