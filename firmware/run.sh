@@ -113,16 +113,21 @@ build_and_run() {
 # measured size plus ~5 %: 105 060 B and 269 172 B on main after issue 12-14's merges (open in
 # issue 11).
 KB=1024
-build_and_run cortex-m4f mps2-an386 "" minimal $((110 * KB))
-build_and_run cortex-m7 mps2-an500 "-C target-cpu=cortex-m7" minimal $((64 * KB))
-build_and_run cortex-m4f mps2-an386 "" all $((280 * KB))
-build_and_run cortex-m7 mps2-an500 "-C target-cpu=cortex-m7" all $((256 * KB))
+# Every image is built with LLVM's machine outliner (as .cargo/config.toml does for a build by
+# hand; RUSTFLAGS replaces that file's flags, so they are repeated here): repeated instruction
+# sequences, such as the moves around each software f64 operation, become shared functions.
+# It changes no value (every t_f is checked below) and takes about 10 % off the M4F's text.
+BASE="-C llvm-args=-enable-machine-outliner=always"
+build_and_run cortex-m4f mps2-an386 "$BASE" minimal $((110 * KB))
+build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" minimal $((64 * KB))
+build_and_run cortex-m4f mps2-an386 "$BASE" all $((280 * KB))
+build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" all $((256 * KB))
 
 for config in minimal all; do
     echo "== panic-never image, $config"
     features=()
     [ "$config" = all ] && features=(--features all)
-    if CARGO_TARGET_DIR=target/cortex-m4f cargo build --release -q -p quadplan-firmware \
+    if RUSTFLAGS="$BASE" CARGO_TARGET_DIR=target/cortex-m4f cargo build --release -q -p quadplan-firmware \
         --bin panic_never --target "$TARGET" "${features[@]}" 2> "$out/panic_never-$config.txt"; then
         timeout 600 qemu-system-arm -machine mps2-an386 -nographic -monitor none \
             -semihosting-config enable=on,target=native \

@@ -125,6 +125,7 @@ impl Graph {
             }
         }
         let mut exprs: Vec<Option<Expr>> = vec![None; n];
+        let mut bound = vec![false; n];
         let mut statements = Vec::new();
         let mut next_name = 0usize;
         for i in 0..n {
@@ -132,7 +133,9 @@ impl Graph {
                 continue;
             }
             let id = NodeId(i as u32);
-            let e = self.render(id, &exprs);
+            let e = self
+                .render_product_call(id, &exprs, &bound)
+                .unwrap_or_else(|| self.render(id, &exprs));
             let leaf = matches!(
                 self.node(id),
                 Node::Input(_) | Node::Const(_) | Node::Bool(_)
@@ -148,6 +151,7 @@ impl Graph {
                 let body = &e.tokens;
                 statements.push(quote!(let #name: #ty = #body;));
                 exprs[i] = Some(Expr::atom(quote!(#name)));
+                bound[i] = true;
             } else {
                 exprs[i] = Some(e);
             }
@@ -167,6 +171,55 @@ impl Graph {
             Node::Binary(_, a, b) | Node::Lt(a, b) => vec![a, b],
             Node::Select(c, a, b) => vec![c, a, b],
         }
+    }
+
+    /// `a * b + c` (either order), `a * b - c` or `c - a * b` as a call of
+    /// [`Graph::call_products_through`]'s functions, when set and `a * b` is not bound.
+    fn render_product_call(
+        &self,
+        id: NodeId,
+        exprs: &[Option<Expr>],
+        bound: &[bool],
+    ) -> Option<Expr> {
+        let path = self.product_calls.as_ref()?;
+        let Node::Binary(op @ (BinOp::Add | BinOp::Sub), a, b) = *self.node(id) else {
+            return None;
+        };
+        // The operands of `x` if it is a product inlined into its one use.
+        let product = |x: NodeId| match *self.node(x) {
+            Node::Binary(BinOp::Mul, p, q) if !bound[x.index()] => Some((p, q)),
+            _ => None,
+        };
+        let get = |x: NodeId| {
+            exprs[x.index()]
+                .as_ref()
+                .expect("operands precede their users")
+        };
+        let (f, (p, q), c) = match (op, product(a), product(b)) {
+            (BinOp::Add, Some(pq), _) => (quote!(prod_plus), pq, b),
+            (BinOp::Add, None, Some(pq)) => (quote!(prod_plus), pq, a),
+            (BinOp::Sub, Some(pq), _) => (quote!(prod_minus), pq, b),
+            (BinOp::Sub, None, Some(pq)) => (quote!(minus_prod), pq, a),
+            _ => return None,
+        };
+        let (mut p, mut q, c) = (get(p), get(q), get(c));
+        // The deeper factor first (`a * b` is `b * a` bit for bit): where the functions are
+        // library calls, a nested call's result is then already where the first argument goes.
+        if q.depth > p.depth {
+            std::mem::swap(&mut p, &mut q);
+        }
+        let depth = p.depth.max(q.depth).max(c.depth) + 2;
+        let (tp, tq, tc) = (&p.tokens, &q.tokens, &c.tokens);
+        let tokens = if f.to_string() == "minus_prod" {
+            quote!(#path::#f(#tc, #tp, #tq))
+        } else {
+            quote!(#path::#f(#tp, #tq, #tc))
+        };
+        Some(Expr {
+            tokens,
+            prec: Prec::Atom,
+            depth,
+        })
     }
 
     fn render(&self, id: NodeId, exprs: &[Option<Expr>]) -> Expr {

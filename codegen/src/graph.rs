@@ -104,6 +104,9 @@ pub struct Graph {
     pub(crate) kinds: Vec<Kind>,
     index: HashMap<Node, NodeId>,
     pub(crate) inputs: HashMap<NodeId, InputExpr>,
+    /// Where [`Graph::emit`] calls `prod_plus`, `prod_minus` and `minus_prod` for a product
+    /// summed once (see [`Graph::call_products_through`]); `None`: operators only.
+    pub(crate) product_calls: Option<TokenStream>,
 }
 
 /// True if the expression needs no parentheses as an operand of any operator.
@@ -124,6 +127,24 @@ impl Graph {
     /// An empty graph.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Emit a product that is summed once, `a * b + c`, `c + a * b`, `a * b - c` and
+    /// `c - a * b` (with `a * b` not bound by a `let`), as a call `{path}::prod_plus(a, b, c)`,
+    /// `{path}::prod_minus(a, b, c)` or `{path}::minus_prod(c, a, b)` of functions the caller
+    /// provides, which must compute exactly that: the product rounded, then the sum rounded
+    /// (not a fused multiply-add), so the values are those of the operators. (Addition is
+    /// commutative in IEEE 754, so `c + a * b` is `prod_plus(a, b, c)` bit for bit.) Where
+    /// floating point is a library call (a core without a double-precision FPU), one call of
+    /// such a function in place of two operators saves the moves of the intermediate result;
+    /// elsewhere the functions are inlined and the code is the operators'.
+    ///
+    /// # Panics
+    /// Panics if `path` does not parse as a Rust path.
+    pub fn call_products_through(&mut self, path: &str) {
+        let p: syn::Path = syn::parse_str(path)
+            .unwrap_or_else(|e| panic!("codegen::Graph: {path:?} is not a path: {e}"));
+        self.product_calls = Some(quote::quote!(#p));
     }
 
     /// Number of nodes.

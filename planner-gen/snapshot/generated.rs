@@ -122,32 +122,184 @@ pub mod d37 {
     pub fn thrust_at(c: &[[[f64; 5]; 4]; 4], s: f64) -> [[f64; 4]; 4] {
         [
             [
-                s * (s * (s * (s * c[0][0][4] + c[0][0][3]) + c[0][0][2]) + c[0][0][1])
-                    + c[0][0][0],
-                s * (s * (s * (s * c[0][1][4] + c[0][1][3]) + c[0][1][2]) + c[0][1][1]),
-                s * (s * (s * (s * c[0][2][4] + c[0][2][3]) + c[0][2][2]) + c[0][2][1]),
-                s * (s * (s * (s * c[0][3][4] + c[0][3][3]) + c[0][3][2]) + c[0][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][0][4], c[0][0][3]),
+                            s,
+                            c[0][0][2],
+                        ),
+                        s,
+                        c[0][0][1],
+                    ),
+                    s,
+                    c[0][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
+                            s,
+                            c[0][1][2],
+                        ),
+                        s,
+                        c[0][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
+                            s,
+                            c[0][2][2],
+                        ),
+                        s,
+                        c[0][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
+                            s,
+                            c[0][3][2],
+                        ),
+                        s,
+                        c[0][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[1][0][4] + c[1][0][3]) + c[1][0][2]) + c[1][0][1])
-                    + c[1][0][0],
-                s * (s * (s * (s * c[1][1][4] + c[1][1][3]) + c[1][1][2]) + c[1][1][1]),
-                s * (s * (s * (s * c[1][2][4] + c[1][2][3]) + c[1][2][2]) + c[1][2][1]),
-                s * (s * (s * (s * c[1][3][4] + c[1][3][3]) + c[1][3][2]) + c[1][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][0][4], c[1][0][3]),
+                            s,
+                            c[1][0][2],
+                        ),
+                        s,
+                        c[1][0][1],
+                    ),
+                    s,
+                    c[1][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
+                            s,
+                            c[1][1][2],
+                        ),
+                        s,
+                        c[1][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
+                            s,
+                            c[1][2][2],
+                        ),
+                        s,
+                        c[1][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
+                            s,
+                            c[1][3][2],
+                        ),
+                        s,
+                        c[1][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[2][0][4] + c[2][0][3]) + c[2][0][2]) + c[2][0][1])
-                    + c[2][0][0],
-                s * (s * (s * (s * c[2][1][4] + c[2][1][3]) + c[2][1][2]) + c[2][1][1]),
-                s * (s * (s * (s * c[2][2][4] + c[2][2][3]) + c[2][2][2]) + c[2][2][1]),
-                s * (s * (s * (s * c[2][3][4] + c[2][3][3]) + c[2][3][2]) + c[2][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][0][4], c[2][0][3]),
+                            s,
+                            c[2][0][2],
+                        ),
+                        s,
+                        c[2][0][1],
+                    ),
+                    s,
+                    c[2][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
+                            s,
+                            c[2][1][2],
+                        ),
+                        s,
+                        c[2][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
+                            s,
+                            c[2][2][2],
+                        ),
+                        s,
+                        c[2][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
+                            s,
+                            c[2][3][2],
+                        ),
+                        s,
+                        c[2][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[3][0][4] + c[3][0][3]) + c[3][0][2]) + c[3][0][1])
-                    + c[3][0][0],
-                s * (s * (s * (s * c[3][1][4] + c[3][1][3]) + c[3][1][2]) + c[3][1][1]),
-                s * (s * (s * (s * c[3][2][4] + c[3][2][3]) + c[3][2][2]) + c[3][2][1]),
-                s * (s * (s * (s * c[3][3][4] + c[3][3][3]) + c[3][3][2]) + c[3][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][0][4], c[3][0][3]),
+                            s,
+                            c[3][0][2],
+                        ),
+                        s,
+                        c[3][0][1],
+                    ),
+                    s,
+                    c[3][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
+                            s,
+                            c[3][1][2],
+                        ),
+                        s,
+                        c[3][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
+                            s,
+                            c[3][2][2],
+                        ),
+                        s,
+                        c[3][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
+                            s,
+                            c[3][3][2],
+                        ),
+                        s,
+                        c[3][3][1],
+                    ),
             ],
         ]
     }
@@ -169,10 +321,16 @@ pub mod d37 {
             [
                 start.z[0],
                 tf * start.z[1],
-                3.0f64 * goal.z[0] - 3.0f64 * start.z[0]
-                    - tf * (goal.z[1] + 2.0f64 * start.z[1]),
-                -(2.0f64 * goal.z[0] - 2.0f64 * start.z[0]
-                    - tf * (start.z[1] + goal.z[1])),
+                crate::poly::ops::minus_prod(
+                    crate::poly::ops::prod_minus(3.0f64, goal.z[0], 3.0f64 * start.z[0]),
+                    crate::poly::ops::prod_plus(2.0f64, start.z[1], goal.z[1]),
+                    tf,
+                ),
+                -crate::poly::ops::minus_prod(
+                    crate::poly::ops::prod_minus(2.0f64, goal.z[0], 2.0f64 * start.z[0]),
+                    start.z[1] + goal.z[1],
+                    tf,
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -185,24 +343,106 @@ pub mod d37 {
                 tf * start.x[1],
                 0.5f64 * start.x[2] * t0,
                 t1 * t2,
-                tf
-                    * (tf * (2.5f64 * goal.x[2] - 5.0f64 * start.x[2] - tf * (t3 + t4))
-                        - (20.0f64 * start.x[1] + 15.0f64 * goal.x[1]))
-                    + (35.0f64 * goal.x[0] - 35.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (7.0f64 * goal.x[2] - 10.0f64 * start.x[2]
-                            - tf * (start.x[3] + t5))
-                        - (45.0f64 * start.x[1] + 39.0f64 * goal.x[1]))
-                    + (84.0f64 * goal.x[0] - 84.0f64 * start.x[0])),
-                tf
-                    * (tf * (6.5f64 * goal.x[2] - 7.5f64 * start.x[2] - tf * (t3 + t5))
-                        - (36.0f64 * start.x[1] + 34.0f64 * goal.x[1]))
-                    + (70.0f64 * goal.x[0] - 70.0f64 * start.x[0]),
-                -(tf
-                    * (tf * (2.0f64 * goal.x[2] - 2.0f64 * start.x[2] - tf * (t1 + t4))
-                        - (10.0f64 * start.x[1] + 10.0f64 * goal.x[1]))
-                    + (20.0f64 * goal.x[0] - 20.0f64 * start.x[0])),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                2.5f64,
+                                goal.x[2],
+                                5.0f64 * start.x[2],
+                            ),
+                            t3 + t4,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            20.0f64,
+                            start.x[1],
+                            15.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        35.0f64,
+                        goal.x[0],
+                        35.0f64 * start.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                7.0f64,
+                                goal.x[2],
+                                10.0f64 * start.x[2],
+                            ),
+                            start.x[3] + t5,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            45.0f64,
+                            start.x[1],
+                            39.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        84.0f64,
+                        goal.x[0],
+                        84.0f64 * start.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                6.5f64,
+                                goal.x[2],
+                                7.5f64 * start.x[2],
+                            ),
+                            t3 + t5,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            36.0f64,
+                            start.x[1],
+                            34.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        70.0f64,
+                        goal.x[0],
+                        70.0f64 * start.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                2.0f64,
+                                goal.x[2],
+                                2.0f64 * start.x[2],
+                            ),
+                            t1 + t4,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            10.0f64,
+                            start.x[1],
+                            10.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        20.0f64,
+                        goal.x[0],
+                        20.0f64 * start.x[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
             ],
@@ -211,34 +451,130 @@ pub mod d37 {
                 tf * start.y[1],
                 t0 * (0.5f64 * start.y[2]),
                 t2 * t6,
-                tf
-                    * (tf * (2.5f64 * goal.y[2] - 5.0f64 * start.y[2] - tf * (t7 + t8))
-                        - (20.0f64 * start.y[1] + 15.0f64 * goal.y[1]))
-                    + (35.0f64 * goal.y[0] - 35.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (7.0f64 * goal.y[2] - 10.0f64 * start.y[2]
-                            - tf * (start.y[3] + t9))
-                        - (45.0f64 * start.y[1] + 39.0f64 * goal.y[1]))
-                    + (84.0f64 * goal.y[0] - 84.0f64 * start.y[0])),
-                tf
-                    * (tf * (6.5f64 * goal.y[2] - 7.5f64 * start.y[2] - tf * (t7 + t9))
-                        - (36.0f64 * start.y[1] + 34.0f64 * goal.y[1]))
-                    + (70.0f64 * goal.y[0] - 70.0f64 * start.y[0]),
-                -(tf
-                    * (tf * (2.0f64 * goal.y[2] - 2.0f64 * start.y[2] - tf * (t6 + t8))
-                        - (10.0f64 * start.y[1] + 10.0f64 * goal.y[1]))
-                    + (20.0f64 * goal.y[0] - 20.0f64 * start.y[0])),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                2.5f64,
+                                goal.y[2],
+                                5.0f64 * start.y[2],
+                            ),
+                            t7 + t8,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            20.0f64,
+                            start.y[1],
+                            15.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        35.0f64,
+                        goal.y[0],
+                        35.0f64 * start.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                7.0f64,
+                                goal.y[2],
+                                10.0f64 * start.y[2],
+                            ),
+                            start.y[3] + t9,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            45.0f64,
+                            start.y[1],
+                            39.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        84.0f64,
+                        goal.y[0],
+                        84.0f64 * start.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                6.5f64,
+                                goal.y[2],
+                                7.5f64 * start.y[2],
+                            ),
+                            t7 + t9,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            36.0f64,
+                            start.y[1],
+                            34.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        70.0f64,
+                        goal.y[0],
+                        70.0f64 * start.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::prod_minus(
+                                2.0f64,
+                                goal.y[2],
+                                2.0f64 * start.y[2],
+                            ),
+                            t6 + t8,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            10.0f64,
+                            start.y[1],
+                            10.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        20.0f64,
+                        goal.y[0],
+                        20.0f64 * start.y[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
             ],
             [
                 start.yaw[0],
                 tf * start.yaw[1],
-                3.0f64 * goal.yaw[0] - 3.0f64 * start.yaw[0]
-                    - tf * (goal.yaw[1] + 2.0f64 * start.yaw[1]),
-                -(2.0f64 * goal.yaw[0] - 2.0f64 * start.yaw[0]
-                    - tf * (start.yaw[1] + goal.yaw[1])),
+                crate::poly::ops::minus_prod(
+                    crate::poly::ops::prod_minus(
+                        3.0f64,
+                        goal.yaw[0],
+                        3.0f64 * start.yaw[0],
+                    ),
+                    crate::poly::ops::prod_plus(2.0f64, start.yaw[1], goal.yaw[1]),
+                    tf,
+                ),
+                -crate::poly::ops::minus_prod(
+                    crate::poly::ops::prod_minus(
+                        2.0f64,
+                        goal.yaw[0],
+                        2.0f64 * start.yaw[0],
+                    ),
+                    start.yaw[1] + goal.yaw[1],
+                    tf,
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -479,55 +815,275 @@ pub mod d59 {
         [
             [
                 c[0][0][0],
-                s * (s * (s * (s * c[0][1][4] + c[0][1][3]) + c[0][1][2]) + c[0][1][1])
-                    + c[0][1][0],
-                s * (s * (s * (s * c[0][2][4] + c[0][2][3]) + c[0][2][2]) + c[0][2][1])
-                    + c[0][2][0],
-                s * (s * (s * (s * c[0][3][4] + c[0][3][3]) + c[0][3][2]) + c[0][3][1])
-                    + c[0][3][0],
-                s * (s * (s * (s * c[0][4][4] + c[0][4][3]) + c[0][4][2]) + c[0][4][1])
-                    + c[0][4][0],
-                s * (s * (s * (s * c[0][5][4] + c[0][5][3]) + c[0][5][2]) + c[0][5][1])
-                    + c[0][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
+                            s,
+                            c[0][1][2],
+                        ),
+                        s,
+                        c[0][1][1],
+                    ),
+                    s,
+                    c[0][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
+                            s,
+                            c[0][2][2],
+                        ),
+                        s,
+                        c[0][2][1],
+                    ),
+                    s,
+                    c[0][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
+                            s,
+                            c[0][3][2],
+                        ),
+                        s,
+                        c[0][3][1],
+                    ),
+                    s,
+                    c[0][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][4][4], c[0][4][3]),
+                            s,
+                            c[0][4][2],
+                        ),
+                        s,
+                        c[0][4][1],
+                    ),
+                    s,
+                    c[0][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][5][4], c[0][5][3]),
+                            s,
+                            c[0][5][2],
+                        ),
+                        s,
+                        c[0][5][1],
+                    ),
+                    s,
+                    c[0][5][0],
+                ),
             ],
             [
                 c[1][0][0],
-                s * (s * (s * (s * c[1][1][4] + c[1][1][3]) + c[1][1][2]) + c[1][1][1])
-                    + c[1][1][0],
-                s * (s * (s * (s * c[1][2][4] + c[1][2][3]) + c[1][2][2]) + c[1][2][1])
-                    + c[1][2][0],
-                s * (s * (s * (s * c[1][3][4] + c[1][3][3]) + c[1][3][2]) + c[1][3][1])
-                    + c[1][3][0],
-                s * (s * (s * (s * c[1][4][4] + c[1][4][3]) + c[1][4][2]) + c[1][4][1])
-                    + c[1][4][0],
-                s * (s * (s * (s * c[1][5][4] + c[1][5][3]) + c[1][5][2]) + c[1][5][1])
-                    + c[1][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
+                            s,
+                            c[1][1][2],
+                        ),
+                        s,
+                        c[1][1][1],
+                    ),
+                    s,
+                    c[1][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
+                            s,
+                            c[1][2][2],
+                        ),
+                        s,
+                        c[1][2][1],
+                    ),
+                    s,
+                    c[1][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
+                            s,
+                            c[1][3][2],
+                        ),
+                        s,
+                        c[1][3][1],
+                    ),
+                    s,
+                    c[1][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][4][4], c[1][4][3]),
+                            s,
+                            c[1][4][2],
+                        ),
+                        s,
+                        c[1][4][1],
+                    ),
+                    s,
+                    c[1][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][5][4], c[1][5][3]),
+                            s,
+                            c[1][5][2],
+                        ),
+                        s,
+                        c[1][5][1],
+                    ),
+                    s,
+                    c[1][5][0],
+                ),
             ],
             [
                 c[2][0][0],
-                s * (s * (s * (s * c[2][1][4] + c[2][1][3]) + c[2][1][2]) + c[2][1][1])
-                    + c[2][1][0],
-                s * (s * (s * (s * c[2][2][4] + c[2][2][3]) + c[2][2][2]) + c[2][2][1])
-                    + c[2][2][0],
-                s * (s * (s * (s * c[2][3][4] + c[2][3][3]) + c[2][3][2]) + c[2][3][1])
-                    + c[2][3][0],
-                s * (s * (s * (s * c[2][4][4] + c[2][4][3]) + c[2][4][2]) + c[2][4][1])
-                    + c[2][4][0],
-                s * (s * (s * (s * c[2][5][4] + c[2][5][3]) + c[2][5][2]) + c[2][5][1])
-                    + c[2][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
+                            s,
+                            c[2][1][2],
+                        ),
+                        s,
+                        c[2][1][1],
+                    ),
+                    s,
+                    c[2][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
+                            s,
+                            c[2][2][2],
+                        ),
+                        s,
+                        c[2][2][1],
+                    ),
+                    s,
+                    c[2][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
+                            s,
+                            c[2][3][2],
+                        ),
+                        s,
+                        c[2][3][1],
+                    ),
+                    s,
+                    c[2][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][4][4], c[2][4][3]),
+                            s,
+                            c[2][4][2],
+                        ),
+                        s,
+                        c[2][4][1],
+                    ),
+                    s,
+                    c[2][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][5][4], c[2][5][3]),
+                            s,
+                            c[2][5][2],
+                        ),
+                        s,
+                        c[2][5][1],
+                    ),
+                    s,
+                    c[2][5][0],
+                ),
             ],
             [
                 c[3][0][0],
-                s * (s * (s * (s * c[3][1][4] + c[3][1][3]) + c[3][1][2]) + c[3][1][1])
-                    + c[3][1][0],
-                s * (s * (s * (s * c[3][2][4] + c[3][2][3]) + c[3][2][2]) + c[3][2][1])
-                    + c[3][2][0],
-                s * (s * (s * (s * c[3][3][4] + c[3][3][3]) + c[3][3][2]) + c[3][3][1])
-                    + c[3][3][0],
-                s * (s * (s * (s * c[3][4][4] + c[3][4][3]) + c[3][4][2]) + c[3][4][1])
-                    + c[3][4][0],
-                s * (s * (s * (s * c[3][5][4] + c[3][5][3]) + c[3][5][2]) + c[3][5][1])
-                    + c[3][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
+                            s,
+                            c[3][1][2],
+                        ),
+                        s,
+                        c[3][1][1],
+                    ),
+                    s,
+                    c[3][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
+                            s,
+                            c[3][2][2],
+                        ),
+                        s,
+                        c[3][2][1],
+                    ),
+                    s,
+                    c[3][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
+                            s,
+                            c[3][3][2],
+                        ),
+                        s,
+                        c[3][3][1],
+                    ),
+                    s,
+                    c[3][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][4][4], c[3][4][3]),
+                            s,
+                            c[3][4][2],
+                        ),
+                        s,
+                        c[3][4][1],
+                    ),
+                    s,
+                    c[3][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][5][4], c[3][5][3]),
+                            s,
+                            c[3][5][2],
+                        ),
+                        s,
+                        c[3][5][1],
+                    ),
+                    s,
+                    c[3][5][0],
+                ),
             ],
         ]
     }
@@ -559,14 +1115,53 @@ pub mod d59 {
                 start.z[0],
                 tf * start.z[1],
                 t0 * t1,
-                tf * (tf * (t3 - t2) - (6.0f64 * start.z[1] + 4.0f64 * goal.z[1]))
-                    + (10.0f64 * goal.z[0] - 10.0f64 * start.z[0]),
-                -(tf
-                    * (tf * (goal.z[2] - t2)
-                        - (8.0f64 * start.z[1] + 7.0f64 * goal.z[1]))
-                    + (15.0f64 * goal.z[0] - 15.0f64 * start.z[0])),
-                tf * (tf * (t3 - t0) - (3.0f64 * start.z[1] + 3.0f64 * goal.z[1]))
-                    + (6.0f64 * goal.z[0] - 6.0f64 * start.z[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        t3 - t2,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            6.0f64,
+                            start.z[1],
+                            4.0f64 * goal.z[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        10.0f64,
+                        goal.z[0],
+                        10.0f64 * start.z[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        goal.z[2] - t2,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            8.0f64,
+                            start.z[1],
+                            7.0f64 * goal.z[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        15.0f64,
+                        goal.z[0],
+                        15.0f64 * start.z[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        t3 - t0,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            3.0f64,
+                            start.z[1],
+                            3.0f64 * goal.z[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(6.0f64, goal.z[0], 6.0f64 * start.z[0]),
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -578,46 +1173,167 @@ pub mod d59 {
                 t1 * (0.5f64 * start.x[2]),
                 0.16666666666666666f64 * start.x[3] * t4,
                 t5 * t6,
-                tf
-                    * (tf
-                        * (tf * (tf * (t8 - t7) - (goal.x[3] + 2.5f64 * start.x[3]))
-                            + (10.5f64 * goal.x[2] - 17.5f64 * start.x[2]))
-                        - (70.0f64 * start.x[1] + 56.0f64 * goal.x[1]))
-                    + (126.0f64 * goal.x[0] - 126.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t10 - t9)
-                                - (6.666666666666667f64 * start.x[3]
-                                    + 3.8333333333333335f64 * goal.x[3]))
-                            + (38.5f64 * goal.x[2] - 52.5f64 * start.x[2]))
-                        - (224.0f64 * start.x[1] + 196.0f64 * goal.x[1]))
-                    + (420.0f64 * goal.x[0] - 420.0f64 * start.x[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (0.25f64 * goal.x[4] - t9)
-                                - (7.5f64 * start.x[3] + 5.5f64 * goal.x[3]))
-                            + (53.0f64 * goal.x[2] - 63.0f64 * start.x[2]))
-                        - (280.0f64 * start.x[1] + 260.0f64 * goal.x[1]))
-                    + (540.0f64 * goal.x[0] - 540.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t10 - t7)
-                                - (4.0f64 * start.x[3] + 3.5f64 * goal.x[3]))
-                            + (32.5f64 * goal.x[2] - 35.0f64 * start.x[2]))
-                        - (160.0f64 * start.x[1] + 155.0f64 * goal.x[1]))
-                    + (315.0f64 * goal.x[0] - 315.0f64 * start.x[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (t8 - t5)
-                                - (0.8333333333333334f64 * start.x[3]
-                                    + 0.8333333333333334f64 * goal.x[3]))
-                            + (7.5f64 * goal.x[2] - 7.5f64 * start.x[2]))
-                        - (35.0f64 * start.x[1] + 35.0f64 * goal.x[1]))
-                    + (70.0f64 * goal.x[0] - 70.0f64 * start.x[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t8 - t7,
+                                tf,
+                                crate::poly::ops::prod_plus(2.5f64, start.x[3], goal.x[3]),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                10.5f64,
+                                goal.x[2],
+                                17.5f64 * start.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            70.0f64,
+                            start.x[1],
+                            56.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        126.0f64,
+                        goal.x[0],
+                        126.0f64 * start.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t10 - t9,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    6.666666666666667f64,
+                                    start.x[3],
+                                    3.8333333333333335f64 * goal.x[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                38.5f64,
+                                goal.x[2],
+                                52.5f64 * start.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            224.0f64,
+                            start.x[1],
+                            196.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        420.0f64,
+                        goal.x[0],
+                        420.0f64 * start.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                crate::poly::ops::prod_minus(0.25f64, goal.x[4], t9),
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    7.5f64,
+                                    start.x[3],
+                                    5.5f64 * goal.x[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                53.0f64,
+                                goal.x[2],
+                                63.0f64 * start.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            280.0f64,
+                            start.x[1],
+                            260.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        540.0f64,
+                        goal.x[0],
+                        540.0f64 * start.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t10 - t7,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    4.0f64,
+                                    start.x[3],
+                                    3.5f64 * goal.x[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                32.5f64,
+                                goal.x[2],
+                                35.0f64 * start.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            160.0f64,
+                            start.x[1],
+                            155.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        315.0f64,
+                        goal.x[0],
+                        315.0f64 * start.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t8 - t5,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    0.8333333333333334f64,
+                                    start.x[3],
+                                    0.8333333333333334f64 * goal.x[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                7.5f64,
+                                goal.x[2],
+                                7.5f64 * start.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            35.0f64,
+                            start.x[1],
+                            35.0f64 * goal.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        70.0f64,
+                        goal.x[0],
+                        70.0f64 * start.x[0],
+                    ),
+                ),
             ],
             [
                 start.y[0],
@@ -625,59 +1341,223 @@ pub mod d59 {
                 t1 * (0.5f64 * start.y[2]),
                 t4 * (0.16666666666666666f64 * start.y[3]),
                 t6 * t11,
-                tf
-                    * (tf
-                        * (tf * (tf * (t13 - t12) - (goal.y[3] + 2.5f64 * start.y[3]))
-                            + (10.5f64 * goal.y[2] - 17.5f64 * start.y[2]))
-                        - (70.0f64 * start.y[1] + 56.0f64 * goal.y[1]))
-                    + (126.0f64 * goal.y[0] - 126.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t15 - t14)
-                                - (6.666666666666667f64 * start.y[3]
-                                    + 3.8333333333333335f64 * goal.y[3]))
-                            + (38.5f64 * goal.y[2] - 52.5f64 * start.y[2]))
-                        - (224.0f64 * start.y[1] + 196.0f64 * goal.y[1]))
-                    + (420.0f64 * goal.y[0] - 420.0f64 * start.y[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (0.25f64 * goal.y[4] - t14)
-                                - (7.5f64 * start.y[3] + 5.5f64 * goal.y[3]))
-                            + (53.0f64 * goal.y[2] - 63.0f64 * start.y[2]))
-                        - (280.0f64 * start.y[1] + 260.0f64 * goal.y[1]))
-                    + (540.0f64 * goal.y[0] - 540.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t15 - t12)
-                                - (4.0f64 * start.y[3] + 3.5f64 * goal.y[3]))
-                            + (32.5f64 * goal.y[2] - 35.0f64 * start.y[2]))
-                        - (160.0f64 * start.y[1] + 155.0f64 * goal.y[1]))
-                    + (315.0f64 * goal.y[0] - 315.0f64 * start.y[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (t13 - t11)
-                                - (0.8333333333333334f64 * start.y[3]
-                                    + 0.8333333333333334f64 * goal.y[3]))
-                            + (7.5f64 * goal.y[2] - 7.5f64 * start.y[2]))
-                        - (35.0f64 * start.y[1] + 35.0f64 * goal.y[1]))
-                    + (70.0f64 * goal.y[0] - 70.0f64 * start.y[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t13 - t12,
+                                tf,
+                                crate::poly::ops::prod_plus(2.5f64, start.y[3], goal.y[3]),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                10.5f64,
+                                goal.y[2],
+                                17.5f64 * start.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            70.0f64,
+                            start.y[1],
+                            56.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        126.0f64,
+                        goal.y[0],
+                        126.0f64 * start.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t15 - t14,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    6.666666666666667f64,
+                                    start.y[3],
+                                    3.8333333333333335f64 * goal.y[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                38.5f64,
+                                goal.y[2],
+                                52.5f64 * start.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            224.0f64,
+                            start.y[1],
+                            196.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        420.0f64,
+                        goal.y[0],
+                        420.0f64 * start.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                crate::poly::ops::prod_minus(0.25f64, goal.y[4], t14),
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    7.5f64,
+                                    start.y[3],
+                                    5.5f64 * goal.y[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                53.0f64,
+                                goal.y[2],
+                                63.0f64 * start.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            280.0f64,
+                            start.y[1],
+                            260.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        540.0f64,
+                        goal.y[0],
+                        540.0f64 * start.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t15 - t12,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    4.0f64,
+                                    start.y[3],
+                                    3.5f64 * goal.y[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                32.5f64,
+                                goal.y[2],
+                                35.0f64 * start.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            160.0f64,
+                            start.y[1],
+                            155.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        315.0f64,
+                        goal.y[0],
+                        315.0f64 * start.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_minus(
+                                t13 - t11,
+                                tf,
+                                crate::poly::ops::prod_plus(
+                                    0.8333333333333334f64,
+                                    start.y[3],
+                                    0.8333333333333334f64 * goal.y[3],
+                                ),
+                            ),
+                            tf,
+                            crate::poly::ops::prod_minus(
+                                7.5f64,
+                                goal.y[2],
+                                7.5f64 * start.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            35.0f64,
+                            start.y[1],
+                            35.0f64 * goal.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        70.0f64,
+                        goal.y[0],
+                        70.0f64 * start.y[0],
+                    ),
+                ),
             ],
             [
                 start.yaw[0],
                 tf * start.yaw[1],
                 t1 * t16,
-                tf * (tf * (t18 - t17) - (6.0f64 * start.yaw[1] + 4.0f64 * goal.yaw[1]))
-                    + (10.0f64 * goal.yaw[0] - 10.0f64 * start.yaw[0]),
-                -(tf
-                    * (tf * (goal.yaw[2] - t17)
-                        - (8.0f64 * start.yaw[1] + 7.0f64 * goal.yaw[1]))
-                    + (15.0f64 * goal.yaw[0] - 15.0f64 * start.yaw[0])),
-                tf * (tf * (t18 - t16) - (3.0f64 * start.yaw[1] + 3.0f64 * goal.yaw[1]))
-                    + (6.0f64 * goal.yaw[0] - 6.0f64 * start.yaw[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        t18 - t17,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            6.0f64,
+                            start.yaw[1],
+                            4.0f64 * goal.yaw[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        10.0f64,
+                        goal.yaw[0],
+                        10.0f64 * start.yaw[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        goal.yaw[2] - t17,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            8.0f64,
+                            start.yaw[1],
+                            7.0f64 * goal.yaw[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        15.0f64,
+                        goal.yaw[0],
+                        15.0f64 * start.yaw[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        t18 - t16,
+                        tf,
+                        crate::poly::ops::prod_plus(
+                            3.0f64,
+                            start.yaw[1],
+                            3.0f64 * goal.yaw[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::prod_minus(
+                        6.0f64,
+                        goal.yaw[0],
+                        6.0f64 * start.yaw[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -1079,6 +1959,17 @@ pub mod energy {
         }
     }
 }
+/// Gauss-Legendre nodes and weights on [0, 1] (node, weight), exact for the squares
+/// of the hover thrusts (degree <= 10 in tau): the energy (34) of a plan in builds
+/// without the feature `energy` (and so without the generated primitive (37)).
+pub const GAUSS_LEGENDRE_HOVER: [(f64, f64); 6] = [
+    (0.033765242898423975f64, 0.08566224618958525f64),
+    (0.1693953067668677f64, 0.1803807865240693f64),
+    (0.3806904069584015f64, 0.23395696728634563f64),
+    (0.6193095930415985f64, 0.23395696728634563f64),
+    (0.8306046932331324f64, 0.1803807865240693f64),
+    (0.966234757101576f64, 0.08566224618958525f64),
+];
 /// Nominal pitch and roll (30) under the hover model, and their extrema (31).
 pub mod angles {
     /// Pitch and roll (30) for degrees 3/7.

@@ -9,6 +9,14 @@ use quote::quote;
 
 use crate::model::Syms;
 
+/// A graph whose products summed once are emitted as calls of the runtime's
+/// `crate::poly::ops` (the operators' values bit for bit; less flash where f64 is software).
+pub fn graph() -> Graph {
+    let mut g = Graph::new();
+    g.call_products_through("crate::poly::ops");
+    g
+}
+
 /// Input nodes for every symbol of `sy` (by its Rust expression).
 pub fn inputs(
     g: &mut Graph,

@@ -58,7 +58,7 @@ fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStrea
 /// `pub fn thrust_at(c, s) -> [[f64; NT]; 4]`: Horner in `s`, structural zeros left out.
 fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
     let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
-    let mut g = Graph::new();
+    let mut g = crate::emit::graph();
     let s_node = g.input("s");
     let mut outs = Vec::new();
     for (i, ci) in c.iter().enumerate() {
@@ -82,7 +82,7 @@ fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
 /// `pub fn flat_coeffs(start, goal, tf) -> [[f64; 10]; 4]`: the reference polynomials'
 /// coefficients in `tau` for z, x, y, yaw, Horner in `t_f`.
 fn emit_flat_coeffs(sy: &Syms, pair: Pair) -> TokenStream {
-    let mut g = Graph::new();
+    let mut g = crate::emit::graph();
     let mut vars: Vec<Var> = vec![sy.tf];
     for a in 0..4 {
         vars.extend(sy.start[a].iter().copied());

@@ -63,9 +63,11 @@ pub fn generate() -> Result<String, GenError> {
     let angles = angles::emit(&sy);
     let small_angle = small_angle::emit_all(&sy);
     let impls = pair::emit();
+    let hover_quadrature = quadrature::emit_hover_quadrature();
     let tokens = quote! {
         #(#pairs)*
         #energy
+        #hover_quadrature
         #angles
         #small_angle
         #impls

@@ -1,5 +1,7 @@
 //! Gauss-Legendre quadrature on [0, 1]: the nodes and weights of the energy (34) under the
-//! small-angle model (5), whose thrusts are rational in tau.
+//! small-angle model (5), whose thrusts are rational in tau, and the short rule that
+//! integrates the hover thrusts' squares exactly (the energy of a plan in builds without the
+//! generated energy primitive, the feature `energy` off).
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -50,5 +52,27 @@ pub fn emit_quadrature() -> TokenStream {
         /// Gauss-Legendre nodes and weights on [0, 1] (node, weight), for the energy (34)
         /// under the small-angle model (5), whose thrusts are rational in tau.
         pub const GAUSS_LEGENDRE: [(f64, f64); #n] = [#(#pts),*];
+    }
+}
+
+/// Points of the rule exact for the squares of the hover thrusts (23)/(28): degree at most
+/// 10 in tau (quintics under 5/9), and an `n`-point rule is exact to degree `2 n - 1`.
+pub const HOVER_QUADRATURE_POINTS: usize = 6;
+
+/// `pub const GAUSS_LEGENDRE_HOVER: [(f64, f64); HOVER_QUADRATURE_POINTS]` on [0, 1].
+pub fn emit_hover_quadrature() -> TokenStream {
+    let pts: Vec<TokenStream> = gauss_legendre(HOVER_QUADRATURE_POINTS)
+        .into_iter()
+        .map(|(x, w)| {
+            let (x, w) = (codegen::float_literal(x), codegen::float_literal(w));
+            quote! { (#x, #w) }
+        })
+        .collect();
+    let n = lit(HOVER_QUADRATURE_POINTS);
+    quote! {
+        /// Gauss-Legendre nodes and weights on [0, 1] (node, weight), exact for the squares
+        /// of the hover thrusts (degree <= 10 in tau): the energy (34) of a plan in builds
+        /// without the feature `energy` (and so without the generated primitive (37)).
+        pub const GAUSS_LEGENDRE_HOVER: [(f64, f64); #n] = [#(#pts),*];
     }
 }

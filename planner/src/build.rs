@@ -1,7 +1,9 @@
 //! One assembly of a [`Plan`]: the flat outputs at `t_f`, the thrust extrema in seconds, the
 //! binding constraint and the energy index `J` (34), computed one way for every family.
 
-use crate::kernel::{weights, DegreePair};
+use crate::features::ENERGY;
+use crate::generated::GAUSS_LEGENDRE_HOVER;
+use crate::kernel::{weights, DegreePair, ThrustCoeffs};
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
 use crate::poly::extrema::Extremum;
 use crate::{Degrees, Mission};
@@ -24,9 +26,36 @@ pub(crate) fn energy_coeffs<K: DegreePair>(m: &Mission) -> [f64; crate::kernel::
     K::energy_coeffs(&start, &goal, &weights(m))
 }
 
-/// `J(t_f)` of `m` under the hover model by the generated primitive (37).
-pub(crate) fn energy_of<K: DegreePair>(m: &Mission, tf: f64) -> f64 {
-    K::energy_at(&energy_coeffs::<K>(m), tf)
+/// `J(t_f)` of `m` under the hover model at `s = 1/t_f` (`c`: its prepared thrust
+/// coefficients): by the generated primitive (37); without the feature `energy`, which leaves
+/// that primitive out of the image, by [`energy_by_quadrature`] (the same `J` to rounding).
+pub(crate) fn energy_of<K: DegreePair>(m: &Mission, c: &ThrustCoeffs<K>, s: f64) -> f64 {
+    let tf = 1.0 / s;
+    if ENERGY {
+        K::energy_at(&energy_coeffs::<K>(m), tf)
+    } else {
+        energy_by_quadrature::<K>(c, s)
+    }
+}
+
+/// `J = t_f int_0^1 sum_i T_i^2 dtau` (34)/(35) from the thrusts at `s` by a Gauss-Legendre
+/// rule that is exact for their squares (degree <= 10 in `tau`): a few multiply-adds over
+/// the thrusts the search evaluates anyway, in place of the energy primitive's generated
+/// coefficients (about 12 KB of flash on a Cortex-M4F).
+#[cfg_attr(feature = "energy", allow(dead_code))]
+pub(crate) fn energy_by_quadrature<K: DegreePair>(c: &ThrustCoeffs<K>, s: f64) -> f64 {
+    let t = K::thrust_at(c, s);
+    let mut j = 0.0;
+    for &(x, wq) in GAUSS_LEGENDRE_HOVER.iter() {
+        for ti in &t {
+            let mut v = 0.0;
+            for &cj in ti.as_ref().iter().rev() {
+                v = v * x + cj;
+            }
+            j += wq * v * v;
+        }
+    }
+    j / s
 }
 
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
@@ -64,5 +93,75 @@ pub(crate) fn plan_from<K: DegreePair>(
         extrema: rotor_extrema(ext, tf),
         binding,
         energy,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::{D37, D59};
+    use crate::thrust_bounds;
+
+    /// Deterministic varied missions (splitmix64): goals over four scales, moving starts,
+    /// faults; both degree pairs.
+    fn missions() -> impl Iterator<Item = Mission> {
+        (0..2000u64).map(|k| {
+            let mut z = k.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            let mut next = || {
+                z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                let mut x = z;
+                x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                ((x ^ (x >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let d = if k % 2 == 0 {
+                Degrees::D5_9
+            } else {
+                Degrees::D3_7
+            };
+            let mut m = Mission::table_i(d);
+            let scale = [0.01, 1.0, 10.0, 100.0][(next() * 4.0) as usize];
+            m.goal.x[0] = scale * (next() * 60.0 - 30.0);
+            m.goal.y[0] = scale * (next() * 60.0 - 30.0);
+            m.goal.z[0] = scale * (next() * 10.0 - 5.0);
+            m.goal.yaw[0] = next() * 2.0 - 1.0;
+            if next() < 0.5 {
+                m.start.x[1] = next() * 4.0 - 2.0;
+                m.start.y[1] = next() * 4.0 - 2.0;
+                m.start.z[1] = next() - 0.5;
+                m.start.x[2] = next() - 0.5;
+            }
+            if next() < 0.3 {
+                m.limits.loss[(next() * 4.0) as usize] = next() * 0.3;
+            }
+            m
+        })
+    }
+
+    fn check<K: DegreePair>(m: &Mission, worst: &mut f64) {
+        let c = thrust_bounds::prepare::<K>(m).c;
+        for tf in [0.5, 2.0, 6.962, 20.0, 300.0] {
+            let exact = K::energy_at(&energy_coeffs::<K>(m), tf);
+            let quad = energy_by_quadrature::<K>(&c, 1.0 / tf);
+            let rel = (quad - exact).abs() / exact;
+            assert!(rel < 1e-12, "{m:?} at tf {tf}: {quad} vs {exact}");
+            *worst = worst.max(rel);
+        }
+    }
+
+    /// The energy of a plan without the feature `energy` (quadrature of the thrusts) is the
+    /// generated primitive's (37) to rounding: 1e-12 relative over 2000 missions at five
+    /// durations each.
+    #[test]
+    fn energy_by_quadrature_is_the_primitive() {
+        let mut worst: f64 = 0.0;
+        for m in missions() {
+            match m.degrees {
+                Degrees::D5_9 => check::<D59>(&m, &mut worst),
+                Degrees::D3_7 => check::<D37>(&m, &mut worst),
+            }
+        }
+        // 1.1e-13 at worst here (the Laurent polynomial's cancellation at small t_f).
+        assert!(worst < 1e-12);
     }
 }

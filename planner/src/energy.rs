@@ -267,7 +267,7 @@ pub(crate) fn plan<K: DegreePair>(m: &Mission, alpha: f64) -> Result<Plan, PlanE
             }
         }
     }
-    Ok(feasible_set::assemble_with::<K>(m, best.1, &best.2))
+    Ok(feasible_set::assemble_with::<K>(m, &f, best.1, &best.2))
 }
 
 /// A constraint that a plan violates, and by how much.
@@ -367,7 +367,7 @@ fn unconstrained<K: DegreePair>(m: &Mission) -> Result<EnergyOptimum, PlanError>
     }
     let f = feasible_set::prepare::<K>(m);
     let ev = feasible_set::eval::<K>(&f, best.1);
-    let plan = feasible_set::assemble_with::<K>(m, best.1, &ev);
+    let plan = feasible_set::assemble_with::<K>(m, &f, best.1, &ev);
     let b = &plan.binding;
     let violation = {
         let w = &ev.worst;

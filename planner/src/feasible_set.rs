@@ -21,7 +21,7 @@ use crate::kernel::{fill, AngleCoeffs, Coeffs, DegreePair, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
-use crate::poly::lanes::{four, l, L};
+use crate::poly::lanes::{four, l, L, SIMD};
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
@@ -358,6 +358,16 @@ fn thrust_tops<K: DegreePair>(c: &ThrustCoeffs<K>) -> ([usize; 4], (L, L), (L, L
         let hi = (l(|i| e[i].at_max), l(|i| e[i].max));
         let lo = (l(|i| e[i].at_min), l(|i| e[i].min));
         (tops, hi, lo)
+    } else if !SIMD {
+        // No f64 vectors (Cortex-M): the scalar grid per rotor, bit for bit the lanes' answers
+        // in a fifth of their flash.
+        let (mut hi, mut lo) = (([0.0; 4], [0.0; 4]), ([0.0; 4], [0.0; 4]));
+        for (i, t) in tp.iter().enumerate() {
+            let ((ah, vh), (al, vl)) = grid_extremes(t);
+            let i = i & 3;
+            (hi.0[i], hi.1[i], lo.0[i], lo.1[i]) = (ah, vh, al, vl);
+        }
+        (tops, hi, lo)
     } else {
         let mut cols = K::ThrustLanes::ZERO;
         for (i, t) in tp.iter().enumerate() {
@@ -680,18 +690,18 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     angles::check_boundary(m)?;
     let f = prepare::<K>(m);
     let (s, e) = largest_feasible::<K>(m, &f)?;
-    Ok(assemble_with::<K>(m, s, &e))
+    Ok(assemble_with::<K>(m, &f, s, &e))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
 /// and the energy index `J(t_f)` of (34) by the generated primitive (37) (as
 /// [`crate::EnergyIndex::at`]).
 pub(crate) fn assemble<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64) -> Plan {
-    assemble_with::<K>(m, s, &eval::<K>(f, s))
+    assemble_with::<K>(m, f, s, &eval::<K>(f, s))
 }
 
 /// [`assemble`] with the extrema at `s` known.
-pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, s: f64, e: &Eval) -> Plan {
+pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64, e: &Eval) -> Plan {
     let tf = 1.0 / s;
     let w = &e.worst;
     let binding = Binding {
@@ -700,7 +710,7 @@ pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, s: f64, e: &Eval) -> Pla
         value: w.value,
         bound: w.bound,
     };
-    let energy = build::energy_of::<K>(m, tf);
+    let energy = build::energy_of::<K>(m, &f.p.c, s);
     build::plan_from::<K>(m, tf, &e.thrust, binding, energy)
 }
 

@@ -9,5 +9,6 @@ mod code {
     include!(concat!(env!("OUT_DIR"), "/generated.rs"));
 }
 
+pub(crate) use code::GAUSS_LEGENDRE_HOVER;
 #[cfg(feature = "small-angle")]
 pub(crate) use code::{bern8, GAUSS_LEGENDRE};

@@ -227,25 +227,25 @@ pub(crate) fn walk<C: Constraints>(
                 if feasible {
                     return Walk::Found(s);
                 }
-                // The violated constraints' witnesses that certify a step.
+                // The violated constraints' witnesses that certify a step. (Kept from a copy
+                // of the found ones: compacted in place, the copy between slots of one
+                // array was a call of memmove, 1.5 KB of flash on a Cortex-M.)
+                let found = carry;
+                carry.n = 0;
                 for k in 0..MAX_W {
-                    if k >= carry.n {
+                    if k >= found.n {
                         break;
                     }
-                    let w = carry.w[k];
+                    let w = found.w[k];
                     match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            if let Some(slot) = carry.w.get_mut(kept) {
-                                *slot = w;
-                            }
-                            kept += 1;
+                            carry.push(w);
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
-                carry.n = kept;
             }
         }
         if next == s {

@@ -2,7 +2,8 @@
 //! mps2-an500: Cortex-M7). Plans the missions of `missions.rs`, prints each t_f exactly (its
 //! IEEE-754 bits in hex, decoded by `run.sh`: the image holds no float formatting, as a flight
 //! controller would not) and the instructions it took, then the stack high-water mark, over
-//! semihosting.
+//! semihosting. The lines are put together by hand ([`Line`]), without `core::fmt`, whose
+//! machinery would take about 4 KB of the flash the planner is measured in.
 //! Built without the feature `all` (the planner's minimal-time hover planner only), it
 //! prints `disabled FEATURE` for a mission that needs a part left out.
 //!
@@ -19,7 +20,73 @@ use core::sync::atomic::{AtomicU32, Ordering};
 
 use cortex_m::peripheral::{syst::SystClkSource, SYST};
 use cortex_m_rt::{entry, exception};
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::{debug, hio};
+
+/// One line of output, put together without `core::fmt`.
+struct Line {
+    buf: [u8; 120],
+    len: usize,
+}
+
+impl Line {
+    fn new() -> Self {
+        Line {
+            buf: [0; 120],
+            len: 0,
+        }
+    }
+    fn byte(&mut self, b: u8) -> &mut Self {
+        if let Some(x) = self.buf.get_mut(self.len) {
+            *x = b;
+            self.len += 1;
+        }
+        self
+    }
+    fn str(&mut self, s: &str) -> &mut Self {
+        for &b in s.as_bytes() {
+            self.byte(b);
+        }
+        self
+    }
+    /// `v` in decimal.
+    fn dec(&mut self, v: u32) -> &mut Self {
+        let mut digits = [0u8; 10];
+        let (mut v, mut n) = (v, 0);
+        loop {
+            digits[n % 10] = b'0' + (v % 10) as u8;
+            n += 1;
+            v /= 10;
+            if v == 0 || n == 10 {
+                break;
+            }
+        }
+        for k in (0..n).rev() {
+            self.byte(digits[k % 10]);
+        }
+        self
+    }
+    /// `0x` and the 16 hex digits of `v`.
+    fn hex64(&mut self, v: u64) -> &mut Self {
+        self.str("0x");
+        for k in (0..16).rev() {
+            let d = ((v >> (4 * k)) & 0xf) as u8;
+            self.byte(if d < 10 { b'0' + d } else { b'a' + d - 10 });
+        }
+        self
+    }
+    /// Writes the line and a newline to the host, and empties it.
+    fn put(&mut self, out: &mut hio::HostStream) {
+        self.byte(b'\n');
+        let n = self.len.min(self.buf.len());
+        let _ = out.write_all(&self.buf[..n]);
+        self.len = 0;
+    }
+}
+
+/// A count in the line's `u32` (saturated).
+fn sat(v: u64) -> u32 {
+    u32::try_from(v).unwrap_or(u32::MAX)
+}
 
 /// SysTick reload: the 24-bit counter's full range.
 const RELOAD: u32 = 0x00FF_FFFF;
@@ -97,10 +164,11 @@ fn plan(m: &planner::Mission) -> Result<planner::Plan, planner::PlanError> {
 
 #[entry]
 fn main() -> ! {
-    let Some(mut cp) = cortex_m::Peripherals::take() else {
+    let (Some(mut cp), Ok(mut out)) = (cortex_m::Peripherals::take(), hio::hstdout()) else {
         debug::exit(debug::EXIT_FAILURE);
         loop {}
     };
+    let mut line = Line::new();
     cp.SYST.set_clock_source(SystClkSource::Core);
     cp.SYST.set_reload(RELOAD);
     cp.SYST.clear_current();
@@ -114,7 +182,13 @@ fn main() -> ! {
     let t0 = ticks();
     known_loop(n);
     let calib_ticks = ticks() - t0;
-    hprintln!("calibration {} instructions {} ticks", 2 * n, calib_ticks);
+    line.str("calibration ")
+        .dec(2 * n)
+        .str(" instructions ")
+        .dec(sat(calib_ticks))
+        .str(" ticks")
+        .put(&mut out);
+    let calib = calib_ticks.max(1) as f64;
 
     let mut deepest = 0;
     for i in 0..missions::COUNT {
@@ -126,35 +200,36 @@ fn main() -> ! {
         let dt = ticks() - t0;
         let stack = stack_used() - base;
         deepest = deepest.max(stack);
-        let instr = dt * u64::from(2 * n) / calib_ticks.max(1);
+        // In f64: `dt * 2 n` is an integer below 2^53 (exact), and the quotient truncates to
+        // the exact integer part (no 64-bit division routine in the image).
+        let instr = (dt as f64 * f64::from(2 * n) / calib) as u64;
+        line.str("mission ").dec(i as u32);
         match r {
-            Ok(p) => hprintln!(
-                "mission {} tf {:#018x} stack {} instructions {}",
-                i,
-                p.tf.to_bits(),
-                stack,
-                instr
-            ),
+            Ok(p) => line.str(" tf ").hex64(p.tf.to_bits()),
             Err(planner::PlanError::FeatureDisabled { feature, .. }) => {
-                hprintln!(
-                    "mission {} disabled {} stack {} instructions {}",
-                    i,
-                    feature,
-                    stack,
-                    instr
-                )
+                line.str(" disabled ").str(feature)
             }
-            Err(_) => hprintln!("mission {} error stack {} instructions {}", i, stack, instr),
-        }
+            Err(_) => line.str(" error"),
+        };
+        line.str(" stack ")
+            .dec(stack as u32)
+            .str(" instructions ")
+            .dec(sat(instr))
+            .put(&mut out);
     }
-    hprintln!("stack {} bytes (deepest plan)", deepest);
+    line.str("stack ")
+        .dec(deepest as u32)
+        .str(" bytes (deepest plan)")
+        .put(&mut out);
     debug::exit(debug::EXIT_SUCCESS);
     loop {}
 }
 
 #[panic_handler]
-fn panic(info: &core::panic::PanicInfo) -> ! {
-    hprintln!("panic: {}", info);
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    if let Ok(mut out) = hio::hstdout() {
+        let _ = out.write_all(b"panic\n");
+    }
     debug::exit(debug::EXIT_FAILURE);
     loop {}
 }

@@ -17,7 +17,7 @@ use super::roots::{cos_third_acos, max_abs, unit_roots_quadratic, unit_roots_qua
 /// Whether the target has f64 vectors for the lanes to fill (x86 SSE2, AArch64 NEON); elsewhere
 /// (Cortex-M: no f64 SIMD, soft or scalar FPU) the lanes' entry points run the scalar code, bit
 /// for bit the same answers, in a fraction of the flash.
-const SIMD: bool = cfg!(any(
+pub(crate) const SIMD: bool = cfg!(any(
     target_arch = "x86_64",
     target_arch = "x86",
     target_arch = "aarch64"

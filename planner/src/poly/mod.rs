@@ -11,6 +11,7 @@ pub mod bernstein;
 pub mod extrema;
 pub mod ladder;
 pub mod lanes;
+pub mod ops;
 pub mod roots;
 
 /// `(p, p', p'')` at `x` for a polynomial (coefficients lowest first; an array of the degree
