@@ -5,10 +5,10 @@
 #   mps2-an386  Cortex-M4F (single-precision FPU; f64 in software)
 #   mps2-an500  Cortex-M7 with its double-precision FPU (-C target-cpu=cortex-m7)
 #   minimal     the planner without its optional features (minimal time under the hover
-#               model): the other missions must be refused as disabled; text <= 64 KB on the
-#               Cortex-M7 (the target), <= 100 KB on the M4F (its f64 arithmetic is software:
-#               every operation a call; the 64 KB target is not met there)
-#   all         every feature (angles, energy, small-angle): all missions; text <= 256 KB
+#               model): the other missions must be refused as disabled; text <= 64 KB on both
+#               cores (issue 11's target)
+#   all         every feature (angles, energy, small-angle): all missions; text <= 256 KB on
+#               both cores
 # Then links the panic-never image in both configurations (its panic handler cannot be
 # linked, so it links only if no panic path is reachable from the planner) and prints the
 # table of the README's "Embed the planner": flash (text), deepest stack of a plan,
@@ -108,19 +108,18 @@ build_and_run() {
     table+=$'\n'"| $name ($board) | $config | $((text / 1024)) KB ($text B) | $stack B | $i37, $i59 | $median ($planned missions) |"
 }
 
-# Budgets: issue 11's targets (64 KB without features, 256 KB with all) where they are met (the
-# M7, with its double-precision FPU); on the M4F (f64 in software) regression guards at the
-# measured size plus ~5 %: 105 060 B and 269 172 B on main after issue 12-14's merges (open in
-# issue 11).
+# Budgets: issue 11's targets on both cores, 64 KB without features and 256 KB with all.
+# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 64 792 B
+# and 205 348 B when these budgets were set.
 KB=1024
 # Every image is built with LLVM's machine outliner (as .cargo/config.toml does for a build by
 # hand; RUSTFLAGS replaces that file's flags, so they are repeated here): repeated instruction
 # sequences, such as the moves around each software f64 operation, become shared functions.
 # It changes no value (every t_f is checked below) and takes about 10 % off the M4F's text.
 BASE="-C llvm-args=-enable-machine-outliner=always"
-build_and_run cortex-m4f mps2-an386 "$BASE" minimal $((110 * KB))
+build_and_run cortex-m4f mps2-an386 "$BASE" minimal $((64 * KB))
 build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" minimal $((64 * KB))
-build_and_run cortex-m4f mps2-an386 "$BASE" all $((280 * KB))
+build_and_run cortex-m4f mps2-an386 "$BASE" all $((256 * KB))
 build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" all $((256 * KB))
 
 for config in minimal all; do

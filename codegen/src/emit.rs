@@ -106,6 +106,16 @@ impl Graph {
         outputs: &[NodeId],
         prefix: &str,
     ) -> (Vec<TokenStream>, Vec<TokenStream>) {
+        let (lets, outs) = self.emit_tagged(outputs, prefix);
+        (lets.into_iter().map(|(_, t)| t).collect(), outs)
+    }
+
+    /// As [`Graph::emit_with_prefix`], each `let` with the index of the node it binds.
+    fn emit_tagged(
+        &self,
+        outputs: &[NodeId],
+        prefix: &str,
+    ) -> (Vec<(usize, TokenStream)>, Vec<TokenStream>) {
         let n = self.len();
         let mut uses = vec![0u32; n];
         let mut reachable = vec![false; n];
@@ -149,7 +159,7 @@ impl Graph {
                     Kind::Bool => quote!(bool),
                 };
                 let body = &e.tokens;
-                statements.push(quote!(let #name: #ty = #body;));
+                statements.push((i, quote!(let #name: #ty = #body;)));
                 exprs[i] = Some(Expr::atom(quote!(#name)));
                 bound[i] = true;
             } else {
@@ -161,6 +171,54 @@ impl Graph {
             .map(|o| exprs[o.index()].as_ref().expect("reachable").tokens.clone())
             .collect();
         (statements, outs)
+    }
+
+    /// As [`Graph::emit`], as statements only, for outputs that are assigned: `lhs = expr;`
+    /// for each `(lhs, output)` in the order given, each preceded by the `let` bindings it is
+    /// the first to need (not all bindings up front). The values are the same; what changes is
+    /// how long each bound value lives: with outputs ordered so that those sharing
+    /// subexpressions are adjacent, few values are live at once, which on a core whose f64
+    /// arithmetic is library calls saves spilling them around every call. An output that is
+    /// the constant `0.0` is left out (the caller starts from zeros).
+    pub fn emit_assignments(&self, outputs: &[(TokenStream, NodeId)]) -> Vec<TokenStream> {
+        let ids: Vec<NodeId> = outputs.iter().map(|(_, id)| *id).collect();
+        let (lets, exprs) = self.emit_tagged(&ids, "t");
+        // The `let` of each bound node.
+        let slot: std::collections::HashMap<usize, usize> =
+            lets.iter().enumerate().map(|(k, (n, _))| (*n, k)).collect();
+        let mut done = vec![false; lets.len()];
+        let mut out = Vec::new();
+        for ((lhs, id), expr) in outputs.iter().zip(&exprs) {
+            // The bound nodes this output needs, transitively, not yet emitted.
+            let mut need = Vec::new();
+            let mut stack = vec![*id];
+            let mut seen = std::collections::HashSet::new();
+            while let Some(n) = stack.pop() {
+                if !seen.insert(n) {
+                    continue;
+                }
+                if let Some(&k) = slot.get(&n.index()) {
+                    if done[k] {
+                        continue;
+                    }
+                    need.push(k);
+                }
+                stack.extend(self.operands(n));
+            }
+            need.sort_unstable();
+            for k in need {
+                done[k] = true;
+                out.push(lets[k].1.clone());
+            }
+            if self
+                .as_constant(*id)
+                .is_some_and(|c| c == 0.0 && c.is_sign_positive())
+            {
+                continue;
+            }
+            out.push(quote!(#lhs = #expr;));
+        }
+        out
     }
 
     /// Operands of a node.
@@ -175,6 +233,7 @@ impl Graph {
 
     /// `a * b + c` (either order), `a * b - c` or `c - a * b` as a call of
     /// [`Graph::call_products_through`]'s functions, when set and `a * b` is not bound.
+    /// The deepest operand is the first argument.
     fn render_product_call(
         &self,
         id: NodeId,
@@ -204,13 +263,21 @@ impl Graph {
         };
         let (mut p, mut q, c) = (get(p), get(q), get(c));
         // The deeper factor first (`a * b` is `b * a` bit for bit): where the functions are
-        // library calls, a nested call's result is then already where the first argument goes.
+        // library calls, a nested call's result is then already where the first argument
+        // goes. For the same reason, with `c` the deepest, `c + a * b` is `plus_prod(c, a, b)`
+        // and `a * b - c` is `take_from_prod(c, a, b)`.
         if q.depth > p.depth {
             std::mem::swap(&mut p, &mut q);
         }
+        let f = match f.to_string().as_str() {
+            "prod_plus" if c.depth > p.depth => quote!(plus_prod),
+            "prod_minus" if c.depth > p.depth => quote!(take_from_prod),
+            _ => f,
+        };
         let depth = p.depth.max(q.depth).max(c.depth) + 2;
         let (tp, tq, tc) = (&p.tokens, &q.tokens, &c.tokens);
-        let tokens = if f.to_string() == "minus_prod" {
+        let name = f.to_string();
+        let tokens = if matches!(name.as_str(), "minus_prod" | "plus_prod" | "take_from_prod") {
             quote!(#path::#f(#tc, #tp, #tq))
         } else {
             quote!(#path::#f(#tp, #tq, #tc))

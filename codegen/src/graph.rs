@@ -130,11 +130,14 @@ impl Graph {
     }
 
     /// Emit a product that is summed once, `a * b + c`, `c + a * b`, `a * b - c` and
-    /// `c - a * b` (with `a * b` not bound by a `let`), as a call `{path}::prod_plus(a, b, c)`,
-    /// `{path}::prod_minus(a, b, c)` or `{path}::minus_prod(c, a, b)` of functions the caller
-    /// provides, which must compute exactly that: the product rounded, then the sum rounded
-    /// (not a fused multiply-add), so the values are those of the operators. (Addition is
-    /// commutative in IEEE 754, so `c + a * b` is `prod_plus(a, b, c)` bit for bit.) Where
+    /// `c - a * b` (with `a * b` not bound by a `let`), as a call `{path}::prod_plus(a, b, c)`
+    /// or `{path}::plus_prod(c, a, b)` (both `a * b + c`), `{path}::prod_minus(a, b, c)` or
+    /// `{path}::take_from_prod(c, a, b)` (both `a * b - c`), or `{path}::minus_prod(c, a, b)`
+    /// (`c - a * b`), functions the caller provides, which must compute
+    /// exactly that: the product rounded, then the sum rounded (not a fused multiply-add), so
+    /// the values are those of the operators. (Addition and multiplication are commutative in
+    /// IEEE 754, so `c + a * b` is `prod_plus(a, b, c)` bit for bit, and `b * a` is `a * b`.)
+    /// The deepest operand is passed first. Where
     /// floating point is a library call (a core without a double-precision FPU), one call of
     /// such a function in place of two operators saves the moves of the intermediate result;
     /// elsewhere the functions are inlined and the code is the operators'.

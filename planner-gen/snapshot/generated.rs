@@ -15,107 +15,333 @@ pub mod d37 {
         goal: &FlatState,
         w: &[f64; 6],
     ) -> [[[f64; 5]; 4]; 4] {
+        let mut c = [[[0.0f64; 5]; 4]; 4];
         let t0: f64 = w[0] * w[4];
-        let t1: f64 = w[0] * (4.0f64 * start.z[1] + 2.0f64 * goal.z[1]);
-        let t2: f64 = w[1] * (w[5] * (8.0f64 * start.x[3] + 2.0f64 * goal.x[3]));
-        let t3: f64 = w[2] * (w[5] * (8.0f64 * start.y[3] + 2.0f64 * goal.y[3]));
-        let t4: f64 = w[3] * (goal.yaw[1] + 2.0f64 * start.yaw[1]);
+        c[0][0][0] = t0;
+        c[1][0][0] = t0;
+        c[2][0][0] = t0;
+        c[3][0][0] = t0;
+        let t1: f64 = w[0]
+            * crate::poly::ops::plus_prod(2.0f64 * goal.z[1], 4.0f64, start.z[1]);
+        let t2: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(2.0f64 * goal.x[3], 8.0f64, start.x[3]));
+        let t3: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(2.0f64 * goal.y[3], 8.0f64, start.y[3]));
+        let t4: f64 = w[3]
+            * crate::poly::ops::prod_plus(2.0f64, start.yaw[1], goal.yaw[1]);
         let t5: f64 = t3 + t4;
-        let t6: f64 = w[0] * (6.0f64 * goal.z[0] - 6.0f64 * start.z[0]);
-        let t7: f64 = w[1] * (w[5] * (30.0f64 * goal.x[2] - 60.0f64 * start.x[2]));
-        let t8: f64 = w[2] * (w[5] * (30.0f64 * goal.y[2] - 60.0f64 * start.y[2]));
-        let t9: f64 = w[3] * (3.0f64 * goal.yaw[0] - 3.0f64 * start.yaw[0]);
-        let t10: f64 = t8 + t9;
-        let t11: f64 = w[1] * (w[5] * (240.0f64 * start.x[1] + 180.0f64 * goal.x[1]));
-        let t12: f64 = w[2] * (w[5] * (240.0f64 * start.y[1] + 180.0f64 * goal.y[1]));
-        let t13: f64 = t12 - t11;
-        let t14: f64 = w[1] * (w[5] * (420.0f64 * goal.x[0] - 420.0f64 * start.x[0]));
-        let t15: f64 = w[2] * (w[5] * (420.0f64 * goal.y[0] - 420.0f64 * start.y[0]));
-        let t16: f64 = t15 - t14;
-        let t17: f64 = w[0] * (6.0f64 * start.z[1] + 6.0f64 * goal.z[1]);
-        let t18: f64 = w[1] * (w[5] * (60.0f64 * start.x[3] + 30.0f64 * goal.x[3]));
-        let t19: f64 = w[2] * (w[5] * (60.0f64 * start.y[3] + 30.0f64 * goal.y[3]));
-        let t20: f64 = w[3] * (3.0f64 * start.yaw[1] + 3.0f64 * goal.yaw[1]);
-        let t21: f64 = t19 + t20;
-        let t22: f64 = w[0] * (12.0f64 * goal.z[0] - 12.0f64 * start.z[0]);
-        let t23: f64 = w[1] * (w[5] * (420.0f64 * goal.x[2] - 600.0f64 * start.x[2]));
-        let t24: f64 = w[2] * (w[5] * (420.0f64 * goal.y[2] - 600.0f64 * start.y[2]));
-        let t25: f64 = w[3] * (6.0f64 * goal.yaw[0] - 6.0f64 * start.yaw[0]);
-        let t26: f64 = t24 + t25;
-        let t27: f64 = w[1] * (w[5] * (2700.0f64 * start.x[1] + 2340.0f64 * goal.x[1]));
-        let t28: f64 = w[2] * (w[5] * (2700.0f64 * start.y[1] + 2340.0f64 * goal.y[1]));
-        let t29: f64 = t28 - t27;
-        let t30: f64 = w[1] * (w[5] * (5040.0f64 * goal.x[0] - 5040.0f64 * start.x[0]));
-        let t31: f64 = w[2] * (w[5] * (5040.0f64 * goal.y[0] - 5040.0f64 * start.y[0]));
-        let t32: f64 = t31 - t30;
-        let t33: f64 = w[1] * (w[5] * (120.0f64 * start.x[3] + 90.0f64 * goal.x[3]));
-        let t34: f64 = w[2] * (w[5] * (120.0f64 * start.y[3] + 90.0f64 * goal.y[3]));
-        let t35: f64 = t34 - t33;
-        let t36: f64 = w[1] * (w[5] * (1170.0f64 * goal.x[2] - 1350.0f64 * start.x[2]));
-        let t37: f64 = w[2] * (w[5] * (1170.0f64 * goal.y[2] - 1350.0f64 * start.y[2]));
-        let t38: f64 = t37 - t36;
-        let t39: f64 = w[1] * (w[5] * (6480.0f64 * start.x[1] + 6120.0f64 * goal.x[1]));
-        let t40: f64 = w[2] * (w[5] * (6480.0f64 * start.y[1] + 6120.0f64 * goal.y[1]));
-        let t41: f64 = t40 - t39;
-        let t42: f64 = w[1]
-            * (w[5] * (12600.0f64 * goal.x[0] - 12600.0f64 * start.x[0]));
-        let t43: f64 = w[2]
-            * (w[5] * (12600.0f64 * goal.y[0] - 12600.0f64 * start.y[0]));
-        let t44: f64 = t43 - t42;
-        let t45: f64 = w[1] * (w[5] * (70.0f64 * start.x[3] + 70.0f64 * goal.x[3]));
-        let t46: f64 = w[2] * (w[5] * (70.0f64 * start.y[3] + 70.0f64 * goal.y[3]));
-        let t47: f64 = t46 - t45;
-        let t48: f64 = w[1] * (w[5] * (840.0f64 * goal.x[2] - 840.0f64 * start.x[2]));
-        let t49: f64 = w[2] * (w[5] * (840.0f64 * goal.y[2] - 840.0f64 * start.y[2]));
-        let t50: f64 = t49 - t48;
-        let t51: f64 = w[1] * (w[5] * (4200.0f64 * start.x[1] + 4200.0f64 * goal.x[1]));
-        let t52: f64 = w[2] * (w[5] * (4200.0f64 * start.y[1] + 4200.0f64 * goal.y[1]));
-        let t53: f64 = t52 - t51;
-        let t54: f64 = w[1] * (w[5] * (8400.0f64 * goal.x[0] - 8400.0f64 * start.x[0]));
-        let t55: f64 = w[2] * (w[5] * (8400.0f64 * goal.y[0] - 8400.0f64 * start.y[0]));
-        let t56: f64 = t55 - t54;
-        let t57: f64 = t11 + t12;
-        let t58: f64 = t14 + t15;
-        let t59: f64 = t27 + t28;
-        let t60: f64 = t30 + t31;
-        let t61: f64 = t33 + t34;
-        let t62: f64 = t36 + t37;
-        let t63: f64 = t39 + t40;
-        let t64: f64 = t42 + t43;
-        let t65: f64 = t45 + t46;
-        let t66: f64 = t48 + t49;
-        let t67: f64 = t51 + t52;
-        let t68: f64 = t54 + t55;
+        c[0][0][1] = -(t1 + (t5 - t2));
+        c[1][0][1] = t2 + t5 - t1;
         let t69: f64 = t4 - t3;
+        c[2][0][1] = -(t1 + (t2 + t69));
+        c[3][0][1] = t69 - t2 - t1;
+        let t6: f64 = w[0]
+            * crate::poly::ops::take_from_prod(6.0f64 * start.z[0], 6.0f64, goal.z[0]);
+        let t7: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    60.0f64 * start.x[2],
+                    30.0f64,
+                    goal.x[2],
+                ));
+        let t8: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    60.0f64 * start.y[2],
+                    30.0f64,
+                    goal.y[2],
+                ));
+        let t9: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                3.0f64 * start.yaw[0],
+                3.0f64,
+                goal.yaw[0],
+            );
+        let t10: f64 = t8 + t9;
+        c[0][0][2] = t6 + (t10 - t7);
+        c[1][0][2] = -(t7 + t10 - t6);
         let t70: f64 = t9 - t8;
+        c[2][0][2] = t6 + (t7 + t70);
+        c[3][0][2] = -(t70 - t7 - t6);
+        let t11: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    180.0f64 * goal.x[1],
+                    240.0f64,
+                    start.x[1],
+                ));
+        let t12: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    180.0f64 * goal.y[1],
+                    240.0f64,
+                    start.y[1],
+                ));
+        let t13: f64 = t12 - t11;
+        c[0][0][3] = -t13;
+        let t57: f64 = t11 + t12;
+        c[1][0][3] = t57;
+        c[2][0][3] = t13;
+        c[3][0][3] = -t57;
+        let t14: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    420.0f64 * start.x[0],
+                    420.0f64,
+                    goal.x[0],
+                ));
+        let t15: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    420.0f64 * start.y[0],
+                    420.0f64,
+                    goal.y[0],
+                ));
+        let t16: f64 = t15 - t14;
+        c[0][0][4] = t16;
+        let t58: f64 = t14 + t15;
+        c[1][0][4] = -t58;
+        c[2][0][4] = -t16;
+        c[3][0][4] = t58;
+        let t17: f64 = w[0]
+            * crate::poly::ops::plus_prod(6.0f64 * goal.z[1], 6.0f64, start.z[1]);
+        let t18: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(30.0f64 * goal.x[3], 60.0f64, start.x[3]));
+        let t19: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(30.0f64 * goal.y[3], 60.0f64, start.y[3]));
+        let t20: f64 = w[3]
+            * crate::poly::ops::plus_prod(3.0f64 * goal.yaw[1], 3.0f64, start.yaw[1]);
+        let t21: f64 = t19 + t20;
+        c[0][1][1] = t17 + (t21 - t18);
+        c[1][1][1] = -(t18 + t21 - t17);
         let t71: f64 = t20 - t19;
+        c[2][1][1] = t17 + (t18 + t71);
+        c[3][1][1] = -(t71 - t18 - t17);
+        let t22: f64 = w[0]
+            * crate::poly::ops::take_from_prod(12.0f64 * start.z[0], 12.0f64, goal.z[0]);
+        let t23: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    600.0f64 * start.x[2],
+                    420.0f64,
+                    goal.x[2],
+                ));
+        let t24: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    600.0f64 * start.y[2],
+                    420.0f64,
+                    goal.y[2],
+                ));
+        let t25: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                6.0f64 * start.yaw[0],
+                6.0f64,
+                goal.yaw[0],
+            );
+        let t26: f64 = t24 + t25;
+        c[0][1][2] = -(t22 + (t26 - t23));
+        c[1][1][2] = t23 + t26 - t22;
         let t72: f64 = t25 - t24;
-        [
-            [
-                [t0, -(t1 + (t5 - t2)), t6 + (t10 - t7), -t13, t16],
-                [0.0f64, t17 + (t21 - t18), -(t22 + (t26 - t23)), t29, -t32],
-                [0.0f64, -t35, t38, -t41, t44],
-                [0.0f64, t47, -t50, t53, -t56],
-            ],
-            [
-                [t0, t2 + t5 - t1, -(t7 + t10 - t6), t57, -t58],
-                [0.0f64, -(t18 + t21 - t17), t23 + t26 - t22, -t59, t60],
-                [0.0f64, t61, -t62, t63, -t64],
-                [0.0f64, -t65, t66, -t67, t68],
-            ],
-            [
-                [t0, -(t1 + (t2 + t69)), t6 + (t7 + t70), t13, -t16],
-                [0.0f64, t17 + (t18 + t71), -(t22 + (t23 + t72)), -t29, t32],
-                [0.0f64, t35, -t38, t41, -t44],
-                [0.0f64, -t47, t50, -t53, t56],
-            ],
-            [
-                [t0, t69 - t2 - t1, -(t70 - t7 - t6), -t57, t58],
-                [0.0f64, -(t71 - t18 - t17), t72 - t23 - t22, t59, -t60],
-                [0.0f64, -t61, t62, -t63, t64],
-                [0.0f64, t65, -t66, t67, -t68],
-            ],
-        ]
+        c[2][1][2] = -(t22 + (t23 + t72));
+        c[3][1][2] = t72 - t23 - t22;
+        let t27: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2340.0f64 * goal.x[1],
+                    2700.0f64,
+                    start.x[1],
+                ));
+        let t28: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2340.0f64 * goal.y[1],
+                    2700.0f64,
+                    start.y[1],
+                ));
+        let t29: f64 = t28 - t27;
+        c[0][1][3] = t29;
+        let t59: f64 = t27 + t28;
+        c[1][1][3] = -t59;
+        c[2][1][3] = -t29;
+        c[3][1][3] = t59;
+        let t30: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    5040.0f64 * start.x[0],
+                    5040.0f64,
+                    goal.x[0],
+                ));
+        let t31: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    5040.0f64 * start.y[0],
+                    5040.0f64,
+                    goal.y[0],
+                ));
+        let t32: f64 = t31 - t30;
+        c[0][1][4] = -t32;
+        let t60: f64 = t30 + t31;
+        c[1][1][4] = t60;
+        c[2][1][4] = t32;
+        c[3][1][4] = -t60;
+        let t33: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    90.0f64 * goal.x[3],
+                    120.0f64,
+                    start.x[3],
+                ));
+        let t34: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    90.0f64 * goal.y[3],
+                    120.0f64,
+                    start.y[3],
+                ));
+        let t35: f64 = t34 - t33;
+        c[0][2][1] = -t35;
+        let t61: f64 = t33 + t34;
+        c[1][2][1] = t61;
+        c[2][2][1] = t35;
+        c[3][2][1] = -t61;
+        let t36: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1350.0f64 * start.x[2],
+                    1170.0f64,
+                    goal.x[2],
+                ));
+        let t37: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1350.0f64 * start.y[2],
+                    1170.0f64,
+                    goal.y[2],
+                ));
+        let t38: f64 = t37 - t36;
+        c[0][2][2] = t38;
+        let t62: f64 = t36 + t37;
+        c[1][2][2] = -t62;
+        c[2][2][2] = -t38;
+        c[3][2][2] = t62;
+        let t39: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    6120.0f64 * goal.x[1],
+                    6480.0f64,
+                    start.x[1],
+                ));
+        let t40: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    6120.0f64 * goal.y[1],
+                    6480.0f64,
+                    start.y[1],
+                ));
+        let t41: f64 = t40 - t39;
+        c[0][2][3] = -t41;
+        let t63: f64 = t39 + t40;
+        c[1][2][3] = t63;
+        c[2][2][3] = t41;
+        c[3][2][3] = -t63;
+        let t42: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12600.0f64 * start.x[0],
+                    12600.0f64,
+                    goal.x[0],
+                ));
+        let t43: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12600.0f64 * start.y[0],
+                    12600.0f64,
+                    goal.y[0],
+                ));
+        let t44: f64 = t43 - t42;
+        c[0][2][4] = t44;
+        let t64: f64 = t42 + t43;
+        c[1][2][4] = -t64;
+        c[2][2][4] = -t44;
+        c[3][2][4] = t64;
+        let t45: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(70.0f64 * goal.x[3], 70.0f64, start.x[3]));
+        let t46: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(70.0f64 * goal.y[3], 70.0f64, start.y[3]));
+        let t47: f64 = t46 - t45;
+        c[0][3][1] = t47;
+        let t65: f64 = t45 + t46;
+        c[1][3][1] = -t65;
+        c[2][3][1] = -t47;
+        c[3][3][1] = t65;
+        let t48: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    840.0f64 * start.x[2],
+                    840.0f64,
+                    goal.x[2],
+                ));
+        let t49: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    840.0f64 * start.y[2],
+                    840.0f64,
+                    goal.y[2],
+                ));
+        let t50: f64 = t49 - t48;
+        c[0][3][2] = -t50;
+        let t66: f64 = t48 + t49;
+        c[1][3][2] = t66;
+        c[2][3][2] = t50;
+        c[3][3][2] = -t66;
+        let t51: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    4200.0f64 * goal.x[1],
+                    4200.0f64,
+                    start.x[1],
+                ));
+        let t52: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    4200.0f64 * goal.y[1],
+                    4200.0f64,
+                    start.y[1],
+                ));
+        let t53: f64 = t52 - t51;
+        c[0][3][3] = t53;
+        let t67: f64 = t51 + t52;
+        c[1][3][3] = -t67;
+        c[2][3][3] = -t53;
+        c[3][3][3] = t67;
+        let t54: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    8400.0f64 * start.x[0],
+                    8400.0f64,
+                    goal.x[0],
+                ));
+        let t55: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    8400.0f64 * start.y[0],
+                    8400.0f64,
+                    goal.y[0],
+                ));
+        let t56: f64 = t55 - t54;
+        c[0][3][4] = -t56;
+        let t68: f64 = t54 + t55;
+        c[1][3][4] = t68;
+        c[2][3][4] = t56;
+        c[3][3][4] = -t68;
+        c
     }
     /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
     /// coefficients (the powers that vanish identically are left out).
@@ -322,12 +548,20 @@ pub mod d37 {
                 start.z[0],
                 tf * start.z[1],
                 crate::poly::ops::minus_prod(
-                    crate::poly::ops::prod_minus(3.0f64, goal.z[0], 3.0f64 * start.z[0]),
+                    crate::poly::ops::take_from_prod(
+                        3.0f64 * start.z[0],
+                        3.0f64,
+                        goal.z[0],
+                    ),
                     crate::poly::ops::prod_plus(2.0f64, start.z[1], goal.z[1]),
                     tf,
                 ),
                 -crate::poly::ops::minus_prod(
-                    crate::poly::ops::prod_minus(2.0f64, goal.z[0], 2.0f64 * start.z[0]),
+                    crate::poly::ops::take_from_prod(
+                        2.0f64 * start.z[0],
+                        2.0f64,
+                        goal.z[0],
+                    ),
                     start.z[1] + goal.z[1],
                     tf,
                 ),
@@ -346,101 +580,101 @@ pub mod d37 {
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                5.0f64 * start.x[2],
                                 2.5f64,
                                 goal.x[2],
-                                5.0f64 * start.x[2],
                             ),
                             t3 + t4,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            15.0f64 * goal.x[1],
                             20.0f64,
                             start.x[1],
-                            15.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        35.0f64 * start.x[0],
                         35.0f64,
                         goal.x[0],
-                        35.0f64 * start.x[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                10.0f64 * start.x[2],
                                 7.0f64,
                                 goal.x[2],
-                                10.0f64 * start.x[2],
                             ),
                             start.x[3] + t5,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            39.0f64 * goal.x[1],
                             45.0f64,
                             start.x[1],
-                            39.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        84.0f64 * start.x[0],
                         84.0f64,
                         goal.x[0],
-                        84.0f64 * start.x[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.x[2],
                                 6.5f64,
                                 goal.x[2],
-                                7.5f64 * start.x[2],
                             ),
                             t3 + t5,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            34.0f64 * goal.x[1],
                             36.0f64,
                             start.x[1],
-                            34.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.x[0],
                         70.0f64,
                         goal.x[0],
-                        70.0f64 * start.x[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                2.0f64 * start.x[2],
                                 2.0f64,
                                 goal.x[2],
-                                2.0f64 * start.x[2],
                             ),
                             t1 + t4,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            10.0f64 * goal.x[1],
                             10.0f64,
                             start.x[1],
-                            10.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        20.0f64 * start.x[0],
                         20.0f64,
                         goal.x[0],
-                        20.0f64 * start.x[0],
                     ),
                 ),
                 0.0f64,
@@ -454,101 +688,101 @@ pub mod d37 {
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                5.0f64 * start.y[2],
                                 2.5f64,
                                 goal.y[2],
-                                5.0f64 * start.y[2],
                             ),
                             t7 + t8,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            15.0f64 * goal.y[1],
                             20.0f64,
                             start.y[1],
-                            15.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        35.0f64 * start.y[0],
                         35.0f64,
                         goal.y[0],
-                        35.0f64 * start.y[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                10.0f64 * start.y[2],
                                 7.0f64,
                                 goal.y[2],
-                                10.0f64 * start.y[2],
                             ),
                             start.y[3] + t9,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            39.0f64 * goal.y[1],
                             45.0f64,
                             start.y[1],
-                            39.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        84.0f64 * start.y[0],
                         84.0f64,
                         goal.y[0],
-                        84.0f64 * start.y[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.y[2],
                                 6.5f64,
                                 goal.y[2],
-                                7.5f64 * start.y[2],
                             ),
                             t7 + t9,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            34.0f64 * goal.y[1],
                             36.0f64,
                             start.y[1],
-                            34.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.y[0],
                         70.0f64,
                         goal.y[0],
-                        70.0f64 * start.y[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::minus_prod(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                2.0f64 * start.y[2],
                                 2.0f64,
                                 goal.y[2],
-                                2.0f64 * start.y[2],
                             ),
                             t6 + t8,
                             tf,
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            10.0f64 * goal.y[1],
                             10.0f64,
                             start.y[1],
-                            10.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        20.0f64 * start.y[0],
                         20.0f64,
                         goal.y[0],
-                        20.0f64 * start.y[0],
                     ),
                 ),
                 0.0f64,
@@ -558,19 +792,19 @@ pub mod d37 {
                 start.yaw[0],
                 tf * start.yaw[1],
                 crate::poly::ops::minus_prod(
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        3.0f64 * start.yaw[0],
                         3.0f64,
                         goal.yaw[0],
-                        3.0f64 * start.yaw[0],
                     ),
                     crate::poly::ops::prod_plus(2.0f64, start.yaw[1], goal.yaw[1]),
                     tf,
                 ),
                 -crate::poly::ops::minus_prod(
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        2.0f64 * start.yaw[0],
                         2.0f64,
                         goal.yaw[0],
-                        2.0f64 * start.yaw[0],
                     ),
                     start.yaw[1] + goal.yaw[1],
                     tf,
@@ -602,212 +836,568 @@ pub mod d59 {
         goal: &FlatState,
         w: &[f64; 6],
     ) -> [[[f64; 5]; 6]; 4] {
+        let mut c = [[[0.0f64; 5]; 6]; 4];
         let t0: f64 = w[0] * (w[4] + start.z[2]);
         let t1: f64 = w[1] * (w[5] * (0.5f64 * start.x[4]));
         let t2: f64 = w[2] * (w[5] * (0.5f64 * start.y[4]));
         let t3: f64 = w[3] * (0.5f64 * start.yaw[2]);
         let t4: f64 = t2 + t3;
-        let t5: f64 = w[0] * (3.0f64 * goal.z[2] - 9.0f64 * start.z[2]);
-        let t6: f64 = w[1] * (w[5] * (2.5f64 * goal.x[4] - 12.5f64 * start.x[4]));
-        let t7: f64 = w[2] * (w[5] * (2.5f64 * goal.y[4] - 12.5f64 * start.y[4]));
-        let t8: f64 = w[3] * (1.5f64 * goal.yaw[2] - 4.5f64 * start.yaw[2]);
-        let t9: f64 = t7 + t8;
-        let t10: f64 = w[0] * (36.0f64 * start.z[1] + 24.0f64 * goal.z[1]);
-        let t11: f64 = w[1] * (w[5] * (150.0f64 * start.x[3] + 60.0f64 * goal.x[3]));
-        let t12: f64 = w[2] * (w[5] * (150.0f64 * start.y[3] + 60.0f64 * goal.y[3]));
-        let t13: f64 = w[3] * (18.0f64 * start.yaw[1] + 12.0f64 * goal.yaw[1]);
-        let t14: f64 = t12 + t13;
-        let t15: f64 = w[0] * (60.0f64 * goal.z[0] - 60.0f64 * start.z[0]);
-        let t16: f64 = w[1] * (w[5] * (630.0f64 * goal.x[2] - 1050.0f64 * start.x[2]));
-        let t17: f64 = w[2] * (w[5] * (630.0f64 * goal.y[2] - 1050.0f64 * start.y[2]));
-        let t18: f64 = w[3] * (30.0f64 * goal.yaw[0] - 30.0f64 * start.yaw[0]);
-        let t19: f64 = t17 + t18;
-        let t20: f64 = w[1] * (w[5] * (4200.0f64 * start.x[1] + 3360.0f64 * goal.x[1]));
-        let t21: f64 = w[2] * (w[5] * (4200.0f64 * start.y[1] + 3360.0f64 * goal.y[1]));
-        let t22: f64 = t21 - t20;
-        let t23: f64 = w[1] * (w[5] * (7560.0f64 * goal.x[0] - 7560.0f64 * start.x[0]));
-        let t24: f64 = w[2] * (w[5] * (7560.0f64 * goal.y[0] - 7560.0f64 * start.y[0]));
-        let t25: f64 = t24 - t23;
-        let t26: f64 = w[0] * (12.0f64 * goal.z[2] - 18.0f64 * start.z[2]);
-        let t27: f64 = w[1] * (w[5] * (30.0f64 * goal.x[4] - 75.0f64 * start.x[4]));
-        let t28: f64 = w[2] * (w[5] * (30.0f64 * goal.y[4] - 75.0f64 * start.y[4]));
-        let t29: f64 = w[3] * (6.0f64 * goal.yaw[2] - 9.0f64 * start.yaw[2]);
-        let t30: f64 = t28 + t29;
-        let t31: f64 = w[0] * (96.0f64 * start.z[1] + 84.0f64 * goal.z[1]);
-        let t32: f64 = w[1] * (w[5] * (1200.0f64 * start.x[3] + 690.0f64 * goal.x[3]));
-        let t33: f64 = w[2] * (w[5] * (1200.0f64 * start.y[3] + 690.0f64 * goal.y[3]));
-        let t34: f64 = w[3] * (48.0f64 * start.yaw[1] + 42.0f64 * goal.yaw[1]);
-        let t35: f64 = t33 + t34;
-        let t36: f64 = w[0] * (180.0f64 * goal.z[0] - 180.0f64 * start.z[0]);
-        let t37: f64 = w[1] * (w[5] * (6930.0f64 * goal.x[2] - 9450.0f64 * start.x[2]));
-        let t38: f64 = w[2] * (w[5] * (6930.0f64 * goal.y[2] - 9450.0f64 * start.y[2]));
-        let t39: f64 = w[3] * (90.0f64 * goal.yaw[0] - 90.0f64 * start.yaw[0]);
-        let t40: f64 = t38 + t39;
-        let t41: f64 = w[1]
-            * (w[5] * (40320.0f64 * start.x[1] + 35280.0f64 * goal.x[1]));
-        let t42: f64 = w[2]
-            * (w[5] * (40320.0f64 * start.y[1] + 35280.0f64 * goal.y[1]));
-        let t43: f64 = t42 - t41;
-        let t44: f64 = w[1]
-            * (w[5] * (75600.0f64 * goal.x[0] - 75600.0f64 * start.x[0]));
-        let t45: f64 = w[2]
-            * (w[5] * (75600.0f64 * goal.y[0] - 75600.0f64 * start.y[0]));
-        let t46: f64 = t45 - t44;
-        let t47: f64 = w[0] * (10.0f64 * goal.z[2] - 10.0f64 * start.z[2]);
-        let t48: f64 = 175.0f64 * start.x[4];
-        let t49: f64 = w[1] * (w[5] * (105.0f64 * goal.x[4] - t48));
-        let t50: f64 = 175.0f64 * start.y[4];
-        let t51: f64 = w[2] * (w[5] * (105.0f64 * goal.y[4] - t50));
-        let t52: f64 = w[3] * (5.0f64 * goal.yaw[2] - 5.0f64 * start.yaw[2]);
-        let t53: f64 = t51 + t52;
-        let t54: f64 = w[0] * (60.0f64 * start.z[1] + 60.0f64 * goal.z[1]);
-        let t55: f64 = w[1] * (w[5] * (3150.0f64 * start.x[3] + 2310.0f64 * goal.x[3]));
-        let t56: f64 = w[2] * (w[5] * (3150.0f64 * start.y[3] + 2310.0f64 * goal.y[3]));
-        let t57: f64 = w[3] * (30.0f64 * start.yaw[1] + 30.0f64 * goal.yaw[1]);
-        let t58: f64 = t56 + t57;
-        let t59: f64 = w[0] * (120.0f64 * goal.z[0] - 120.0f64 * start.z[0]);
-        let t60: f64 = w[1]
-            * (w[5] * (22260.0f64 * goal.x[2] - 26460.0f64 * start.x[2]));
-        let t61: f64 = w[2]
-            * (w[5] * (22260.0f64 * goal.y[2] - 26460.0f64 * start.y[2]));
-        let t62: f64 = w[3] * (60.0f64 * goal.yaw[0] - 60.0f64 * start.yaw[0]);
-        let t63: f64 = t61 + t62;
-        let t64: f64 = w[1]
-            * (w[5] * (117600.0f64 * start.x[1] + 109200.0f64 * goal.x[1]));
-        let t65: f64 = w[2]
-            * (w[5] * (117600.0f64 * start.y[1] + 109200.0f64 * goal.y[1]));
-        let t66: f64 = t65 - t64;
-        let t67: f64 = w[1]
-            * (w[5] * (226800.0f64 * goal.x[0] - 226800.0f64 * start.x[0]));
-        let t68: f64 = w[2]
-            * (w[5] * (226800.0f64 * goal.y[0] - 226800.0f64 * start.y[0]));
-        let t69: f64 = t68 - t67;
-        let t70: f64 = w[1] * (w[5] * (140.0f64 * goal.x[4] - t48));
-        let t71: f64 = w[2] * (w[5] * (140.0f64 * goal.y[4] - t50));
-        let t72: f64 = t71 - t70;
-        let t73: f64 = w[1] * (w[5] * (3360.0f64 * start.x[3] + 2940.0f64 * goal.x[3]));
-        let t74: f64 = w[2] * (w[5] * (3360.0f64 * start.y[3] + 2940.0f64 * goal.y[3]));
-        let t75: f64 = t74 - t73;
-        let t76: f64 = w[1]
-            * (w[5] * (27300.0f64 * goal.x[2] - 29400.0f64 * start.x[2]));
-        let t77: f64 = w[2]
-            * (w[5] * (27300.0f64 * goal.y[2] - 29400.0f64 * start.y[2]));
-        let t78: f64 = t77 - t76;
-        let t79: f64 = w[1]
-            * (w[5] * (134400.0f64 * start.x[1] + 130200.0f64 * goal.x[1]));
-        let t80: f64 = w[2]
-            * (w[5] * (134400.0f64 * start.y[1] + 130200.0f64 * goal.y[1]));
-        let t81: f64 = t80 - t79;
-        let t82: f64 = w[1]
-            * (w[5] * (264600.0f64 * goal.x[0] - 264600.0f64 * start.x[0]));
-        let t83: f64 = w[2]
-            * (w[5] * (264600.0f64 * goal.y[0] - 264600.0f64 * start.y[0]));
-        let t84: f64 = t83 - t82;
-        let t85: f64 = w[1] * (w[5] * (63.0f64 * goal.x[4] - 63.0f64 * start.x[4]));
-        let t86: f64 = w[2] * (w[5] * (63.0f64 * goal.y[4] - 63.0f64 * start.y[4]));
-        let t87: f64 = t86 - t85;
-        let t88: f64 = w[1] * (w[5] * (1260.0f64 * start.x[3] + 1260.0f64 * goal.x[3]));
-        let t89: f64 = w[2] * (w[5] * (1260.0f64 * start.y[3] + 1260.0f64 * goal.y[3]));
-        let t90: f64 = t89 - t88;
-        let t91: f64 = w[1]
-            * (w[5] * (11340.0f64 * goal.x[2] - 11340.0f64 * start.x[2]));
-        let t92: f64 = w[2]
-            * (w[5] * (11340.0f64 * goal.y[2] - 11340.0f64 * start.y[2]));
-        let t93: f64 = t92 - t91;
-        let t94: f64 = w[1]
-            * (w[5] * (52920.0f64 * start.x[1] + 52920.0f64 * goal.x[1]));
-        let t95: f64 = w[2]
-            * (w[5] * (52920.0f64 * start.y[1] + 52920.0f64 * goal.y[1]));
-        let t96: f64 = t95 - t94;
-        let t97: f64 = w[1]
-            * (w[5] * (105840.0f64 * goal.x[0] - 105840.0f64 * start.x[0]));
-        let t98: f64 = w[2]
-            * (w[5] * (105840.0f64 * goal.y[0] - 105840.0f64 * start.y[0]));
-        let t99: f64 = t98 - t97;
-        let t100: f64 = t20 + t21;
-        let t101: f64 = t23 + t24;
-        let t102: f64 = t41 + t42;
-        let t103: f64 = t44 + t45;
-        let t104: f64 = t64 + t65;
-        let t105: f64 = t67 + t68;
-        let t106: f64 = t70 + t71;
-        let t107: f64 = t73 + t74;
-        let t108: f64 = t76 + t77;
-        let t109: f64 = t79 + t80;
-        let t110: f64 = t82 + t83;
-        let t111: f64 = t85 + t86;
-        let t112: f64 = t88 + t89;
-        let t113: f64 = t91 + t92;
-        let t114: f64 = t94 + t95;
-        let t115: f64 = t97 + t98;
+        c[0][0][0] = t0 + (t4 - t1);
+        c[1][0][0] = t0 - (t1 + t4);
         let t116: f64 = t3 - t2;
+        c[2][0][0] = t0 + (t1 + t116);
+        c[3][0][0] = t0 - (t116 - t1);
+        let t5: f64 = w[0]
+            * crate::poly::ops::take_from_prod(9.0f64 * start.z[2], 3.0f64, goal.z[2]);
+        let t6: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12.5f64 * start.x[4],
+                    2.5f64,
+                    goal.x[4],
+                ));
+        let t7: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12.5f64 * start.y[4],
+                    2.5f64,
+                    goal.y[4],
+                ));
+        let t8: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                4.5f64 * start.yaw[2],
+                1.5f64,
+                goal.yaw[2],
+            );
+        let t9: f64 = t7 + t8;
+        c[0][1][0] = t5 + (t9 - t6);
+        c[1][1][0] = -(t6 + t9 - t5);
         let t117: f64 = t8 - t7;
+        c[2][1][0] = t5 + (t6 + t117);
+        c[3][1][0] = -(t117 - t6 - t5);
+        let t10: f64 = w[0]
+            * crate::poly::ops::plus_prod(24.0f64 * goal.z[1], 36.0f64, start.z[1]);
+        let t11: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    60.0f64 * goal.x[3],
+                    150.0f64,
+                    start.x[3],
+                ));
+        let t12: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    60.0f64 * goal.y[3],
+                    150.0f64,
+                    start.y[3],
+                ));
+        let t13: f64 = w[3]
+            * crate::poly::ops::plus_prod(12.0f64 * goal.yaw[1], 18.0f64, start.yaw[1]);
+        let t14: f64 = t12 + t13;
+        c[0][1][1] = -(t10 + (t14 - t11));
+        c[1][1][1] = t11 + t14 - t10;
         let t118: f64 = t13 - t12;
+        c[2][1][1] = -(t10 + (t11 + t118));
+        c[3][1][1] = t118 - t11 - t10;
+        let t15: f64 = w[0]
+            * crate::poly::ops::take_from_prod(60.0f64 * start.z[0], 60.0f64, goal.z[0]);
+        let t16: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1050.0f64 * start.x[2],
+                    630.0f64,
+                    goal.x[2],
+                ));
+        let t17: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1050.0f64 * start.y[2],
+                    630.0f64,
+                    goal.y[2],
+                ));
+        let t18: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                30.0f64 * start.yaw[0],
+                30.0f64,
+                goal.yaw[0],
+            );
+        let t19: f64 = t17 + t18;
+        c[0][1][2] = t15 + (t19 - t16);
+        c[1][1][2] = -(t16 + t19 - t15);
         let t119: f64 = t18 - t17;
+        c[2][1][2] = t15 + (t16 + t119);
+        c[3][1][2] = -(t119 - t16 - t15);
+        let t20: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    3360.0f64 * goal.x[1],
+                    4200.0f64,
+                    start.x[1],
+                ));
+        let t21: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    3360.0f64 * goal.y[1],
+                    4200.0f64,
+                    start.y[1],
+                ));
+        let t22: f64 = t21 - t20;
+        c[0][1][3] = -t22;
+        let t100: f64 = t20 + t21;
+        c[1][1][3] = t100;
+        c[2][1][3] = t22;
+        c[3][1][3] = -t100;
+        let t23: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    7560.0f64 * start.x[0],
+                    7560.0f64,
+                    goal.x[0],
+                ));
+        let t24: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    7560.0f64 * start.y[0],
+                    7560.0f64,
+                    goal.y[0],
+                ));
+        let t25: f64 = t24 - t23;
+        c[0][1][4] = t25;
+        let t101: f64 = t23 + t24;
+        c[1][1][4] = -t101;
+        c[2][1][4] = -t25;
+        c[3][1][4] = t101;
+        let t26: f64 = w[0]
+            * crate::poly::ops::take_from_prod(18.0f64 * start.z[2], 12.0f64, goal.z[2]);
+        let t27: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75.0f64 * start.x[4],
+                    30.0f64,
+                    goal.x[4],
+                ));
+        let t28: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75.0f64 * start.y[4],
+                    30.0f64,
+                    goal.y[4],
+                ));
+        let t29: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                9.0f64 * start.yaw[2],
+                6.0f64,
+                goal.yaw[2],
+            );
+        let t30: f64 = t28 + t29;
+        c[0][2][0] = -(t26 + (t30 - t27));
+        c[1][2][0] = t27 + t30 - t26;
         let t120: f64 = t29 - t28;
+        c[2][2][0] = -(t26 + (t27 + t120));
+        c[3][2][0] = t120 - t27 - t26;
+        let t31: f64 = w[0]
+            * crate::poly::ops::plus_prod(84.0f64 * goal.z[1], 96.0f64, start.z[1]);
+        let t32: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    690.0f64 * goal.x[3],
+                    1200.0f64,
+                    start.x[3],
+                ));
+        let t33: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    690.0f64 * goal.y[3],
+                    1200.0f64,
+                    start.y[3],
+                ));
+        let t34: f64 = w[3]
+            * crate::poly::ops::plus_prod(42.0f64 * goal.yaw[1], 48.0f64, start.yaw[1]);
+        let t35: f64 = t33 + t34;
+        c[0][2][1] = t31 + (t35 - t32);
+        c[1][2][1] = -(t32 + t35 - t31);
         let t121: f64 = t34 - t33;
+        c[2][2][1] = t31 + (t32 + t121);
+        c[3][2][1] = -(t121 - t32 - t31);
+        let t36: f64 = w[0]
+            * crate::poly::ops::take_from_prod(
+                180.0f64 * start.z[0],
+                180.0f64,
+                goal.z[0],
+            );
+        let t37: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    9450.0f64 * start.x[2],
+                    6930.0f64,
+                    goal.x[2],
+                ));
+        let t38: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    9450.0f64 * start.y[2],
+                    6930.0f64,
+                    goal.y[2],
+                ));
+        let t39: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                90.0f64 * start.yaw[0],
+                90.0f64,
+                goal.yaw[0],
+            );
+        let t40: f64 = t38 + t39;
+        c[0][2][2] = -(t36 + (t40 - t37));
+        c[1][2][2] = t37 + t40 - t36;
         let t122: f64 = t39 - t38;
+        c[2][2][2] = -(t36 + (t37 + t122));
+        c[3][2][2] = t122 - t37 - t36;
+        let t41: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    35280.0f64 * goal.x[1],
+                    40320.0f64,
+                    start.x[1],
+                ));
+        let t42: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    35280.0f64 * goal.y[1],
+                    40320.0f64,
+                    start.y[1],
+                ));
+        let t43: f64 = t42 - t41;
+        c[0][2][3] = t43;
+        let t102: f64 = t41 + t42;
+        c[1][2][3] = -t102;
+        c[2][2][3] = -t43;
+        c[3][2][3] = t102;
+        let t44: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75600.0f64 * start.x[0],
+                    75600.0f64,
+                    goal.x[0],
+                ));
+        let t45: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75600.0f64 * start.y[0],
+                    75600.0f64,
+                    goal.y[0],
+                ));
+        let t46: f64 = t45 - t44;
+        c[0][2][4] = -t46;
+        let t103: f64 = t44 + t45;
+        c[1][2][4] = t103;
+        c[2][2][4] = t46;
+        c[3][2][4] = -t103;
+        let t47: f64 = w[0]
+            * crate::poly::ops::take_from_prod(10.0f64 * start.z[2], 10.0f64, goal.z[2]);
+        let t48: f64 = 175.0f64 * start.x[4];
+        let t49: f64 = w[1]
+            * (w[5] * crate::poly::ops::prod_minus(105.0f64, goal.x[4], t48));
+        let t50: f64 = 175.0f64 * start.y[4];
+        let t51: f64 = w[2]
+            * (w[5] * crate::poly::ops::prod_minus(105.0f64, goal.y[4], t50));
+        let t52: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                5.0f64 * start.yaw[2],
+                5.0f64,
+                goal.yaw[2],
+            );
+        let t53: f64 = t51 + t52;
+        c[0][3][0] = t47 + (t53 - t49);
+        c[1][3][0] = -(t49 + t53 - t47);
         let t123: f64 = t52 - t51;
+        c[2][3][0] = t47 + (t49 + t123);
+        c[3][3][0] = -(t123 - t49 - t47);
+        let t54: f64 = w[0]
+            * crate::poly::ops::plus_prod(60.0f64 * goal.z[1], 60.0f64, start.z[1]);
+        let t55: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2310.0f64 * goal.x[3],
+                    3150.0f64,
+                    start.x[3],
+                ));
+        let t56: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2310.0f64 * goal.y[3],
+                    3150.0f64,
+                    start.y[3],
+                ));
+        let t57: f64 = w[3]
+            * crate::poly::ops::plus_prod(30.0f64 * goal.yaw[1], 30.0f64, start.yaw[1]);
+        let t58: f64 = t56 + t57;
+        c[0][3][1] = -(t54 + (t58 - t55));
+        c[1][3][1] = t55 + t58 - t54;
         let t124: f64 = t57 - t56;
+        c[2][3][1] = -(t54 + (t55 + t124));
+        c[3][3][1] = t124 - t55 - t54;
+        let t59: f64 = w[0]
+            * crate::poly::ops::take_from_prod(
+                120.0f64 * start.z[0],
+                120.0f64,
+                goal.z[0],
+            );
+        let t60: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    26460.0f64 * start.x[2],
+                    22260.0f64,
+                    goal.x[2],
+                ));
+        let t61: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    26460.0f64 * start.y[2],
+                    22260.0f64,
+                    goal.y[2],
+                ));
+        let t62: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                60.0f64 * start.yaw[0],
+                60.0f64,
+                goal.yaw[0],
+            );
+        let t63: f64 = t61 + t62;
+        c[0][3][2] = t59 + (t63 - t60);
+        c[1][3][2] = -(t60 + t63 - t59);
         let t125: f64 = t62 - t61;
-        [
-            [
-                [t0 + (t4 - t1), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [t5 + (t9 - t6), -(t10 + (t14 - t11)), t15 + (t19 - t16), -t22, t25],
-                [
-                    -(t26 + (t30 - t27)),
-                    t31 + (t35 - t32),
-                    -(t36 + (t40 - t37)),
-                    t43,
-                    -t46,
-                ],
-                [t47 + (t53 - t49), -(t54 + (t58 - t55)), t59 + (t63 - t60), -t66, t69],
-                [-t72, t75, -t78, t81, -t84],
-                [t87, -t90, t93, -t96, t99],
-            ],
-            [
-                [t0 - (t1 + t4), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [-(t6 + t9 - t5), t11 + t14 - t10, -(t16 + t19 - t15), t100, -t101],
-                [t27 + t30 - t26, -(t32 + t35 - t31), t37 + t40 - t36, -t102, t103],
-                [-(t49 + t53 - t47), t55 + t58 - t54, -(t60 + t63 - t59), t104, -t105],
-                [t106, -t107, t108, -t109, t110],
-                [-t111, t112, -t113, t114, -t115],
-            ],
-            [
-                [t0 + (t1 + t116), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [t5 + (t6 + t117), -(t10 + (t11 + t118)), t15 + (t16 + t119), t22, -t25],
-                [
-                    -(t26 + (t27 + t120)),
-                    t31 + (t32 + t121),
-                    -(t36 + (t37 + t122)),
-                    -t43,
-                    t46,
-                ],
-                [
-                    t47 + (t49 + t123),
-                    -(t54 + (t55 + t124)),
-                    t59 + (t60 + t125),
-                    t66,
-                    -t69,
-                ],
-                [t72, -t75, t78, -t81, t84],
-                [-t87, t90, -t93, t96, -t99],
-            ],
-            [
-                [t0 - (t116 - t1), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [-(t117 - t6 - t5), t118 - t11 - t10, -(t119 - t16 - t15), -t100, t101],
-                [t120 - t27 - t26, -(t121 - t32 - t31), t122 - t37 - t36, t102, -t103],
-                [
-                    -(t123 - t49 - t47),
-                    t124 - t55 - t54,
-                    -(t125 - t60 - t59),
-                    -t104,
-                    t105,
-                ],
-                [-t106, t107, -t108, t109, -t110],
-                [t111, -t112, t113, -t114, t115],
-            ],
-        ]
+        c[2][3][2] = t59 + (t60 + t125);
+        c[3][3][2] = -(t125 - t60 - t59);
+        let t64: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    109200.0f64 * goal.x[1],
+                    117600.0f64,
+                    start.x[1],
+                ));
+        let t65: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    109200.0f64 * goal.y[1],
+                    117600.0f64,
+                    start.y[1],
+                ));
+        let t66: f64 = t65 - t64;
+        c[0][3][3] = -t66;
+        let t104: f64 = t64 + t65;
+        c[1][3][3] = t104;
+        c[2][3][3] = t66;
+        c[3][3][3] = -t104;
+        let t67: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    226800.0f64 * start.x[0],
+                    226800.0f64,
+                    goal.x[0],
+                ));
+        let t68: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    226800.0f64 * start.y[0],
+                    226800.0f64,
+                    goal.y[0],
+                ));
+        let t69: f64 = t68 - t67;
+        c[0][3][4] = t69;
+        let t105: f64 = t67 + t68;
+        c[1][3][4] = -t105;
+        c[2][3][4] = -t69;
+        c[3][3][4] = t105;
+        let t70: f64 = w[1]
+            * (w[5] * crate::poly::ops::prod_minus(140.0f64, goal.x[4], t48));
+        let t71: f64 = w[2]
+            * (w[5] * crate::poly::ops::prod_minus(140.0f64, goal.y[4], t50));
+        let t72: f64 = t71 - t70;
+        c[0][4][0] = -t72;
+        let t106: f64 = t70 + t71;
+        c[1][4][0] = t106;
+        c[2][4][0] = t72;
+        c[3][4][0] = -t106;
+        let t73: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2940.0f64 * goal.x[3],
+                    3360.0f64,
+                    start.x[3],
+                ));
+        let t74: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2940.0f64 * goal.y[3],
+                    3360.0f64,
+                    start.y[3],
+                ));
+        let t75: f64 = t74 - t73;
+        c[0][4][1] = t75;
+        let t107: f64 = t73 + t74;
+        c[1][4][1] = -t107;
+        c[2][4][1] = -t75;
+        c[3][4][1] = t107;
+        let t76: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    29400.0f64 * start.x[2],
+                    27300.0f64,
+                    goal.x[2],
+                ));
+        let t77: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    29400.0f64 * start.y[2],
+                    27300.0f64,
+                    goal.y[2],
+                ));
+        let t78: f64 = t77 - t76;
+        c[0][4][2] = -t78;
+        let t108: f64 = t76 + t77;
+        c[1][4][2] = t108;
+        c[2][4][2] = t78;
+        c[3][4][2] = -t108;
+        let t79: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    130200.0f64 * goal.x[1],
+                    134400.0f64,
+                    start.x[1],
+                ));
+        let t80: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    130200.0f64 * goal.y[1],
+                    134400.0f64,
+                    start.y[1],
+                ));
+        let t81: f64 = t80 - t79;
+        c[0][4][3] = t81;
+        let t109: f64 = t79 + t80;
+        c[1][4][3] = -t109;
+        c[2][4][3] = -t81;
+        c[3][4][3] = t109;
+        let t82: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    264600.0f64 * start.x[0],
+                    264600.0f64,
+                    goal.x[0],
+                ));
+        let t83: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    264600.0f64 * start.y[0],
+                    264600.0f64,
+                    goal.y[0],
+                ));
+        let t84: f64 = t83 - t82;
+        c[0][4][4] = -t84;
+        let t110: f64 = t82 + t83;
+        c[1][4][4] = t110;
+        c[2][4][4] = t84;
+        c[3][4][4] = -t110;
+        let t85: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    63.0f64 * start.x[4],
+                    63.0f64,
+                    goal.x[4],
+                ));
+        let t86: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    63.0f64 * start.y[4],
+                    63.0f64,
+                    goal.y[4],
+                ));
+        let t87: f64 = t86 - t85;
+        c[0][5][0] = t87;
+        let t111: f64 = t85 + t86;
+        c[1][5][0] = -t111;
+        c[2][5][0] = -t87;
+        c[3][5][0] = t111;
+        let t88: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    1260.0f64 * goal.x[3],
+                    1260.0f64,
+                    start.x[3],
+                ));
+        let t89: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    1260.0f64 * goal.y[3],
+                    1260.0f64,
+                    start.y[3],
+                ));
+        let t90: f64 = t89 - t88;
+        c[0][5][1] = -t90;
+        let t112: f64 = t88 + t89;
+        c[1][5][1] = t112;
+        c[2][5][1] = t90;
+        c[3][5][1] = -t112;
+        let t91: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    11340.0f64 * start.x[2],
+                    11340.0f64,
+                    goal.x[2],
+                ));
+        let t92: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    11340.0f64 * start.y[2],
+                    11340.0f64,
+                    goal.y[2],
+                ));
+        let t93: f64 = t92 - t91;
+        c[0][5][2] = t93;
+        let t113: f64 = t91 + t92;
+        c[1][5][2] = -t113;
+        c[2][5][2] = -t93;
+        c[3][5][2] = t113;
+        let t94: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    52920.0f64 * goal.x[1],
+                    52920.0f64,
+                    start.x[1],
+                ));
+        let t95: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    52920.0f64 * goal.y[1],
+                    52920.0f64,
+                    start.y[1],
+                ));
+        let t96: f64 = t95 - t94;
+        c[0][5][3] = -t96;
+        let t114: f64 = t94 + t95;
+        c[1][5][3] = t114;
+        c[2][5][3] = t96;
+        c[3][5][3] = -t114;
+        let t97: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    105840.0f64 * start.x[0],
+                    105840.0f64,
+                    goal.x[0],
+                ));
+        let t98: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    105840.0f64 * start.y[0],
+                    105840.0f64,
+                    goal.y[0],
+                ));
+        let t99: f64 = t98 - t97;
+        c[0][5][4] = t99;
+        let t115: f64 = t97 + t98;
+        c[1][5][4] = -t115;
+        c[2][5][4] = -t99;
+        c[3][5][4] = t115;
+        c
     }
     /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
     /// coefficients (the powers that vanish identically are left out).
@@ -1116,51 +1706,55 @@ pub mod d59 {
                 tf * start.z[1],
                 t0 * t1,
                 crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        t3 - t2,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            4.0f64 * goal.z[1],
                             6.0f64,
                             start.z[1],
-                            4.0f64 * goal.z[1],
                         ),
+                        t3 - t2,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        10.0f64 * start.z[0],
                         10.0f64,
                         goal.z[0],
-                        10.0f64 * start.z[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        goal.z[2] - t2,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            7.0f64 * goal.z[1],
                             8.0f64,
                             start.z[1],
-                            7.0f64 * goal.z[1],
                         ),
+                        goal.z[2] - t2,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        15.0f64 * start.z[0],
                         15.0f64,
                         goal.z[0],
-                        15.0f64 * start.z[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        t3 - t0,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            3.0f64 * goal.z[1],
                             3.0f64,
                             start.z[1],
-                            3.0f64 * goal.z[1],
                         ),
+                        t3 - t0,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(6.0f64, goal.z[0], 6.0f64 * start.z[0]),
+                    crate::poly::ops::take_from_prod(
+                        6.0f64 * start.z[0],
+                        6.0f64,
+                        goal.z[0],
+                    ),
                 ),
                 0.0f64,
                 0.0f64,
@@ -1176,162 +1770,162 @@ pub mod d59 {
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::prod_plus(2.5f64, start.x[3], goal.x[3]),
                                 t8 - t7,
                                 tf,
-                                crate::poly::ops::prod_plus(2.5f64, start.x[3], goal.x[3]),
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                17.5f64 * start.x[2],
                                 10.5f64,
                                 goal.x[2],
-                                17.5f64 * start.x[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            56.0f64 * goal.x[1],
                             70.0f64,
                             start.x[1],
-                            56.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        126.0f64 * start.x[0],
                         126.0f64,
                         goal.x[0],
-                        126.0f64 * start.x[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t10 - t9,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.8333333333333335f64 * goal.x[3],
                                     6.666666666666667f64,
                                     start.x[3],
-                                    3.8333333333333335f64 * goal.x[3],
                                 ),
+                                t10 - t9,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                52.5f64 * start.x[2],
                                 38.5f64,
                                 goal.x[2],
-                                52.5f64 * start.x[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            196.0f64 * goal.x[1],
                             224.0f64,
                             start.x[1],
-                            196.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        420.0f64 * start.x[0],
                         420.0f64,
                         goal.x[0],
-                        420.0f64 * start.x[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                crate::poly::ops::prod_minus(0.25f64, goal.x[4], t9),
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    5.5f64 * goal.x[3],
                                     7.5f64,
                                     start.x[3],
-                                    5.5f64 * goal.x[3],
                                 ),
+                                crate::poly::ops::prod_minus(0.25f64, goal.x[4], t9),
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                63.0f64 * start.x[2],
                                 53.0f64,
                                 goal.x[2],
-                                63.0f64 * start.x[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            260.0f64 * goal.x[1],
                             280.0f64,
                             start.x[1],
-                            260.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        540.0f64 * start.x[0],
                         540.0f64,
                         goal.x[0],
-                        540.0f64 * start.x[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t10 - t7,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.5f64 * goal.x[3],
                                     4.0f64,
                                     start.x[3],
-                                    3.5f64 * goal.x[3],
                                 ),
+                                t10 - t7,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                35.0f64 * start.x[2],
                                 32.5f64,
                                 goal.x[2],
-                                35.0f64 * start.x[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            155.0f64 * goal.x[1],
                             160.0f64,
                             start.x[1],
-                            155.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        315.0f64 * start.x[0],
                         315.0f64,
                         goal.x[0],
-                        315.0f64 * start.x[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t8 - t5,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    0.8333333333333334f64 * goal.x[3],
                                     0.8333333333333334f64,
                                     start.x[3],
-                                    0.8333333333333334f64 * goal.x[3],
                                 ),
+                                t8 - t5,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.x[2],
                                 7.5f64,
                                 goal.x[2],
-                                7.5f64 * start.x[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            35.0f64 * goal.x[1],
                             35.0f64,
                             start.x[1],
-                            35.0f64 * goal.x[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.x[0],
                         70.0f64,
                         goal.x[0],
-                        70.0f64 * start.x[0],
                     ),
                 ),
             ],
@@ -1344,162 +1938,162 @@ pub mod d59 {
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::prod_plus(2.5f64, start.y[3], goal.y[3]),
                                 t13 - t12,
                                 tf,
-                                crate::poly::ops::prod_plus(2.5f64, start.y[3], goal.y[3]),
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                17.5f64 * start.y[2],
                                 10.5f64,
                                 goal.y[2],
-                                17.5f64 * start.y[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            56.0f64 * goal.y[1],
                             70.0f64,
                             start.y[1],
-                            56.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        126.0f64 * start.y[0],
                         126.0f64,
                         goal.y[0],
-                        126.0f64 * start.y[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t15 - t14,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.8333333333333335f64 * goal.y[3],
                                     6.666666666666667f64,
                                     start.y[3],
-                                    3.8333333333333335f64 * goal.y[3],
                                 ),
+                                t15 - t14,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                52.5f64 * start.y[2],
                                 38.5f64,
                                 goal.y[2],
-                                52.5f64 * start.y[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            196.0f64 * goal.y[1],
                             224.0f64,
                             start.y[1],
-                            196.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        420.0f64 * start.y[0],
                         420.0f64,
                         goal.y[0],
-                        420.0f64 * start.y[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                crate::poly::ops::prod_minus(0.25f64, goal.y[4], t14),
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    5.5f64 * goal.y[3],
                                     7.5f64,
                                     start.y[3],
-                                    5.5f64 * goal.y[3],
                                 ),
+                                crate::poly::ops::prod_minus(0.25f64, goal.y[4], t14),
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                63.0f64 * start.y[2],
                                 53.0f64,
                                 goal.y[2],
-                                63.0f64 * start.y[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            260.0f64 * goal.y[1],
                             280.0f64,
                             start.y[1],
-                            260.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        540.0f64 * start.y[0],
                         540.0f64,
                         goal.y[0],
-                        540.0f64 * start.y[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t15 - t12,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.5f64 * goal.y[3],
                                     4.0f64,
                                     start.y[3],
-                                    3.5f64 * goal.y[3],
                                 ),
+                                t15 - t12,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                35.0f64 * start.y[2],
                                 32.5f64,
                                 goal.y[2],
-                                35.0f64 * start.y[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            155.0f64 * goal.y[1],
                             160.0f64,
                             start.y[1],
-                            155.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        315.0f64 * start.y[0],
                         315.0f64,
                         goal.y[0],
-                        315.0f64 * start.y[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
                     crate::poly::ops::prod_minus(
                         crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_minus(
-                                t13 - t11,
-                                tf,
-                                crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    0.8333333333333334f64 * goal.y[3],
                                     0.8333333333333334f64,
                                     start.y[3],
-                                    0.8333333333333334f64 * goal.y[3],
                                 ),
+                                t13 - t11,
+                                tf,
                             ),
                             tf,
-                            crate::poly::ops::prod_minus(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.y[2],
                                 7.5f64,
                                 goal.y[2],
-                                7.5f64 * start.y[2],
                             ),
                         ),
                         tf,
-                        crate::poly::ops::prod_plus(
+                        crate::poly::ops::plus_prod(
+                            35.0f64 * goal.y[1],
                             35.0f64,
                             start.y[1],
-                            35.0f64 * goal.y[1],
                         ),
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.y[0],
                         70.0f64,
                         goal.y[0],
-                        70.0f64 * start.y[0],
                     ),
                 ),
             ],
@@ -1508,54 +2102,54 @@ pub mod d59 {
                 tf * start.yaw[1],
                 t1 * t16,
                 crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        t18 - t17,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            4.0f64 * goal.yaw[1],
                             6.0f64,
                             start.yaw[1],
-                            4.0f64 * goal.yaw[1],
                         ),
+                        t18 - t17,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        10.0f64 * start.yaw[0],
                         10.0f64,
                         goal.yaw[0],
-                        10.0f64 * start.yaw[0],
                     ),
                 ),
                 -crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        goal.yaw[2] - t17,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            7.0f64 * goal.yaw[1],
                             8.0f64,
                             start.yaw[1],
-                            7.0f64 * goal.yaw[1],
                         ),
+                        goal.yaw[2] - t17,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        15.0f64 * start.yaw[0],
                         15.0f64,
                         goal.yaw[0],
-                        15.0f64 * start.yaw[0],
                     ),
                 ),
                 crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_minus(
-                        t18 - t16,
-                        tf,
-                        crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            3.0f64 * goal.yaw[1],
                             3.0f64,
                             start.yaw[1],
-                            3.0f64 * goal.yaw[1],
                         ),
+                        t18 - t16,
+                        tf,
                     ),
                     tf,
-                    crate::poly::ops::prod_minus(
+                    crate::poly::ops::take_from_prod(
+                        6.0f64 * start.yaw[0],
                         6.0f64,
                         goal.yaw[0],
-                        6.0f64 * start.yaw[0],
                     ),
                 ),
                 0.0f64,

@@ -1,11 +1,12 @@
 //! Emission of one degree pair's kernel: the prepared thrust coefficients, their evaluation
 //! at one `s = 1/t_f`, the flat outputs' coefficients, and the extrema.
 
-use codegen::{Graph, Poly, Var};
+use codegen::{NodeId, Poly, Var};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use crate::emit::{array_literal, inputs, lower, sparse_horner};
+use crate::lit;
 use crate::model::{collect_tau_s, powers_in_range, thrusts, Pair, Syms};
 
 /// The symbolic thrust coefficients `c[i][j][p]` of `pair`.
@@ -23,7 +24,7 @@ pub fn thrust_coefficients(sy: &Syms, pair: Pair) -> Vec<Vec<[Poly; 5]>> {
 /// `pub fn thrust_coeffs(start, goal, w) -> [[[f64; 5]; NT]; 4]`.
 fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
     let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
-    let mut g = Graph::new();
+    let mut g = crate::emit::graph();
     let mut vars: Vec<Var> = sy.w.to_vec();
     for a in 0..4 {
         vars.extend(sy.start[a].iter().copied());
@@ -33,15 +34,24 @@ fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStrea
     // Horner in the weights first: every coefficient is a weight times a linear form.
     let horner: Vec<Var> = sy.w.to_vec();
     let mut outs = Vec::new();
-    for ci in c {
-        for cj in ci {
-            for cp in cj {
-                outs.push(lower(&mut g, cp, &map, &horner));
+    for (i, ci) in c.iter().enumerate() {
+        for (j, cj) in ci.iter().enumerate() {
+            for (p, cp) in cj.iter().enumerate() {
+                outs.push(((j, p, i), lower(&mut g, cp, &map, &horner)));
             }
         }
     }
-    let (stmts, exprs) = g.emit(&outs);
-    let body = array_literal(&exprs, &[4, pair.nt(), 5]);
+    // Assigned by the power of `tau` and `s`, the four rotors together: they share the terms of
+    // a coefficient, which then live only while it is assigned.
+    outs.sort_by_key(|&(k, _)| k);
+    let assign: Vec<(TokenStream, NodeId)> = outs
+        .iter()
+        .map(|&((j, p, i), id)| {
+            let (i, j, p) = (lit(i), lit(j), lit(p));
+            (quote!(c[#i][#j][#p]), id)
+        })
+        .collect();
+    let stmts = g.emit_assignments(&assign);
     let doc = format!(
         " The prepared thrust coefficients of degrees {}: `c[i][j][p]` multiplies `tau^j s^p`\n in rotor `i`'s normalised thrust (23) under the hover inputs (28), `s = 1/t_f`.\n `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, g, 1/g]` (7).",
         pair.name()
@@ -49,8 +59,9 @@ fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStrea
     quote! {
         #[doc = #doc]
         pub fn thrust_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> [[[f64; 5]; #nt]; 4] {
+            let mut c = [[[0.0f64; 5]; #nt]; 4];
             #(#stmts)*
-            #body
+            c
         }
     }
 }

@@ -19,9 +19,9 @@ use crate::error::{Constraint, PlanError, Side};
 use crate::features::ANGLES;
 use crate::kernel::{fill, AngleCoeffs, Coeffs, DegreePair, ThrustCoeffs, NS};
 use crate::plan::{Binding, Plan};
-use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
 use crate::poly::lanes::{four, l, L, SIMD};
+use crate::poly::{eval2, value};
 use crate::search::{
     self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
     MAX_W, REFUTE, TIGHTEN,
@@ -185,7 +185,8 @@ fn angle_witness<K: DegreePair>(
 }
 
 /// `sign * sum_j c[j][p] tau^j` for every power `p` of `s`, and `sum_j |c[j][p]| tau^j`.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn in_s<C: Coeffs<[f64; NS]>>(c: &C, tau: f64, sign: f64) -> ([f64; NS], [f64; NS]) {
     // Row by row (Horner in `tau`), every power of `s` at once: the same operations per `p`.
     let mut acc = [0.0; NS];
@@ -263,7 +264,7 @@ fn grid_extremes<C: Coeffs<f64>>(c: &C) -> ((f64, f64), (f64, f64)) {
     let (mut hi, mut lo) = ((0.0, f64::NEG_INFINITY), (0.0, f64::INFINITY));
     for k in 0..=8 {
         let x = k as f64 / 8.0;
-        let v = eval2(c, x).0;
+        let v = value(c, x);
         if v > hi.1 {
             hi = (x, v);
         }
@@ -586,19 +587,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
                     tau,
                 };
                 let (q, _) = f.quartic(&w);
-                // q(s) ~ q[base] s^base + |lead| s^top: root estimate, 0 if q[base] > 0.
-                let lead = libm::fabs(val);
-                let est = if q[base] < 0.0 {
-                    let r = -q[base] / lead;
-                    match top - base {
-                        1 => r,
-                        2 => libm::sqrt(r),
-                        3 => libm::cbrt(r),
-                        _ => libm::sqrt(libm::sqrt(r)),
-                    }
-                } else {
-                    0.0
-                };
+                let est = root_estimate(&q, base, top, val);
                 if let Some(c) = cands.get_mut(n) {
                     *c = (w, q, est, top);
                     n += 1;
@@ -610,37 +599,63 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
             // grid: treated as no motion.
             return Start::NoMotion;
         }
-        let mut best = 0;
-        for k in 1..n.min(MAX_W) {
-            if cands[k].2 < cands[best].2 {
-                best = k;
-            }
-        }
-        let (_, q, _, top) = cands[best];
-        let s0 = match asymptotic_root(&q, top) {
-            Some(s0) => s0,
-            None => {
-                // Cauchy's bound on the roots (the leading coefficient was not positive or
-                // the certificate failed to rounding): the largest root below it.
-                let lc = libm::fabs(q.get(top).copied().unwrap_or(f64::NAN));
-                let mut b: f64 = 0.0;
-                for &qp in q.iter().take(top) {
-                    b = b.max(libm::fabs(qp / lc));
-                }
-                match nearest_root(&q, 1.0 + b, 0.0) {
-                    Some(s0) => s0,
-                    None => return Start::Infeasible,
-                }
-            }
-        };
-        let mut carry = Carry::empty(NO_WITNESS);
-        for (k, c) in cands.iter().enumerate().take(n) {
-            if k == best || horner(&c.1, s0) > 0.0 {
-                carry.push(c.0);
-            }
-        }
-        Start::At(s0, carry)
+        start_from(&cands, n)
     }
+}
+
+/// The smallest root of the witness `q` (coefficient `val` of its power `top` above `base`) as
+/// estimated from its two dominant terms, `q(s) ~ q[base] s^base + |val| s^top`; 0 if
+/// `q[base] > 0`. (Not generic over the degree pair: one copy in flash.)
+fn root_estimate(q: &[f64; NS], base: usize, top: usize, val: f64) -> f64 {
+    let lead = libm::fabs(val);
+    let qb = q.get(base).copied().unwrap_or(0.0);
+    if qb < 0.0 {
+        let r = -qb / lead;
+        match top - base {
+            1 => r,
+            2 => libm::sqrt(r),
+            3 => libm::cbrt(r),
+            _ => libm::sqrt(libm::sqrt(r)),
+        }
+    } else {
+        0.0
+    }
+}
+
+/// The start from the candidate witnesses `cands[..n]` (witness, quartic, root estimate, top
+/// power): the one with the smallest estimate certifies `(root, inf)`; the others that still
+/// fail there are carried. (Not generic over the degree pair: one copy in flash.)
+fn start_from(cands: &[(Witness, [f64; NS], f64, usize); MAX_W], n: usize) -> Start<Witness> {
+    let mut best = 0;
+    for k in 1..n.min(MAX_W) {
+        if cands[k].2 < cands[best].2 {
+            best = k;
+        }
+    }
+    let (_, q, _, top) = cands[best];
+    let s0 = match asymptotic_root(&q, top) {
+        Some(s0) => s0,
+        None => {
+            // Cauchy's bound on the roots (the leading coefficient was not positive or
+            // the certificate failed to rounding): the largest root below it.
+            let lc = libm::fabs(q.get(top).copied().unwrap_or(f64::NAN));
+            let mut b: f64 = 0.0;
+            for &qp in q.iter().take(top) {
+                b = b.max(libm::fabs(qp / lc));
+            }
+            match nearest_root(&q, 1.0 + b, 0.0) {
+                Some(s0) => s0,
+                None => return Start::Infeasible,
+            }
+        }
+    };
+    let mut carry = Carry::empty(NO_WITNESS);
+    for (k, c) in cands.iter().enumerate().take(n) {
+        if k == best || horner(&c.1, s0) > 0.0 {
+            carry.push(c.0);
+        }
+    }
+    Start::At(s0, carry)
 }
 
 /// The largest feasible `s` in `[lo, hi]`, walking down from `hi` (`at`: the extrema there).

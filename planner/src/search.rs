@@ -281,7 +281,8 @@ pub const MAX_ITER: usize = 64;
 pub const REFUTE: f64 = 1e-13;
 
 /// `q(x)` by Horner.
-#[inline]
+#[cfg_attr(not(soft_f64), inline)]
+#[cfg_attr(soft_f64, inline(never))]
 pub(crate) fn horner(q: &[f64; NS], x: f64) -> f64 {
     (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
 }

@@ -28,7 +28,8 @@ fn horner3(p: &[f64; 4], x: f64) -> f64 {
 }
 
 /// Keep the larger of `(v, x)` and `(best, at)`.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn upd_max(best: (f64, f64), v: f64, x: f64) -> (f64, f64) {
     if v > best.0 {
         (v, x)
@@ -38,7 +39,8 @@ fn upd_max(best: (f64, f64), v: f64, x: f64) -> (f64, f64) {
 }
 
 /// Keep the smaller.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn upd_min(best: (f64, f64), v: f64, x: f64) -> (f64, f64) {
     if v < best.0 {
         (v, x)

@@ -16,7 +16,8 @@ pub mod roots;
 
 /// `(p, p', p'')` at `x` for a polynomial (coefficients lowest first; an array of the degree
 /// pair's size).
-#[inline]
+#[cfg_attr(not(soft_f64), inline)]
+#[cfg_attr(soft_f64, inline(never))]
 pub(crate) fn eval2<C: AsRef<[f64]>>(c: &C, x: f64) -> (f64, f64, f64) {
     let (mut p, mut d, mut dd) = (0.0, 0.0, 0.0);
     for &cj in c.as_ref().iter().rev() {
@@ -25,6 +26,16 @@ pub(crate) fn eval2<C: AsRef<[f64]>>(c: &C, x: f64) -> (f64, f64, f64) {
         p = p * x + cj;
     }
     (p, d, dd)
+}
+
+/// `p(x)`: the value part of [`eval2`] (the same operations, so the same bits).
+#[inline]
+pub(crate) fn value<C: AsRef<[f64]>>(c: &C, x: f64) -> f64 {
+    let mut p = 0.0;
+    for &cj in c.as_ref().iter().rev() {
+        p = p * x + cj;
+    }
+    p
 }
 
 #[cfg(test)]

@@ -32,8 +32,16 @@ op!(
     prod_plus(a, b, c) a * b + c
 );
 op!(
+    /// `c + a * b` (`prod_plus` with the sum's operand first).
+    plus_prod(c, a, b) a * b + c
+);
+op!(
     /// `a * b - c`.
     prod_minus(a, b, c) a * b - c
+);
+op!(
+    /// `a * b - c` (`prod_minus` with the difference's operand first).
+    take_from_prod(c, a, b) a * b - c
 );
 op!(
     /// `c - a * b`.

@@ -25,7 +25,8 @@ pub(super) fn max_abs(m: f64, x: f64) -> f64 {
 }
 
 /// Clamp to [0, 1]; NaN goes to 0.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn clamp01(v: f64) -> f64 {
     if v >= 1.0 {
         1.0
@@ -38,7 +39,8 @@ fn clamp01(v: f64) -> f64 {
 
 /// Real root(s) of `b2 x^2 + b1 x + b0` by the cancellation-free formula; a complex pair
 /// gives its real part twice. Requires `b2 != 0`.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
     let disc = b1 * b1 - 4.0 * b2 * b0;
     if disc >= 0.0 {
@@ -107,7 +109,8 @@ pub(super) fn cos_third_acos(x: f64) -> f64 {
                                 + u * (0.00365411956618189 + u * -0.0006260453227772546)))))))
 }
 
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn newton_cubic(a: f64, b: f64, c: f64, m: f64) -> f64 {
     let f = ((m + a) * m + b) * m + c;
     let d = (3.0 * m + 2.0 * a) * m + b;
@@ -258,7 +261,8 @@ pub fn unit_roots_quadratic(a: &[f64; 3]) -> [f64; 2] {
 }
 
 /// [`polish_unit`] for a quadratic.
-#[inline(always)]
+#[cfg_attr(not(soft_f64), inline(always))]
+#[cfg_attr(soft_f64, inline(never))]
 fn polish_unit2(n: &[f64; 3], x: f64) -> f64 {
     let mut x = clamp01(x);
     for _ in 0..2 {
