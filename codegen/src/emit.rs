@@ -178,8 +178,8 @@ impl Graph {
     /// the first to need (not all bindings up front). The values are the same; what changes is
     /// how long each bound value lives: with outputs ordered so that those sharing
     /// subexpressions are adjacent, few values are live at once, which on a core whose f64
-    /// arithmetic is library calls saves spilling them around every call. An output that is
-    /// the constant `0.0` is left out (the caller starts from zeros).
+    /// arithmetic is library calls saves spilling them around every call; and the outputs can
+    /// go straight into the caller's memory (`&mut` places), with no temporary array.
     pub fn emit_assignments(&self, outputs: &[(TokenStream, NodeId)]) -> Vec<TokenStream> {
         let ids: Vec<NodeId> = outputs.iter().map(|(_, id)| *id).collect();
         let (lets, exprs) = self.emit_tagged(&ids, "t");
@@ -209,12 +209,6 @@ impl Graph {
             for k in need {
                 done[k] = true;
                 out.push(lets[k].1.clone());
-            }
-            if self
-                .as_constant(*id)
-                .is_some_and(|c| c == 0.0 && c.is_sign_positive())
-            {
-                continue;
             }
             out.push(quote!(#lhs = #expr;));
         }

@@ -105,10 +105,16 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 #sa::sa_pieces(c, s)
             }
             #[inline]
-            fn sa_at(c: &#sa::SaCoeffs, s: f64, w: &[f64; 6]) -> (crate::kernel::SaPieces<Self>, [[f64; #np]; 4], [[f64; #nn]; 4]) {
-                let pc = #sa::sa_pieces(c, s);
-                let (p, n) = #sa::sa_at(&pc, s, w);
-                (pc, p, n)
+            fn sa_at(
+                c: &#sa::SaCoeffs,
+                s: f64,
+                w: &[f64; 6],
+                pc: &mut crate::kernel::SaPieces<Self>,
+                p: &mut [[f64; #np]; 4],
+                n: &mut [[f64; #nn]; 4],
+            ) {
+                *pc = #sa::sa_pieces(c, s);
+                #sa::sa_at(pc, s, w, p, n);
             }
             #[inline]
             fn sa_witness(c: &#sa::SaCoeffs, tau: f64, w: &[f64; 6]) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {

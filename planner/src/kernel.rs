@@ -134,12 +134,16 @@ pub trait DegreePair {
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> Self::SaCoeffs;
     /// The pieces in `tau` at `s`.
     fn sa_pieces(c: &Self::SaCoeffs, s: f64) -> SaPieces<Self>;
-    /// The pieces, `P_i` and `N_i` in `tau` at `s`.
+    /// The pieces, `P_i` and `N_i` in `tau` at `s`, into `pc`, `p` and `n` (in place: 1.3 KB
+    /// under 5/9, no temporary on the stack).
     fn sa_at(
         c: &Self::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> (SaPieces<Self>, [Self::SaP; 4], [Self::SaN; 4]);
+        pc: &mut SaPieces<Self>,
+        p: &mut [Self::SaP; 4],
+        n: &mut [Self::SaN; 4],
+    );
     /// `P_i(tau, s)`, `D(tau, s)^3` and `D(tau, s)` in `s` at `tau`.
     fn sa_witness(
         c: &Self::SaCoeffs,

@@ -83,6 +83,11 @@ pub(crate) trait Constraints {
     type At;
     /// The family evaluated at `s`.
     fn at(&self, s: f64) -> Self::At;
+    /// `*at = self.at(s)`, which a family may do in place (no temporary `At` on the stack).
+    #[inline]
+    fn move_to(&self, at: &mut Self::At, s: f64) {
+        *at = self.at(s);
+    }
     /// A precondition that fails at `s` (under (5): `D > 0`), and where it takes the walk;
     /// the carried witnesses wait. `None`: it holds.
     fn singular(&self, _at: &mut Self::At, _s: f64, _end: f64) -> Option<Step> {
@@ -157,7 +162,8 @@ pub(crate) enum Walk {
 
 /// The certified walk from `from` towards `end` (either direction; see the module). `at`
 /// holds the family evaluated at the last `s` visited (at the answer, when one is found).
-#[inline]
+/// Out of line: its frame is not on the stack while the start is found.
+#[inline(never)]
 pub(crate) fn walk<C: Constraints>(
     c: &C,
     from: f64,
@@ -179,7 +185,7 @@ pub(crate) fn walk<C: Constraints>(
                 next = r;
             }
         };
-        *at = c.at(s);
+        c.move_to(at, s);
         if let Some(step) = c.singular(at, s, end) {
             match step {
                 Step::To(r) => take(r),

@@ -431,7 +431,19 @@ pub(crate) struct At<K: DegreePair> {
     pub n: [K::SaN; 4],
 }
 
+impl<K: DegreePair> At<K> {
+    /// All zero.
+    const ZERO: Self = At {
+        pc: SaPieces::ZERO,
+        rev: SaPieces::ZERO,
+        p: [K::SaP::ZERO; 4],
+        n: [K::SaN::ZERO; 4],
+    };
+}
+
 /// The prepared constraints of `m` under (5) (its ends checked: [`check_ends`]).
+// Out of line (as `push`): its temporaries are not in the search's frame.
+#[inline(never)]
 pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
     let (lower, upper) = thrust_bounds::bounds(m);
     let w = weights(m);
@@ -448,14 +460,18 @@ pub(crate) fn prepare_checked<K: DegreePair>(m: &Mission) -> Prepared<K> {
     }
 }
 
+#[inline(never)]
 fn at_s<K: DegreePair>(p: &Prepared<K>, s: f64) -> At<K> {
-    let (pc, pp, n) = K::sa_at(&p.c, s, &p.w);
-    At {
-        pc,
-        rev: K::sa_pieces(&p.rev, s),
-        p: pp,
-        n,
-    }
+    let mut a = At::ZERO;
+    at_s_into(p, s, &mut a);
+    a
+}
+
+/// [`at_s`] into `a`.
+#[inline(never)]
+fn at_s_into<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>) {
+    K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p, &mut a.n);
+    a.rev = K::sa_pieces(&p.rev, s);
 }
 
 /// Smallest `D` over tau in [0, 1] and where.
@@ -597,6 +613,7 @@ fn polish<K: DegreePair>(
 type WitnessPolys = ([[f64; NW]; 4], [f64; ND3], [f64; ND1]);
 
 /// `(P_i(tau, .), D(tau, .)^3, D(tau, .))` in `s`.
+#[inline(never)]
 fn witness_polys<K: DegreePair>(p: &Prepared<K>, tau: f64) -> WitnessPolys {
     K::sa_witness(&p.c, tau, &p.w)
 }
@@ -610,24 +627,26 @@ fn witness_polys<K: DegreePair>(p: &Prepared<K>, tau: f64) -> WitnessPolys {
 /// the candidate with the smallest bound overall gets its largest root isolated
 /// (any one certifies `(root, inf)`). Every other thrust candidate that still
 /// fails at `s_0` is handed to the sweep's first step.
-// `k` indexes a candidate in every grid row.
+///
+/// The grid holds each point's `P_i`, `D^3` and `D` only; a candidate's witness
+/// polynomial is formed from them where it is used ([`start_candidate`], a few
+/// operations, the same bits each time), not held for every point at once: a
+/// fraction of the stack (the deepest frame of a model-(5) plan, 8 KB on a Cortex-M).
 #[allow(clippy::needless_range_loop)]
 #[inline(never)]
 fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
-    // Every grid point's candidates and `D^3`; per candidate the grid point with
-    // the smallest root bound.
-    let mut d3s = [[0.0; 7]; START_GRID];
-    let grid: [[[f64; NW]; 9]; START_GRID] = core::array::from_fn(|g| {
-        let (pw, d3, d1) = witness_polys(p, start_tau(g));
-        d3s[g] = d3;
-        start_candidates((p.d_min, p.lower, &p.upper), &pw, &d3, &d1)
-    });
+    let bounds = (p.d_min, p.lower, &p.upper);
+    let mut grid = [([[0.0; NW]; 4], [0.0; ND3], [0.0; ND1]); START_GRID];
+    for (g, polys) in grid.iter_mut().enumerate() {
+        *polys = witness_polys(p, start_tau(g));
+    }
+    // Per candidate the grid point with the smallest root bound.
     let mut best = [(f64::INFINITY, 0usize); 9];
-    for (g, cands) in grid.iter().enumerate() {
-        for (k, q) in cands.iter().enumerate() {
-            if let Some(l) = asymptotic_log_bound(q) {
-                if l < best[k].0 {
-                    best[k] = (l, g);
+    for (g, polys) in grid.iter().enumerate() {
+        for (k, b) in best.iter_mut().enumerate() {
+            if let Some(l) = asymptotic_log_bound(&start_candidate(bounds, polys, k)) {
+                if l < b.0 {
+                    *b = (l, g);
                 }
             }
         }
@@ -644,9 +663,9 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
         if !(l < f64::INFINITY) {
             return None;
         }
-        let q = grid.get(g0).and_then(|row| row.get(first))?;
-        match bound_from_log(q, l) {
-            Some(b) => break (largest_root_below(q, b), first),
+        let q = start_candidate(bounds, grid.get(g0)?, first);
+        match bound_from_log(&q, l) {
+            Some(b) => break (largest_root_below(&q, b), first),
             None => best[first].0 = f64::INFINITY,
         }
     };
@@ -658,33 +677,36 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
         tau: 0.0,
     };
     let mut carry = [none; 8];
-    let mut qs = [[0.0; NW]; 8];
+    // Each carried witness's candidate and grid point.
+    let mut at = [(0usize, 0usize); 8];
     let mut n = 0;
     for k in 1..9 {
         let mut top = (0.0, 0usize);
-        for g in 0..START_GRID {
-            let d3 = horner_s7(&d3s[g], s0);
-            let q = horner_s(&grid[g][k], s0);
+        for (g, polys) in grid.iter().enumerate() {
+            let d3 = horner_s7(&polys.1, s0);
+            let q = horner_s(&start_candidate(bounds, polys, k), s0);
             if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
                 top = (q / d3, g);
             }
         }
         // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
-        if let (true, Some(c), Some(qn)) = (top.0 > 0.0, carry.get_mut(n), qs.get_mut(n)) {
+        if let (true, Some(c), Some(kg)) = (top.0 > 0.0, carry.get_mut(n), at.get_mut(n)) {
             *c = Witness {
                 rotor: (k - 1) / 2,
                 upper: k % 2 == 0,
                 tau: start_tau(top.1),
             };
-            *qn = grid[top.1][k];
+            *kg = (k, top.1);
             n += 1;
         }
     }
     // The carried witnesses come with their grid polynomials, positive at s0: they
     // certify the first step as they are (refined from the next step on).
     let mut s1 = s0;
-    for q in qs.iter().take(n) {
-        s1 = s1.min(largest_root_below(q, s0));
+    for &(k, g) in at.iter().take(n) {
+        if let Some(polys) = grid.get(g) {
+            s1 = s1.min(largest_root_below(&start_candidate(bounds, polys, k), s0));
+        }
     }
     if s1 >= s0 {
         s1 = s0 * (1.0 - 1e-15);
@@ -736,25 +758,21 @@ fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
     (x, v)
 }
 
-/// The witnesses of the D bound and of every thrust bound at one tau.
+/// The witness of candidate `k` at one tau: 0 the `D` bound, `1 + 2 i` rotor `i`'s lower
+/// bound, `2 + 2 i` its upper bound (zero where it is left out).
 #[inline(always)]
-fn start_candidates(
+fn start_candidate(
     (d_min, lower, upper): (f64, f64, &[f64; 4]),
-    pw: &[[f64; NW]; 4],
-    d3: &[f64; ND3],
-    d1: &[f64; ND1],
-) -> [[f64; NW]; 9] {
-    let mut cands = [[0.0; NW]; 9];
-    cands[0] = d_witness(d1, d_min);
-    for i in 0..4 {
-        cands[1 + 2 * i] = thrust_witness(&pw[i], d3, lower + TIGHTEN, -1.0);
-        cands[2 + 2 * i] = if upper[i].is_finite() {
-            thrust_witness(&pw[i], d3, upper[i] - TIGHTEN, 1.0)
-        } else {
-            [0.0; NW]
-        };
+    (pw, d3, d1): &WitnessPolys,
+    k: usize,
+) -> [f64; NW] {
+    let i = (k.saturating_sub(1) / 2) & 3;
+    match k {
+        0 => d_witness(d1, d_min),
+        k if k % 2 == 1 => thrust_witness(&pw[i], d3, lower + TIGHTEN, -1.0),
+        _ if upper[i].is_finite() => thrust_witness(&pw[i], d3, upper[i] - TIGHTEN, 1.0),
+        _ => [0.0; NW],
     }
-    cands
 }
 
 /// True if no thrust depends on `s` (start and goal at rest at the same point).
@@ -788,14 +806,8 @@ struct AtS<K: DegreePair> {
 impl<K: DegreePair> AtS<K> {
     /// Nothing evaluated yet.
     fn empty() -> Self {
-        let a = At {
-            pc: SaPieces::ZERO,
-            rev: SaPieces::ZERO,
-            p: [K::SaP::ZERO; 4],
-            n: [K::SaN::ZERO; 4],
-        };
         AtS {
-            a,
+            a: At::ZERO,
             cached: None,
             ext: None,
         }
@@ -822,6 +834,13 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
             cached: None,
             ext: None,
         }
+    }
+
+    /// In place: an `AtS` is 1.8 KB, and the walk's frame is a model-(5) plan's deepest.
+    fn move_to(&self, at: &mut AtS<K>, s: f64) {
+        at_s_into(self.0, s, &mut at.a);
+        at.cached = None;
+        at.ext = None;
     }
 
     /// `D` too small at its minimum: the quadratic `D_MIN - D(tau*, s)` steps.
@@ -919,17 +938,15 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 /// Secant steps on the worst slack towards `-FINAL_GUARD`, each `s` taken only if
 /// the exact check keeps every bound by `FINAL_GUARD / 2` there and `D` its
 /// minimum; not where `D` is small (the extrema's values are less accurate there).
-fn push<K: DegreePair>(
-    p: &Prepared<K>,
-    s: f64,
-    a: At<K>,
-    ext: [Extremum; 4],
-) -> (f64, At<K>, [Extremum; 4]) {
+/// `a` and `ext` are those at `s` on entry, and at the returned `s` on return (in place: an
+/// `At` is 1.3 KB of stack).
+#[inline(never)]
+fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extremum; 4]) -> f64 {
     let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
-    if d_is_small(p, &a) {
-        return (s, a, ext);
+    if d_is_small(p, a) {
+        return s;
     }
-    let (constraint, v, tau) = worst(p.lower, &p.upper, &ext);
+    let (constraint, v, tau) = worst(p.lower, &p.upper, ext);
     // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
     // where the margin costs less than `PUSH_GAIN` of `s`.
     if let Constraint::Thrust { rotor, side } = constraint {
@@ -937,25 +954,31 @@ fn push<K: DegreePair>(
         let sign = if side == Side::Upper { 1.0 } else { -1.0 };
         let s1 = s * (1.0 + PUSH_PROBE);
         let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
-        let t0 = thrusts_at(p, &a, s, tau)[i];
+        let t0 = thrusts_at(p, a, s, tau)[i];
         let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
         let rate = sign * (t1 - t0) / (s1 - s);
         if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
-            return (s, a, ext);
+            return s;
         }
     }
     let (mut s0, mut v0) = (s, v);
-    let mut best = (s, a, ext);
+    let mut best = s;
     let mut s1 = s * (1.0 + PUSH_PROBE);
-    for _ in 0..PUSH_STEPS {
-        let a1 = at_s(p, s1);
+    // One `At` besides `a` (the candidate's, swapped in when it is the best so far).
+    let mut a1 = at_s(p, s1);
+    for k in 0..PUSH_STEPS {
+        if k > 0 {
+            at_s_into(p, s1, &mut a1);
+        }
         if d_is_small(p, &a1) {
             break;
         }
         let e1 = extrema(p, &a1, s1);
         let v1 = slack(&e1);
-        if v1 <= -0.5 * FINAL_GUARD && s1 > best.0 {
-            best = (s1, a1, e1);
+        if v1 <= -0.5 * FINAL_GUARD && s1 > best {
+            best = s1;
+            core::mem::swap(a, &mut a1);
+            *ext = e1;
         }
         if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
             break;
@@ -983,7 +1006,9 @@ fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan,
     Ok(assemble_at(m, p, s, &a, &ext))
 }
 
-/// The plan at `s` from everything computed there (`D > 0` checked).
+/// The plan at `s` from everything computed there (`D > 0` checked). Out of line: its
+/// temporaries are not in the search's frame.
+#[inline(never)]
 fn assemble_at<K: DegreePair>(
     m: &Mission,
     p: &Prepared<K>,
@@ -1034,24 +1059,26 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     let mut last = AtS::empty();
     match largest(&Family(&p), s_min, &mut last) {
         Largest::Found(s) => {
-            let ext = match last.ext {
+            let mut ext = match last.ext {
                 Some(ext) => ext,
                 None => extrema(&p, &last.a, s),
             };
-            let (s, a, ext) = push(&p, s, last.a, ext);
-            Ok(assemble_at(m, &p, s, &a, &ext))
+            let s = push(&p, s, &mut last.a, &mut ext);
+            Ok(assemble_at(m, &p, s, &last.a, &ext))
         }
         Largest::NoMotion => Err(PlanError::NoMotion),
         Largest::Infeasible => {
-            let a = at_s(&p, s_min);
-            let (dm, _) = d_min(&a);
+            // (Into `last`, done with: a second `At` would be 1.3 KB more of this frame.)
+            at_s_into(&p, s_min, &mut last.a);
+            let a = &last.a;
+            let (dm, _) = d_min(a);
             if !(dm > 0.0) {
                 return Err(PlanError::CollectiveThrustNotPositive {
                     tf: m.horizon,
                     value: dm,
                 });
             }
-            let ext = extrema(&p, &a, s_min);
+            let ext = extrema(&p, a, s_min);
             let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
             Err(PlanError::NoFeasibleTime {
                 horizon: m.horizon,

@@ -236,18 +236,36 @@ pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
             n_out.push(g.sub(a.c[j], b3));
         }
     }
-    let all: Vec<NodeId> = p_out.iter().chain(&n_out).copied().collect();
-    let (stmts, exprs) = g.emit(&all);
-    let pe = array_literal(&exprs[..4 * np], &[4, np]);
-    let ne = array_literal(&exprs[4 * np..], &[4, nn]);
+    // Assigned into the caller's arrays (no temporary: they are 1 KB under 5/9), each binding
+    // just before its first use.
+    let mut assign: Vec<(TokenStream, NodeId)> = Vec::new();
+    for i in 0..4 {
+        for j in 0..np {
+            let (il, jl) = (lit(i), lit(j));
+            assign.push((quote!(p[#il][#jl]), p_out[i * np + j]));
+        }
+    }
+    for i in 0..4 {
+        for j in 0..nn {
+            let (il, jl) = (lit(i), lit(j));
+            assign.push((quote!(n[#il][#jl]), n_out[i * nn + j]));
+        }
+    }
+    let stmts = g.emit_assignments(&assign);
     let (npl, nnl) = (lit(np), lit(nn));
     quote! {
-        /// `P_i` and `N_i` in tau (lowest power first) at one `s`: `T_i = P_i / D^3` and
-        /// `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived symbolically by
-        /// planner-gen (`small_angle::Atoms`). `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
-        pub fn sa_at(pc: &SaPieces, s: f64, w: &[f64; 6]) -> ([[f64; #npl]; 4], [[f64; #nnl]; 4]) {
+        /// `P_i` and `N_i` in tau (lowest power first) at one `s`, into `p` and `n`:
+        /// `T_i = P_i / D^3` and `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived
+        /// symbolically by planner-gen (`small_angle::Atoms`).
+        /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
+        pub fn sa_at(
+            pc: &SaPieces,
+            s: f64,
+            w: &[f64; 6],
+            p: &mut [[f64; #npl]; 4],
+            n: &mut [[f64; #nnl]; 4],
+        ) {
             #(#stmts)*
-            (#pe, #ne)
         }
     }
 }

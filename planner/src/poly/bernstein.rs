@@ -199,23 +199,25 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
             out.push(mid);
         }
         let level = c.level + 1;
-        let right = Cell {
-            b: r,
-            lo: mid,
-            hi: c.hi,
-            level,
-        };
-        let left = Cell {
-            b: l,
-            lo: c.lo,
-            hi: mid,
-            level,
-        };
-        for half in [right, left] {
-            if let Some(slot) = stack.get_mut(len) {
-                *slot = half;
-                len += 1;
-            }
+        // The right half waits, the left one is next (each written into its slot: no copies
+        // of the cells on the stack besides the stack itself).
+        if let Some(slot) = stack.get_mut(len) {
+            *slot = Cell {
+                b: r,
+                lo: mid,
+                hi: c.hi,
+                level,
+            };
+            len += 1;
+        }
+        if let Some(slot) = stack.get_mut(len) {
+            *slot = Cell {
+                b: l,
+                lo: c.lo,
+                hi: mid,
+                level,
+            };
+            len += 1;
         }
     }
     out
