@@ -9,6 +9,7 @@
 #               cores (issue 11's target)
 #   all         every feature (angles, energy, small-angle): all missions; text <= 256 KB on
 #               both cores
+# (opt-level "s", LTO, and LLVM's machine outliner: BASE below.)
 # Then links the panic-never image in both configurations (its panic handler cannot be
 # linked, so it links only if no panic path is reachable from the planner) and prints the
 # table of the README's "Embed the planner": flash (text), deepest stack of a plan,
@@ -109,8 +110,9 @@ build_and_run() {
 }
 
 # Budgets: issue 11's targets on both cores, 64 KB without features and 256 KB with all.
-# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 64 792 B
-# and 205 348 B when these budgets were set.
+# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 64 968 B
+# (568 B to spare) and 203 708 B on flash2's last measurement. Stack (printed, not a budget):
+# 8 KB is the goal; model (5) needs 10.7 KB (M4F), every other plan <= 7.9 KB.
 KB=1024
 # Every image is built with LLVM's machine outliner (as .cargo/config.toml does for a build by
 # hand; RUSTFLAGS replaces that file's flags, so they are repeated here): repeated instruction
