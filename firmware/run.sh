@@ -110,9 +110,10 @@ build_and_run() {
 }
 
 # Budgets: issue 11's targets on both cores, 64 KB without features and 256 KB with all.
-# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 64 968 B
-# (568 B to spare) and 203 708 B on flash2's last measurement. Stack (printed, not a budget):
-# 8 KB is the goal; model (5) needs 10.7 KB (M4F), every other plan <= 7.9 KB.
+# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 65 016 B
+# (520 B to spare) and 203 524 B when these budgets were set. Stack (printed, not a budget):
+# the goal is 8 KB; model (5) needs 8 588 B on the M4F (8 016 B on the M7), every other plan
+# at most 7 720 B.
 KB=1024
 # Every image is built with LLVM's machine outliner (as .cargo/config.toml does for a build by
 # hand; RUSTFLAGS replaces that file's flags, so they are repeated here): repeated instruction

@@ -136,7 +136,19 @@ pub(crate) enum Largest {
 /// certifies everything above its answer infeasible.
 #[inline]
 pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64, at: &mut C::At) -> Largest {
-    match c.start() {
+    largest_from(c, c.start(), s_min, at)
+}
+
+/// [`largest`] from the family's start, found by the caller (so that its frame and the
+/// walk's need not be on the stack at once).
+#[inline]
+pub(crate) fn largest_from<C: Constraints>(
+    c: &C,
+    start: Start<C::Witness>,
+    s_min: f64,
+    at: &mut C::At,
+) -> Largest {
+    match start {
         Start::NoMotion => Largest::NoMotion,
         Start::Infeasible => Largest::Infeasible,
         Start::Unresolved => Largest::Budget(f64::INFINITY),

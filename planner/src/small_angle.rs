@@ -64,7 +64,7 @@ use crate::kernel::{weights, Coeffs, DegreePair, SaPieces, ND1, ND3, NW};
 use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
-use crate::search::{largest, Carry, Constraints, Largest, Start, Step, REFUTE};
+use crate::search::{largest_from, Carry, Constraints, Largest, Start, Step, REFUTE};
 use crate::thrust::nominal_thrusts;
 use crate::{FlatSample, FlatState, Model, Vehicle};
 
@@ -775,7 +775,9 @@ fn start_candidate(
     }
 }
 
-/// True if no thrust depends on `s` (start and goal at rest at the same point).
+/// True if no thrust depends on `s` (start and goal at rest at the same point). Out of line:
+/// its three sets of witness polynomials are not in the caller's frame.
+#[inline(never)]
 fn no_motion<K: DegreePair>(p: &Prepared<K>) -> bool {
     let (pw, d3, _) = witness_polys(p, 0.5);
     let (pa, _, _) = witness_polys(p, 0.25);
@@ -947,15 +949,18 @@ fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extrem
         return s;
     }
     let (constraint, v, tau) = worst(p.lower, &p.upper, ext);
+    // One `At` besides `a`: the probe's pieces, then each candidate's (swapped in when it is
+    // the best so far).
+    let mut a1 = At::ZERO;
     // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
     // where the margin costs less than `PUSH_GAIN` of `s`.
     if let Constraint::Thrust { rotor, side } = constraint {
         let i = usize::from(rotor & 3);
         let sign = if side == Side::Upper { 1.0 } else { -1.0 };
         let s1 = s * (1.0 + PUSH_PROBE);
-        let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
+        (a1.pc, a1.rev) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
         let t0 = thrusts_at(p, a, s, tau)[i];
-        let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
+        let t1 = thrusts_from_pieces(p, &a1.pc, &a1.rev, s1, tau)[i];
         let rate = sign * (t1 - t0) / (s1 - s);
         if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
             return s;
@@ -964,12 +969,8 @@ fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extrem
     let (mut s0, mut v0) = (s, v);
     let mut best = s;
     let mut s1 = s * (1.0 + PUSH_PROBE);
-    // One `At` besides `a` (the candidate's, swapped in when it is the best so far).
-    let mut a1 = at_s(p, s1);
-    for k in 0..PUSH_STEPS {
-        if k > 0 {
-            at_s_into(p, s1, &mut a1);
-        }
+    for _ in 0..PUSH_STEPS {
+        at_s_into(p, s1, &mut a1);
         if d_is_small(p, &a1) {
             break;
         }
@@ -1004,6 +1005,18 @@ fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan,
     }
     let ext = extrema(p, &a, s);
     Ok(assemble_at(m, p, s, &a, &ext))
+}
+
+/// `Ok(assemble_at(..))` in a frame of its own (the plan is built there, not in the walk's).
+#[inline(never)]
+fn plan_at<K: DegreePair>(
+    m: &Mission,
+    p: &Prepared<K>,
+    s: f64,
+    a: &At<K>,
+    ext: &[Extremum; 4],
+) -> Result<Plan, PlanError> {
+    Ok(assemble_at(m, p, s, a, ext))
 }
 
 /// The plan at `s` from everything computed there (`D > 0` checked). Out of line: its
@@ -1055,21 +1068,34 @@ fn assemble_at<K: DegreePair>(
 pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     check_ends(m)?;
     let p = prepare_checked::<K>(m);
+    // The start here, the walk in a frame of its own: the start's grid and the walk's `At`
+    // are not on the stack at once.
+    let start = Family(&p).start();
+    walk_from(m, &p, start)
+}
+
+/// The walk from the start, the final push and the plan (or the error).
+#[inline(never)]
+fn walk_from<K: DegreePair>(
+    m: &Mission,
+    p: &Prepared<K>,
+    start: Start<Witness>,
+) -> Result<Plan, PlanError> {
     let s_min = 1.0 / m.horizon;
     let mut last = AtS::empty();
-    match largest(&Family(&p), s_min, &mut last) {
+    match largest_from(&Family(p), start, s_min, &mut last) {
         Largest::Found(s) => {
             let mut ext = match last.ext {
                 Some(ext) => ext,
-                None => extrema(&p, &last.a, s),
+                None => extrema(p, &last.a, s),
             };
-            let s = push(&p, s, &mut last.a, &mut ext);
-            Ok(assemble_at(m, &p, s, &last.a, &ext))
+            let s = push(p, s, &mut last.a, &mut ext);
+            plan_at(m, p, s, &last.a, &ext)
         }
         Largest::NoMotion => Err(PlanError::NoMotion),
         Largest::Infeasible => {
             // (Into `last`, done with: a second `At` would be 1.3 KB more of this frame.)
-            at_s_into(&p, s_min, &mut last.a);
+            at_s_into(p, s_min, &mut last.a);
             let a = &last.a;
             let (dm, _) = d_min(a);
             if !(dm > 0.0) {
@@ -1078,7 +1104,7 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
                     value: dm,
                 });
             }
-            let ext = extrema(&p, a, s_min);
+            let ext = extrema(p, a, s_min);
             let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
             Err(PlanError::NoFeasibleTime {
                 horizon: m.horizon,

@@ -178,34 +178,36 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
     let mut stack = [whole; DEPTH + 1];
     let mut len = 1usize;
     for _ in 0..CELLS {
-        let Some(c) = len.checked_sub(1).and_then(|i| stack.get(i).copied()) else {
+        // The cell on top, read in place (not copied out: the stack is the frame's bulk).
+        let Some(c) = len.checked_sub(1).and_then(|i| stack.get(i)) else {
             break;
         };
+        let (lo, hi, at_depth) = (c.lo, c.hi, c.level);
         len -= 1;
         let (v, pos) = variations(&c.b);
         if v == 0 {
             continue;
         }
-        if v == 1 || c.level == DEPTH {
-            out.push(solve(a, &c.b, c.lo, c.hi, pos));
-            if v > 1 && c.hi > out.unresolved_hi {
-                out.unresolved_hi = c.hi;
+        if v == 1 || at_depth == DEPTH {
+            out.push(solve(a, &c.b, lo, hi, pos));
+            if v > 1 && hi > out.unresolved_hi {
+                out.unresolved_hi = hi;
             }
             continue;
         }
         let (l, r) = split(&c.b);
-        let mid = 0.5 * (c.lo + c.hi);
+        let mid = 0.5 * (lo + hi);
         if l.last().is_some_and(|&x| x == 0.0) {
             out.push(mid);
         }
-        let level = c.level + 1;
+        let level = at_depth + 1;
         // The right half waits, the left one is next (each written into its slot: no copies
         // of the cells on the stack besides the stack itself).
         if let Some(slot) = stack.get_mut(len) {
             *slot = Cell {
                 b: r,
                 lo: mid,
-                hi: c.hi,
+                hi,
                 level,
             };
             len += 1;
@@ -213,7 +215,7 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
         if let Some(slot) = stack.get_mut(len) {
             *slot = Cell {
                 b: l,
-                lo: c.lo,
+                lo,
                 hi: mid,
                 level,
             };
