@@ -5,10 +5,11 @@
 #   mps2-an386  Cortex-M4F (single-precision FPU; f64 in software)
 #   mps2-an500  Cortex-M7 with its double-precision FPU (-C target-cpu=cortex-m7)
 #   minimal     the planner without its optional features (minimal time under the hover
-#               model): the other missions must be refused as disabled; text <= 64 KB on the
-#               Cortex-M7 (the target), <= 100 KB on the M4F (its f64 arithmetic is software:
-#               every operation a call; the 64 KB target is not met there)
-#   all         every feature (angles, energy, small-angle): all missions; text <= 256 KB
+#               model): the other missions must be refused as disabled; text <= 64 KB on both
+#               cores (issue 11's target)
+#   all         every feature (angles, energy, small-angle): all missions; text <= 256 KB on
+#               both cores
+# (opt-level "s", LTO, and LLVM's machine outliner: BASE below.)
 # Then links the panic-never image in both configurations (its panic handler cannot be
 # linked, so it links only if no panic path is reachable from the planner) and prints the
 # table of the README's "Embed the planner": flash (text), deepest stack of a plan,
@@ -108,21 +109,27 @@ build_and_run() {
     table+=$'\n'"| $name ($board) | $config | $((text / 1024)) KB ($text B) | $stack B | $i37, $i59 | $median ($planned missions) |"
 }
 
-# Budgets: issue 11's targets (64 KB without features, 256 KB with all) where they are met (the
-# M7, with its double-precision FPU); on the M4F (f64 in software) regression guards at the
-# measured size plus ~5 %: 105 060 B and 269 172 B on main after issue 12-14's merges (open in
-# issue 11).
+# Budgets: issue 11's targets on both cores, 64 KB without features and 256 KB with all.
+# The Cortex-M4F (f64 in software, every operation a library call) is the tight one: 65 016 B
+# (520 B to spare) and 203 524 B when these budgets were set. Stack (printed, not a budget):
+# the goal is 8 KB; model (5) needs 8 588 B on the M4F (8 016 B on the M7), every other plan
+# at most 7 720 B.
 KB=1024
-build_and_run cortex-m4f mps2-an386 "" minimal $((110 * KB))
-build_and_run cortex-m7 mps2-an500 "-C target-cpu=cortex-m7" minimal $((64 * KB))
-build_and_run cortex-m4f mps2-an386 "" all $((280 * KB))
-build_and_run cortex-m7 mps2-an500 "-C target-cpu=cortex-m7" all $((256 * KB))
+# Every image is built with LLVM's machine outliner (as .cargo/config.toml does for a build by
+# hand; RUSTFLAGS replaces that file's flags, so they are repeated here): repeated instruction
+# sequences, such as the moves around each software f64 operation, become shared functions.
+# It changes no value (every t_f is checked below) and takes about 10 % off the M4F's text.
+BASE="-C llvm-args=-enable-machine-outliner=always"
+build_and_run cortex-m4f mps2-an386 "$BASE" minimal $((64 * KB))
+build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" minimal $((64 * KB))
+build_and_run cortex-m4f mps2-an386 "$BASE" all $((256 * KB))
+build_and_run cortex-m7 mps2-an500 "$BASE -C target-cpu=cortex-m7" all $((256 * KB))
 
 for config in minimal all; do
     echo "== panic-never image, $config"
     features=()
     [ "$config" = all ] && features=(--features all)
-    if CARGO_TARGET_DIR=target/cortex-m4f cargo build --release -q -p quadplan-firmware \
+    if RUSTFLAGS="$BASE" CARGO_TARGET_DIR=target/cortex-m4f cargo build --release -q -p quadplan-firmware \
         --bin panic_never --target "$TARGET" "${features[@]}" 2> "$out/panic_never-$config.txt"; then
         timeout 600 qemu-system-arm -machine mps2-an386 -nographic -monitor none \
             -semihosting-config enable=on,target=native \

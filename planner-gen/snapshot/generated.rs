@@ -15,139 +15,529 @@ pub mod d37 {
         goal: &FlatState,
         w: &[f64; 6],
     ) -> [[[f64; 5]; 4]; 4] {
+        let mut c = [[[0.0f64; 5]; 4]; 4];
         let t0: f64 = w[0] * w[4];
-        let t1: f64 = w[0] * (4.0f64 * start.z[1] + 2.0f64 * goal.z[1]);
-        let t2: f64 = w[1] * (w[5] * (8.0f64 * start.x[3] + 2.0f64 * goal.x[3]));
-        let t3: f64 = w[2] * (w[5] * (8.0f64 * start.y[3] + 2.0f64 * goal.y[3]));
-        let t4: f64 = w[3] * (goal.yaw[1] + 2.0f64 * start.yaw[1]);
+        c[0][0][0] = t0;
+        c[1][0][0] = t0;
+        c[2][0][0] = t0;
+        c[3][0][0] = t0;
+        let t1: f64 = w[0]
+            * crate::poly::ops::plus_prod(2.0f64 * goal.z[1], 4.0f64, start.z[1]);
+        let t2: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(2.0f64 * goal.x[3], 8.0f64, start.x[3]));
+        let t3: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(2.0f64 * goal.y[3], 8.0f64, start.y[3]));
+        let t4: f64 = w[3]
+            * crate::poly::ops::prod_plus(2.0f64, start.yaw[1], goal.yaw[1]);
         let t5: f64 = t3 + t4;
-        let t6: f64 = w[0] * (6.0f64 * goal.z[0] - 6.0f64 * start.z[0]);
-        let t7: f64 = w[1] * (w[5] * (30.0f64 * goal.x[2] - 60.0f64 * start.x[2]));
-        let t8: f64 = w[2] * (w[5] * (30.0f64 * goal.y[2] - 60.0f64 * start.y[2]));
-        let t9: f64 = w[3] * (3.0f64 * goal.yaw[0] - 3.0f64 * start.yaw[0]);
-        let t10: f64 = t8 + t9;
-        let t11: f64 = w[1] * (w[5] * (240.0f64 * start.x[1] + 180.0f64 * goal.x[1]));
-        let t12: f64 = w[2] * (w[5] * (240.0f64 * start.y[1] + 180.0f64 * goal.y[1]));
-        let t13: f64 = t12 - t11;
-        let t14: f64 = w[1] * (w[5] * (420.0f64 * goal.x[0] - 420.0f64 * start.x[0]));
-        let t15: f64 = w[2] * (w[5] * (420.0f64 * goal.y[0] - 420.0f64 * start.y[0]));
-        let t16: f64 = t15 - t14;
-        let t17: f64 = w[0] * (6.0f64 * start.z[1] + 6.0f64 * goal.z[1]);
-        let t18: f64 = w[1] * (w[5] * (60.0f64 * start.x[3] + 30.0f64 * goal.x[3]));
-        let t19: f64 = w[2] * (w[5] * (60.0f64 * start.y[3] + 30.0f64 * goal.y[3]));
-        let t20: f64 = w[3] * (3.0f64 * start.yaw[1] + 3.0f64 * goal.yaw[1]);
-        let t21: f64 = t19 + t20;
-        let t22: f64 = w[0] * (12.0f64 * goal.z[0] - 12.0f64 * start.z[0]);
-        let t23: f64 = w[1] * (w[5] * (420.0f64 * goal.x[2] - 600.0f64 * start.x[2]));
-        let t24: f64 = w[2] * (w[5] * (420.0f64 * goal.y[2] - 600.0f64 * start.y[2]));
-        let t25: f64 = w[3] * (6.0f64 * goal.yaw[0] - 6.0f64 * start.yaw[0]);
-        let t26: f64 = t24 + t25;
-        let t27: f64 = w[1] * (w[5] * (2700.0f64 * start.x[1] + 2340.0f64 * goal.x[1]));
-        let t28: f64 = w[2] * (w[5] * (2700.0f64 * start.y[1] + 2340.0f64 * goal.y[1]));
-        let t29: f64 = t28 - t27;
-        let t30: f64 = w[1] * (w[5] * (5040.0f64 * goal.x[0] - 5040.0f64 * start.x[0]));
-        let t31: f64 = w[2] * (w[5] * (5040.0f64 * goal.y[0] - 5040.0f64 * start.y[0]));
-        let t32: f64 = t31 - t30;
-        let t33: f64 = w[1] * (w[5] * (120.0f64 * start.x[3] + 90.0f64 * goal.x[3]));
-        let t34: f64 = w[2] * (w[5] * (120.0f64 * start.y[3] + 90.0f64 * goal.y[3]));
-        let t35: f64 = t34 - t33;
-        let t36: f64 = w[1] * (w[5] * (1170.0f64 * goal.x[2] - 1350.0f64 * start.x[2]));
-        let t37: f64 = w[2] * (w[5] * (1170.0f64 * goal.y[2] - 1350.0f64 * start.y[2]));
-        let t38: f64 = t37 - t36;
-        let t39: f64 = w[1] * (w[5] * (6480.0f64 * start.x[1] + 6120.0f64 * goal.x[1]));
-        let t40: f64 = w[2] * (w[5] * (6480.0f64 * start.y[1] + 6120.0f64 * goal.y[1]));
-        let t41: f64 = t40 - t39;
-        let t42: f64 = w[1]
-            * (w[5] * (12600.0f64 * goal.x[0] - 12600.0f64 * start.x[0]));
-        let t43: f64 = w[2]
-            * (w[5] * (12600.0f64 * goal.y[0] - 12600.0f64 * start.y[0]));
-        let t44: f64 = t43 - t42;
-        let t45: f64 = w[1] * (w[5] * (70.0f64 * start.x[3] + 70.0f64 * goal.x[3]));
-        let t46: f64 = w[2] * (w[5] * (70.0f64 * start.y[3] + 70.0f64 * goal.y[3]));
-        let t47: f64 = t46 - t45;
-        let t48: f64 = w[1] * (w[5] * (840.0f64 * goal.x[2] - 840.0f64 * start.x[2]));
-        let t49: f64 = w[2] * (w[5] * (840.0f64 * goal.y[2] - 840.0f64 * start.y[2]));
-        let t50: f64 = t49 - t48;
-        let t51: f64 = w[1] * (w[5] * (4200.0f64 * start.x[1] + 4200.0f64 * goal.x[1]));
-        let t52: f64 = w[2] * (w[5] * (4200.0f64 * start.y[1] + 4200.0f64 * goal.y[1]));
-        let t53: f64 = t52 - t51;
-        let t54: f64 = w[1] * (w[5] * (8400.0f64 * goal.x[0] - 8400.0f64 * start.x[0]));
-        let t55: f64 = w[2] * (w[5] * (8400.0f64 * goal.y[0] - 8400.0f64 * start.y[0]));
-        let t56: f64 = t55 - t54;
-        let t57: f64 = t11 + t12;
-        let t58: f64 = t14 + t15;
-        let t59: f64 = t27 + t28;
-        let t60: f64 = t30 + t31;
-        let t61: f64 = t33 + t34;
-        let t62: f64 = t36 + t37;
-        let t63: f64 = t39 + t40;
-        let t64: f64 = t42 + t43;
-        let t65: f64 = t45 + t46;
-        let t66: f64 = t48 + t49;
-        let t67: f64 = t51 + t52;
-        let t68: f64 = t54 + t55;
+        c[0][0][1] = -(t1 + (t5 - t2));
+        c[1][0][1] = t2 + t5 - t1;
         let t69: f64 = t4 - t3;
+        c[2][0][1] = -(t1 + (t2 + t69));
+        c[3][0][1] = t69 - t2 - t1;
+        let t6: f64 = w[0]
+            * crate::poly::ops::take_from_prod(6.0f64 * start.z[0], 6.0f64, goal.z[0]);
+        let t7: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    60.0f64 * start.x[2],
+                    30.0f64,
+                    goal.x[2],
+                ));
+        let t8: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    60.0f64 * start.y[2],
+                    30.0f64,
+                    goal.y[2],
+                ));
+        let t9: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                3.0f64 * start.yaw[0],
+                3.0f64,
+                goal.yaw[0],
+            );
+        let t10: f64 = t8 + t9;
+        c[0][0][2] = t6 + (t10 - t7);
+        c[1][0][2] = -(t7 + t10 - t6);
         let t70: f64 = t9 - t8;
+        c[2][0][2] = t6 + (t7 + t70);
+        c[3][0][2] = -(t70 - t7 - t6);
+        let t11: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    180.0f64 * goal.x[1],
+                    240.0f64,
+                    start.x[1],
+                ));
+        let t12: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    180.0f64 * goal.y[1],
+                    240.0f64,
+                    start.y[1],
+                ));
+        let t13: f64 = t12 - t11;
+        c[0][0][3] = -t13;
+        let t57: f64 = t11 + t12;
+        c[1][0][3] = t57;
+        c[2][0][3] = t13;
+        c[3][0][3] = -t57;
+        let t14: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    420.0f64 * start.x[0],
+                    420.0f64,
+                    goal.x[0],
+                ));
+        let t15: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    420.0f64 * start.y[0],
+                    420.0f64,
+                    goal.y[0],
+                ));
+        let t16: f64 = t15 - t14;
+        c[0][0][4] = t16;
+        let t58: f64 = t14 + t15;
+        c[1][0][4] = -t58;
+        c[2][0][4] = -t16;
+        c[3][0][4] = t58;
+        c[0][1][0] = 0.0f64;
+        c[1][1][0] = 0.0f64;
+        c[2][1][0] = 0.0f64;
+        c[3][1][0] = 0.0f64;
+        let t17: f64 = w[0]
+            * crate::poly::ops::plus_prod(6.0f64 * goal.z[1], 6.0f64, start.z[1]);
+        let t18: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(30.0f64 * goal.x[3], 60.0f64, start.x[3]));
+        let t19: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(30.0f64 * goal.y[3], 60.0f64, start.y[3]));
+        let t20: f64 = w[3]
+            * crate::poly::ops::plus_prod(3.0f64 * goal.yaw[1], 3.0f64, start.yaw[1]);
+        let t21: f64 = t19 + t20;
+        c[0][1][1] = t17 + (t21 - t18);
+        c[1][1][1] = -(t18 + t21 - t17);
         let t71: f64 = t20 - t19;
+        c[2][1][1] = t17 + (t18 + t71);
+        c[3][1][1] = -(t71 - t18 - t17);
+        let t22: f64 = w[0]
+            * crate::poly::ops::take_from_prod(12.0f64 * start.z[0], 12.0f64, goal.z[0]);
+        let t23: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    600.0f64 * start.x[2],
+                    420.0f64,
+                    goal.x[2],
+                ));
+        let t24: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    600.0f64 * start.y[2],
+                    420.0f64,
+                    goal.y[2],
+                ));
+        let t25: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                6.0f64 * start.yaw[0],
+                6.0f64,
+                goal.yaw[0],
+            );
+        let t26: f64 = t24 + t25;
+        c[0][1][2] = -(t22 + (t26 - t23));
+        c[1][1][2] = t23 + t26 - t22;
         let t72: f64 = t25 - t24;
-        [
-            [
-                [t0, -(t1 + (t5 - t2)), t6 + (t10 - t7), -t13, t16],
-                [0.0f64, t17 + (t21 - t18), -(t22 + (t26 - t23)), t29, -t32],
-                [0.0f64, -t35, t38, -t41, t44],
-                [0.0f64, t47, -t50, t53, -t56],
-            ],
-            [
-                [t0, t2 + t5 - t1, -(t7 + t10 - t6), t57, -t58],
-                [0.0f64, -(t18 + t21 - t17), t23 + t26 - t22, -t59, t60],
-                [0.0f64, t61, -t62, t63, -t64],
-                [0.0f64, -t65, t66, -t67, t68],
-            ],
-            [
-                [t0, -(t1 + (t2 + t69)), t6 + (t7 + t70), t13, -t16],
-                [0.0f64, t17 + (t18 + t71), -(t22 + (t23 + t72)), -t29, t32],
-                [0.0f64, t35, -t38, t41, -t44],
-                [0.0f64, -t47, t50, -t53, t56],
-            ],
-            [
-                [t0, t69 - t2 - t1, -(t70 - t7 - t6), -t57, t58],
-                [0.0f64, -(t71 - t18 - t17), t72 - t23 - t22, t59, -t60],
-                [0.0f64, -t61, t62, -t63, t64],
-                [0.0f64, t65, -t66, t67, -t68],
-            ],
-        ]
+        c[2][1][2] = -(t22 + (t23 + t72));
+        c[3][1][2] = t72 - t23 - t22;
+        let t27: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2340.0f64 * goal.x[1],
+                    2700.0f64,
+                    start.x[1],
+                ));
+        let t28: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2340.0f64 * goal.y[1],
+                    2700.0f64,
+                    start.y[1],
+                ));
+        let t29: f64 = t28 - t27;
+        c[0][1][3] = t29;
+        let t59: f64 = t27 + t28;
+        c[1][1][3] = -t59;
+        c[2][1][3] = -t29;
+        c[3][1][3] = t59;
+        let t30: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    5040.0f64 * start.x[0],
+                    5040.0f64,
+                    goal.x[0],
+                ));
+        let t31: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    5040.0f64 * start.y[0],
+                    5040.0f64,
+                    goal.y[0],
+                ));
+        let t32: f64 = t31 - t30;
+        c[0][1][4] = -t32;
+        let t60: f64 = t30 + t31;
+        c[1][1][4] = t60;
+        c[2][1][4] = t32;
+        c[3][1][4] = -t60;
+        c[0][2][0] = 0.0f64;
+        c[1][2][0] = 0.0f64;
+        c[2][2][0] = 0.0f64;
+        c[3][2][0] = 0.0f64;
+        let t33: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    90.0f64 * goal.x[3],
+                    120.0f64,
+                    start.x[3],
+                ));
+        let t34: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    90.0f64 * goal.y[3],
+                    120.0f64,
+                    start.y[3],
+                ));
+        let t35: f64 = t34 - t33;
+        c[0][2][1] = -t35;
+        let t61: f64 = t33 + t34;
+        c[1][2][1] = t61;
+        c[2][2][1] = t35;
+        c[3][2][1] = -t61;
+        let t36: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1350.0f64 * start.x[2],
+                    1170.0f64,
+                    goal.x[2],
+                ));
+        let t37: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1350.0f64 * start.y[2],
+                    1170.0f64,
+                    goal.y[2],
+                ));
+        let t38: f64 = t37 - t36;
+        c[0][2][2] = t38;
+        let t62: f64 = t36 + t37;
+        c[1][2][2] = -t62;
+        c[2][2][2] = -t38;
+        c[3][2][2] = t62;
+        let t39: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    6120.0f64 * goal.x[1],
+                    6480.0f64,
+                    start.x[1],
+                ));
+        let t40: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    6120.0f64 * goal.y[1],
+                    6480.0f64,
+                    start.y[1],
+                ));
+        let t41: f64 = t40 - t39;
+        c[0][2][3] = -t41;
+        let t63: f64 = t39 + t40;
+        c[1][2][3] = t63;
+        c[2][2][3] = t41;
+        c[3][2][3] = -t63;
+        let t42: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12600.0f64 * start.x[0],
+                    12600.0f64,
+                    goal.x[0],
+                ));
+        let t43: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12600.0f64 * start.y[0],
+                    12600.0f64,
+                    goal.y[0],
+                ));
+        let t44: f64 = t43 - t42;
+        c[0][2][4] = t44;
+        let t64: f64 = t42 + t43;
+        c[1][2][4] = -t64;
+        c[2][2][4] = -t44;
+        c[3][2][4] = t64;
+        c[0][3][0] = 0.0f64;
+        c[1][3][0] = 0.0f64;
+        c[2][3][0] = 0.0f64;
+        c[3][3][0] = 0.0f64;
+        let t45: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(70.0f64 * goal.x[3], 70.0f64, start.x[3]));
+        let t46: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(70.0f64 * goal.y[3], 70.0f64, start.y[3]));
+        let t47: f64 = t46 - t45;
+        c[0][3][1] = t47;
+        let t65: f64 = t45 + t46;
+        c[1][3][1] = -t65;
+        c[2][3][1] = -t47;
+        c[3][3][1] = t65;
+        let t48: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    840.0f64 * start.x[2],
+                    840.0f64,
+                    goal.x[2],
+                ));
+        let t49: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    840.0f64 * start.y[2],
+                    840.0f64,
+                    goal.y[2],
+                ));
+        let t50: f64 = t49 - t48;
+        c[0][3][2] = -t50;
+        let t66: f64 = t48 + t49;
+        c[1][3][2] = t66;
+        c[2][3][2] = t50;
+        c[3][3][2] = -t66;
+        let t51: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    4200.0f64 * goal.x[1],
+                    4200.0f64,
+                    start.x[1],
+                ));
+        let t52: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    4200.0f64 * goal.y[1],
+                    4200.0f64,
+                    start.y[1],
+                ));
+        let t53: f64 = t52 - t51;
+        c[0][3][3] = t53;
+        let t67: f64 = t51 + t52;
+        c[1][3][3] = -t67;
+        c[2][3][3] = -t53;
+        c[3][3][3] = t67;
+        let t54: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    8400.0f64 * start.x[0],
+                    8400.0f64,
+                    goal.x[0],
+                ));
+        let t55: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    8400.0f64 * start.y[0],
+                    8400.0f64,
+                    goal.y[0],
+                ));
+        let t56: f64 = t55 - t54;
+        c[0][3][4] = -t56;
+        let t68: f64 = t54 + t55;
+        c[1][3][4] = t68;
+        c[2][3][4] = t56;
+        c[3][3][4] = -t68;
+        c
     }
     /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
     /// coefficients (the powers that vanish identically are left out).
     pub fn thrust_at(c: &[[[f64; 5]; 4]; 4], s: f64) -> [[f64; 4]; 4] {
         [
             [
-                s * (s * (s * (s * c[0][0][4] + c[0][0][3]) + c[0][0][2]) + c[0][0][1])
-                    + c[0][0][0],
-                s * (s * (s * (s * c[0][1][4] + c[0][1][3]) + c[0][1][2]) + c[0][1][1]),
-                s * (s * (s * (s * c[0][2][4] + c[0][2][3]) + c[0][2][2]) + c[0][2][1]),
-                s * (s * (s * (s * c[0][3][4] + c[0][3][3]) + c[0][3][2]) + c[0][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][0][4], c[0][0][3]),
+                            s,
+                            c[0][0][2],
+                        ),
+                        s,
+                        c[0][0][1],
+                    ),
+                    s,
+                    c[0][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
+                            s,
+                            c[0][1][2],
+                        ),
+                        s,
+                        c[0][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
+                            s,
+                            c[0][2][2],
+                        ),
+                        s,
+                        c[0][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
+                            s,
+                            c[0][3][2],
+                        ),
+                        s,
+                        c[0][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[1][0][4] + c[1][0][3]) + c[1][0][2]) + c[1][0][1])
-                    + c[1][0][0],
-                s * (s * (s * (s * c[1][1][4] + c[1][1][3]) + c[1][1][2]) + c[1][1][1]),
-                s * (s * (s * (s * c[1][2][4] + c[1][2][3]) + c[1][2][2]) + c[1][2][1]),
-                s * (s * (s * (s * c[1][3][4] + c[1][3][3]) + c[1][3][2]) + c[1][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][0][4], c[1][0][3]),
+                            s,
+                            c[1][0][2],
+                        ),
+                        s,
+                        c[1][0][1],
+                    ),
+                    s,
+                    c[1][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
+                            s,
+                            c[1][1][2],
+                        ),
+                        s,
+                        c[1][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
+                            s,
+                            c[1][2][2],
+                        ),
+                        s,
+                        c[1][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
+                            s,
+                            c[1][3][2],
+                        ),
+                        s,
+                        c[1][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[2][0][4] + c[2][0][3]) + c[2][0][2]) + c[2][0][1])
-                    + c[2][0][0],
-                s * (s * (s * (s * c[2][1][4] + c[2][1][3]) + c[2][1][2]) + c[2][1][1]),
-                s * (s * (s * (s * c[2][2][4] + c[2][2][3]) + c[2][2][2]) + c[2][2][1]),
-                s * (s * (s * (s * c[2][3][4] + c[2][3][3]) + c[2][3][2]) + c[2][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][0][4], c[2][0][3]),
+                            s,
+                            c[2][0][2],
+                        ),
+                        s,
+                        c[2][0][1],
+                    ),
+                    s,
+                    c[2][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
+                            s,
+                            c[2][1][2],
+                        ),
+                        s,
+                        c[2][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
+                            s,
+                            c[2][2][2],
+                        ),
+                        s,
+                        c[2][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
+                            s,
+                            c[2][3][2],
+                        ),
+                        s,
+                        c[2][3][1],
+                    ),
             ],
             [
-                s * (s * (s * (s * c[3][0][4] + c[3][0][3]) + c[3][0][2]) + c[3][0][1])
-                    + c[3][0][0],
-                s * (s * (s * (s * c[3][1][4] + c[3][1][3]) + c[3][1][2]) + c[3][1][1]),
-                s * (s * (s * (s * c[3][2][4] + c[3][2][3]) + c[3][2][2]) + c[3][2][1]),
-                s * (s * (s * (s * c[3][3][4] + c[3][3][3]) + c[3][3][2]) + c[3][3][1]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][0][4], c[3][0][3]),
+                            s,
+                            c[3][0][2],
+                        ),
+                        s,
+                        c[3][0][1],
+                    ),
+                    s,
+                    c[3][0][0],
+                ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
+                            s,
+                            c[3][1][2],
+                        ),
+                        s,
+                        c[3][1][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
+                            s,
+                            c[3][2][2],
+                        ),
+                        s,
+                        c[3][2][1],
+                    ),
+                s
+                    * crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
+                            s,
+                            c[3][3][2],
+                        ),
+                        s,
+                        c[3][3][1],
+                    ),
             ],
         ]
     }
@@ -169,10 +559,24 @@ pub mod d37 {
             [
                 start.z[0],
                 tf * start.z[1],
-                3.0f64 * goal.z[0] - 3.0f64 * start.z[0]
-                    - tf * (goal.z[1] + 2.0f64 * start.z[1]),
-                -(2.0f64 * goal.z[0] - 2.0f64 * start.z[0]
-                    - tf * (start.z[1] + goal.z[1])),
+                crate::poly::ops::minus_prod(
+                    crate::poly::ops::take_from_prod(
+                        3.0f64 * start.z[0],
+                        3.0f64,
+                        goal.z[0],
+                    ),
+                    crate::poly::ops::prod_plus(2.0f64, start.z[1], goal.z[1]),
+                    tf,
+                ),
+                -crate::poly::ops::minus_prod(
+                    crate::poly::ops::take_from_prod(
+                        2.0f64 * start.z[0],
+                        2.0f64,
+                        goal.z[0],
+                    ),
+                    start.z[1] + goal.z[1],
+                    tf,
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -185,24 +589,106 @@ pub mod d37 {
                 tf * start.x[1],
                 0.5f64 * start.x[2] * t0,
                 t1 * t2,
-                tf
-                    * (tf * (2.5f64 * goal.x[2] - 5.0f64 * start.x[2] - tf * (t3 + t4))
-                        - (20.0f64 * start.x[1] + 15.0f64 * goal.x[1]))
-                    + (35.0f64 * goal.x[0] - 35.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (7.0f64 * goal.x[2] - 10.0f64 * start.x[2]
-                            - tf * (start.x[3] + t5))
-                        - (45.0f64 * start.x[1] + 39.0f64 * goal.x[1]))
-                    + (84.0f64 * goal.x[0] - 84.0f64 * start.x[0])),
-                tf
-                    * (tf * (6.5f64 * goal.x[2] - 7.5f64 * start.x[2] - tf * (t3 + t5))
-                        - (36.0f64 * start.x[1] + 34.0f64 * goal.x[1]))
-                    + (70.0f64 * goal.x[0] - 70.0f64 * start.x[0]),
-                -(tf
-                    * (tf * (2.0f64 * goal.x[2] - 2.0f64 * start.x[2] - tf * (t1 + t4))
-                        - (10.0f64 * start.x[1] + 10.0f64 * goal.x[1]))
-                    + (20.0f64 * goal.x[0] - 20.0f64 * start.x[0])),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                5.0f64 * start.x[2],
+                                2.5f64,
+                                goal.x[2],
+                            ),
+                            t3 + t4,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            15.0f64 * goal.x[1],
+                            20.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        35.0f64 * start.x[0],
+                        35.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                10.0f64 * start.x[2],
+                                7.0f64,
+                                goal.x[2],
+                            ),
+                            start.x[3] + t5,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            39.0f64 * goal.x[1],
+                            45.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        84.0f64 * start.x[0],
+                        84.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.x[2],
+                                6.5f64,
+                                goal.x[2],
+                            ),
+                            t3 + t5,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            34.0f64 * goal.x[1],
+                            36.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.x[0],
+                        70.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                2.0f64 * start.x[2],
+                                2.0f64,
+                                goal.x[2],
+                            ),
+                            t1 + t4,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            10.0f64 * goal.x[1],
+                            10.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        20.0f64 * start.x[0],
+                        20.0f64,
+                        goal.x[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
             ],
@@ -211,34 +697,130 @@ pub mod d37 {
                 tf * start.y[1],
                 t0 * (0.5f64 * start.y[2]),
                 t2 * t6,
-                tf
-                    * (tf * (2.5f64 * goal.y[2] - 5.0f64 * start.y[2] - tf * (t7 + t8))
-                        - (20.0f64 * start.y[1] + 15.0f64 * goal.y[1]))
-                    + (35.0f64 * goal.y[0] - 35.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (7.0f64 * goal.y[2] - 10.0f64 * start.y[2]
-                            - tf * (start.y[3] + t9))
-                        - (45.0f64 * start.y[1] + 39.0f64 * goal.y[1]))
-                    + (84.0f64 * goal.y[0] - 84.0f64 * start.y[0])),
-                tf
-                    * (tf * (6.5f64 * goal.y[2] - 7.5f64 * start.y[2] - tf * (t7 + t9))
-                        - (36.0f64 * start.y[1] + 34.0f64 * goal.y[1]))
-                    + (70.0f64 * goal.y[0] - 70.0f64 * start.y[0]),
-                -(tf
-                    * (tf * (2.0f64 * goal.y[2] - 2.0f64 * start.y[2] - tf * (t6 + t8))
-                        - (10.0f64 * start.y[1] + 10.0f64 * goal.y[1]))
-                    + (20.0f64 * goal.y[0] - 20.0f64 * start.y[0])),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                5.0f64 * start.y[2],
+                                2.5f64,
+                                goal.y[2],
+                            ),
+                            t7 + t8,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            15.0f64 * goal.y[1],
+                            20.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        35.0f64 * start.y[0],
+                        35.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                10.0f64 * start.y[2],
+                                7.0f64,
+                                goal.y[2],
+                            ),
+                            start.y[3] + t9,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            39.0f64 * goal.y[1],
+                            45.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        84.0f64 * start.y[0],
+                        84.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.y[2],
+                                6.5f64,
+                                goal.y[2],
+                            ),
+                            t7 + t9,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            34.0f64 * goal.y[1],
+                            36.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.y[0],
+                        70.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::minus_prod(
+                            crate::poly::ops::take_from_prod(
+                                2.0f64 * start.y[2],
+                                2.0f64,
+                                goal.y[2],
+                            ),
+                            t6 + t8,
+                            tf,
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            10.0f64 * goal.y[1],
+                            10.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        20.0f64 * start.y[0],
+                        20.0f64,
+                        goal.y[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
             ],
             [
                 start.yaw[0],
                 tf * start.yaw[1],
-                3.0f64 * goal.yaw[0] - 3.0f64 * start.yaw[0]
-                    - tf * (goal.yaw[1] + 2.0f64 * start.yaw[1]),
-                -(2.0f64 * goal.yaw[0] - 2.0f64 * start.yaw[0]
-                    - tf * (start.yaw[1] + goal.yaw[1])),
+                crate::poly::ops::minus_prod(
+                    crate::poly::ops::take_from_prod(
+                        3.0f64 * start.yaw[0],
+                        3.0f64,
+                        goal.yaw[0],
+                    ),
+                    crate::poly::ops::prod_plus(2.0f64, start.yaw[1], goal.yaw[1]),
+                    tf,
+                ),
+                -crate::poly::ops::minus_prod(
+                    crate::poly::ops::take_from_prod(
+                        2.0f64 * start.yaw[0],
+                        2.0f64,
+                        goal.yaw[0],
+                    ),
+                    start.yaw[1] + goal.yaw[1],
+                    tf,
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -266,212 +848,584 @@ pub mod d59 {
         goal: &FlatState,
         w: &[f64; 6],
     ) -> [[[f64; 5]; 6]; 4] {
+        let mut c = [[[0.0f64; 5]; 6]; 4];
         let t0: f64 = w[0] * (w[4] + start.z[2]);
         let t1: f64 = w[1] * (w[5] * (0.5f64 * start.x[4]));
         let t2: f64 = w[2] * (w[5] * (0.5f64 * start.y[4]));
         let t3: f64 = w[3] * (0.5f64 * start.yaw[2]);
         let t4: f64 = t2 + t3;
-        let t5: f64 = w[0] * (3.0f64 * goal.z[2] - 9.0f64 * start.z[2]);
-        let t6: f64 = w[1] * (w[5] * (2.5f64 * goal.x[4] - 12.5f64 * start.x[4]));
-        let t7: f64 = w[2] * (w[5] * (2.5f64 * goal.y[4] - 12.5f64 * start.y[4]));
-        let t8: f64 = w[3] * (1.5f64 * goal.yaw[2] - 4.5f64 * start.yaw[2]);
-        let t9: f64 = t7 + t8;
-        let t10: f64 = w[0] * (36.0f64 * start.z[1] + 24.0f64 * goal.z[1]);
-        let t11: f64 = w[1] * (w[5] * (150.0f64 * start.x[3] + 60.0f64 * goal.x[3]));
-        let t12: f64 = w[2] * (w[5] * (150.0f64 * start.y[3] + 60.0f64 * goal.y[3]));
-        let t13: f64 = w[3] * (18.0f64 * start.yaw[1] + 12.0f64 * goal.yaw[1]);
-        let t14: f64 = t12 + t13;
-        let t15: f64 = w[0] * (60.0f64 * goal.z[0] - 60.0f64 * start.z[0]);
-        let t16: f64 = w[1] * (w[5] * (630.0f64 * goal.x[2] - 1050.0f64 * start.x[2]));
-        let t17: f64 = w[2] * (w[5] * (630.0f64 * goal.y[2] - 1050.0f64 * start.y[2]));
-        let t18: f64 = w[3] * (30.0f64 * goal.yaw[0] - 30.0f64 * start.yaw[0]);
-        let t19: f64 = t17 + t18;
-        let t20: f64 = w[1] * (w[5] * (4200.0f64 * start.x[1] + 3360.0f64 * goal.x[1]));
-        let t21: f64 = w[2] * (w[5] * (4200.0f64 * start.y[1] + 3360.0f64 * goal.y[1]));
-        let t22: f64 = t21 - t20;
-        let t23: f64 = w[1] * (w[5] * (7560.0f64 * goal.x[0] - 7560.0f64 * start.x[0]));
-        let t24: f64 = w[2] * (w[5] * (7560.0f64 * goal.y[0] - 7560.0f64 * start.y[0]));
-        let t25: f64 = t24 - t23;
-        let t26: f64 = w[0] * (12.0f64 * goal.z[2] - 18.0f64 * start.z[2]);
-        let t27: f64 = w[1] * (w[5] * (30.0f64 * goal.x[4] - 75.0f64 * start.x[4]));
-        let t28: f64 = w[2] * (w[5] * (30.0f64 * goal.y[4] - 75.0f64 * start.y[4]));
-        let t29: f64 = w[3] * (6.0f64 * goal.yaw[2] - 9.0f64 * start.yaw[2]);
-        let t30: f64 = t28 + t29;
-        let t31: f64 = w[0] * (96.0f64 * start.z[1] + 84.0f64 * goal.z[1]);
-        let t32: f64 = w[1] * (w[5] * (1200.0f64 * start.x[3] + 690.0f64 * goal.x[3]));
-        let t33: f64 = w[2] * (w[5] * (1200.0f64 * start.y[3] + 690.0f64 * goal.y[3]));
-        let t34: f64 = w[3] * (48.0f64 * start.yaw[1] + 42.0f64 * goal.yaw[1]);
-        let t35: f64 = t33 + t34;
-        let t36: f64 = w[0] * (180.0f64 * goal.z[0] - 180.0f64 * start.z[0]);
-        let t37: f64 = w[1] * (w[5] * (6930.0f64 * goal.x[2] - 9450.0f64 * start.x[2]));
-        let t38: f64 = w[2] * (w[5] * (6930.0f64 * goal.y[2] - 9450.0f64 * start.y[2]));
-        let t39: f64 = w[3] * (90.0f64 * goal.yaw[0] - 90.0f64 * start.yaw[0]);
-        let t40: f64 = t38 + t39;
-        let t41: f64 = w[1]
-            * (w[5] * (40320.0f64 * start.x[1] + 35280.0f64 * goal.x[1]));
-        let t42: f64 = w[2]
-            * (w[5] * (40320.0f64 * start.y[1] + 35280.0f64 * goal.y[1]));
-        let t43: f64 = t42 - t41;
-        let t44: f64 = w[1]
-            * (w[5] * (75600.0f64 * goal.x[0] - 75600.0f64 * start.x[0]));
-        let t45: f64 = w[2]
-            * (w[5] * (75600.0f64 * goal.y[0] - 75600.0f64 * start.y[0]));
-        let t46: f64 = t45 - t44;
-        let t47: f64 = w[0] * (10.0f64 * goal.z[2] - 10.0f64 * start.z[2]);
-        let t48: f64 = 175.0f64 * start.x[4];
-        let t49: f64 = w[1] * (w[5] * (105.0f64 * goal.x[4] - t48));
-        let t50: f64 = 175.0f64 * start.y[4];
-        let t51: f64 = w[2] * (w[5] * (105.0f64 * goal.y[4] - t50));
-        let t52: f64 = w[3] * (5.0f64 * goal.yaw[2] - 5.0f64 * start.yaw[2]);
-        let t53: f64 = t51 + t52;
-        let t54: f64 = w[0] * (60.0f64 * start.z[1] + 60.0f64 * goal.z[1]);
-        let t55: f64 = w[1] * (w[5] * (3150.0f64 * start.x[3] + 2310.0f64 * goal.x[3]));
-        let t56: f64 = w[2] * (w[5] * (3150.0f64 * start.y[3] + 2310.0f64 * goal.y[3]));
-        let t57: f64 = w[3] * (30.0f64 * start.yaw[1] + 30.0f64 * goal.yaw[1]);
-        let t58: f64 = t56 + t57;
-        let t59: f64 = w[0] * (120.0f64 * goal.z[0] - 120.0f64 * start.z[0]);
-        let t60: f64 = w[1]
-            * (w[5] * (22260.0f64 * goal.x[2] - 26460.0f64 * start.x[2]));
-        let t61: f64 = w[2]
-            * (w[5] * (22260.0f64 * goal.y[2] - 26460.0f64 * start.y[2]));
-        let t62: f64 = w[3] * (60.0f64 * goal.yaw[0] - 60.0f64 * start.yaw[0]);
-        let t63: f64 = t61 + t62;
-        let t64: f64 = w[1]
-            * (w[5] * (117600.0f64 * start.x[1] + 109200.0f64 * goal.x[1]));
-        let t65: f64 = w[2]
-            * (w[5] * (117600.0f64 * start.y[1] + 109200.0f64 * goal.y[1]));
-        let t66: f64 = t65 - t64;
-        let t67: f64 = w[1]
-            * (w[5] * (226800.0f64 * goal.x[0] - 226800.0f64 * start.x[0]));
-        let t68: f64 = w[2]
-            * (w[5] * (226800.0f64 * goal.y[0] - 226800.0f64 * start.y[0]));
-        let t69: f64 = t68 - t67;
-        let t70: f64 = w[1] * (w[5] * (140.0f64 * goal.x[4] - t48));
-        let t71: f64 = w[2] * (w[5] * (140.0f64 * goal.y[4] - t50));
-        let t72: f64 = t71 - t70;
-        let t73: f64 = w[1] * (w[5] * (3360.0f64 * start.x[3] + 2940.0f64 * goal.x[3]));
-        let t74: f64 = w[2] * (w[5] * (3360.0f64 * start.y[3] + 2940.0f64 * goal.y[3]));
-        let t75: f64 = t74 - t73;
-        let t76: f64 = w[1]
-            * (w[5] * (27300.0f64 * goal.x[2] - 29400.0f64 * start.x[2]));
-        let t77: f64 = w[2]
-            * (w[5] * (27300.0f64 * goal.y[2] - 29400.0f64 * start.y[2]));
-        let t78: f64 = t77 - t76;
-        let t79: f64 = w[1]
-            * (w[5] * (134400.0f64 * start.x[1] + 130200.0f64 * goal.x[1]));
-        let t80: f64 = w[2]
-            * (w[5] * (134400.0f64 * start.y[1] + 130200.0f64 * goal.y[1]));
-        let t81: f64 = t80 - t79;
-        let t82: f64 = w[1]
-            * (w[5] * (264600.0f64 * goal.x[0] - 264600.0f64 * start.x[0]));
-        let t83: f64 = w[2]
-            * (w[5] * (264600.0f64 * goal.y[0] - 264600.0f64 * start.y[0]));
-        let t84: f64 = t83 - t82;
-        let t85: f64 = w[1] * (w[5] * (63.0f64 * goal.x[4] - 63.0f64 * start.x[4]));
-        let t86: f64 = w[2] * (w[5] * (63.0f64 * goal.y[4] - 63.0f64 * start.y[4]));
-        let t87: f64 = t86 - t85;
-        let t88: f64 = w[1] * (w[5] * (1260.0f64 * start.x[3] + 1260.0f64 * goal.x[3]));
-        let t89: f64 = w[2] * (w[5] * (1260.0f64 * start.y[3] + 1260.0f64 * goal.y[3]));
-        let t90: f64 = t89 - t88;
-        let t91: f64 = w[1]
-            * (w[5] * (11340.0f64 * goal.x[2] - 11340.0f64 * start.x[2]));
-        let t92: f64 = w[2]
-            * (w[5] * (11340.0f64 * goal.y[2] - 11340.0f64 * start.y[2]));
-        let t93: f64 = t92 - t91;
-        let t94: f64 = w[1]
-            * (w[5] * (52920.0f64 * start.x[1] + 52920.0f64 * goal.x[1]));
-        let t95: f64 = w[2]
-            * (w[5] * (52920.0f64 * start.y[1] + 52920.0f64 * goal.y[1]));
-        let t96: f64 = t95 - t94;
-        let t97: f64 = w[1]
-            * (w[5] * (105840.0f64 * goal.x[0] - 105840.0f64 * start.x[0]));
-        let t98: f64 = w[2]
-            * (w[5] * (105840.0f64 * goal.y[0] - 105840.0f64 * start.y[0]));
-        let t99: f64 = t98 - t97;
-        let t100: f64 = t20 + t21;
-        let t101: f64 = t23 + t24;
-        let t102: f64 = t41 + t42;
-        let t103: f64 = t44 + t45;
-        let t104: f64 = t64 + t65;
-        let t105: f64 = t67 + t68;
-        let t106: f64 = t70 + t71;
-        let t107: f64 = t73 + t74;
-        let t108: f64 = t76 + t77;
-        let t109: f64 = t79 + t80;
-        let t110: f64 = t82 + t83;
-        let t111: f64 = t85 + t86;
-        let t112: f64 = t88 + t89;
-        let t113: f64 = t91 + t92;
-        let t114: f64 = t94 + t95;
-        let t115: f64 = t97 + t98;
+        c[0][0][0] = t0 + (t4 - t1);
+        c[1][0][0] = t0 - (t1 + t4);
         let t116: f64 = t3 - t2;
+        c[2][0][0] = t0 + (t1 + t116);
+        c[3][0][0] = t0 - (t116 - t1);
+        c[0][0][1] = 0.0f64;
+        c[1][0][1] = 0.0f64;
+        c[2][0][1] = 0.0f64;
+        c[3][0][1] = 0.0f64;
+        c[0][0][2] = 0.0f64;
+        c[1][0][2] = 0.0f64;
+        c[2][0][2] = 0.0f64;
+        c[3][0][2] = 0.0f64;
+        c[0][0][3] = 0.0f64;
+        c[1][0][3] = 0.0f64;
+        c[2][0][3] = 0.0f64;
+        c[3][0][3] = 0.0f64;
+        c[0][0][4] = 0.0f64;
+        c[1][0][4] = 0.0f64;
+        c[2][0][4] = 0.0f64;
+        c[3][0][4] = 0.0f64;
+        let t5: f64 = w[0]
+            * crate::poly::ops::take_from_prod(9.0f64 * start.z[2], 3.0f64, goal.z[2]);
+        let t6: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12.5f64 * start.x[4],
+                    2.5f64,
+                    goal.x[4],
+                ));
+        let t7: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    12.5f64 * start.y[4],
+                    2.5f64,
+                    goal.y[4],
+                ));
+        let t8: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                4.5f64 * start.yaw[2],
+                1.5f64,
+                goal.yaw[2],
+            );
+        let t9: f64 = t7 + t8;
+        c[0][1][0] = t5 + (t9 - t6);
+        c[1][1][0] = -(t6 + t9 - t5);
         let t117: f64 = t8 - t7;
+        c[2][1][0] = t5 + (t6 + t117);
+        c[3][1][0] = -(t117 - t6 - t5);
+        let t10: f64 = w[0]
+            * crate::poly::ops::plus_prod(24.0f64 * goal.z[1], 36.0f64, start.z[1]);
+        let t11: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    60.0f64 * goal.x[3],
+                    150.0f64,
+                    start.x[3],
+                ));
+        let t12: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    60.0f64 * goal.y[3],
+                    150.0f64,
+                    start.y[3],
+                ));
+        let t13: f64 = w[3]
+            * crate::poly::ops::plus_prod(12.0f64 * goal.yaw[1], 18.0f64, start.yaw[1]);
+        let t14: f64 = t12 + t13;
+        c[0][1][1] = -(t10 + (t14 - t11));
+        c[1][1][1] = t11 + t14 - t10;
         let t118: f64 = t13 - t12;
+        c[2][1][1] = -(t10 + (t11 + t118));
+        c[3][1][1] = t118 - t11 - t10;
+        let t15: f64 = w[0]
+            * crate::poly::ops::take_from_prod(60.0f64 * start.z[0], 60.0f64, goal.z[0]);
+        let t16: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1050.0f64 * start.x[2],
+                    630.0f64,
+                    goal.x[2],
+                ));
+        let t17: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    1050.0f64 * start.y[2],
+                    630.0f64,
+                    goal.y[2],
+                ));
+        let t18: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                30.0f64 * start.yaw[0],
+                30.0f64,
+                goal.yaw[0],
+            );
+        let t19: f64 = t17 + t18;
+        c[0][1][2] = t15 + (t19 - t16);
+        c[1][1][2] = -(t16 + t19 - t15);
         let t119: f64 = t18 - t17;
+        c[2][1][2] = t15 + (t16 + t119);
+        c[3][1][2] = -(t119 - t16 - t15);
+        let t20: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    3360.0f64 * goal.x[1],
+                    4200.0f64,
+                    start.x[1],
+                ));
+        let t21: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    3360.0f64 * goal.y[1],
+                    4200.0f64,
+                    start.y[1],
+                ));
+        let t22: f64 = t21 - t20;
+        c[0][1][3] = -t22;
+        let t100: f64 = t20 + t21;
+        c[1][1][3] = t100;
+        c[2][1][3] = t22;
+        c[3][1][3] = -t100;
+        let t23: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    7560.0f64 * start.x[0],
+                    7560.0f64,
+                    goal.x[0],
+                ));
+        let t24: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    7560.0f64 * start.y[0],
+                    7560.0f64,
+                    goal.y[0],
+                ));
+        let t25: f64 = t24 - t23;
+        c[0][1][4] = t25;
+        let t101: f64 = t23 + t24;
+        c[1][1][4] = -t101;
+        c[2][1][4] = -t25;
+        c[3][1][4] = t101;
+        let t26: f64 = w[0]
+            * crate::poly::ops::take_from_prod(18.0f64 * start.z[2], 12.0f64, goal.z[2]);
+        let t27: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75.0f64 * start.x[4],
+                    30.0f64,
+                    goal.x[4],
+                ));
+        let t28: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75.0f64 * start.y[4],
+                    30.0f64,
+                    goal.y[4],
+                ));
+        let t29: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                9.0f64 * start.yaw[2],
+                6.0f64,
+                goal.yaw[2],
+            );
+        let t30: f64 = t28 + t29;
+        c[0][2][0] = -(t26 + (t30 - t27));
+        c[1][2][0] = t27 + t30 - t26;
         let t120: f64 = t29 - t28;
+        c[2][2][0] = -(t26 + (t27 + t120));
+        c[3][2][0] = t120 - t27 - t26;
+        let t31: f64 = w[0]
+            * crate::poly::ops::plus_prod(84.0f64 * goal.z[1], 96.0f64, start.z[1]);
+        let t32: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    690.0f64 * goal.x[3],
+                    1200.0f64,
+                    start.x[3],
+                ));
+        let t33: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    690.0f64 * goal.y[3],
+                    1200.0f64,
+                    start.y[3],
+                ));
+        let t34: f64 = w[3]
+            * crate::poly::ops::plus_prod(42.0f64 * goal.yaw[1], 48.0f64, start.yaw[1]);
+        let t35: f64 = t33 + t34;
+        c[0][2][1] = t31 + (t35 - t32);
+        c[1][2][1] = -(t32 + t35 - t31);
         let t121: f64 = t34 - t33;
+        c[2][2][1] = t31 + (t32 + t121);
+        c[3][2][1] = -(t121 - t32 - t31);
+        let t36: f64 = w[0]
+            * crate::poly::ops::take_from_prod(
+                180.0f64 * start.z[0],
+                180.0f64,
+                goal.z[0],
+            );
+        let t37: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    9450.0f64 * start.x[2],
+                    6930.0f64,
+                    goal.x[2],
+                ));
+        let t38: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    9450.0f64 * start.y[2],
+                    6930.0f64,
+                    goal.y[2],
+                ));
+        let t39: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                90.0f64 * start.yaw[0],
+                90.0f64,
+                goal.yaw[0],
+            );
+        let t40: f64 = t38 + t39;
+        c[0][2][2] = -(t36 + (t40 - t37));
+        c[1][2][2] = t37 + t40 - t36;
         let t122: f64 = t39 - t38;
+        c[2][2][2] = -(t36 + (t37 + t122));
+        c[3][2][2] = t122 - t37 - t36;
+        let t41: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    35280.0f64 * goal.x[1],
+                    40320.0f64,
+                    start.x[1],
+                ));
+        let t42: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    35280.0f64 * goal.y[1],
+                    40320.0f64,
+                    start.y[1],
+                ));
+        let t43: f64 = t42 - t41;
+        c[0][2][3] = t43;
+        let t102: f64 = t41 + t42;
+        c[1][2][3] = -t102;
+        c[2][2][3] = -t43;
+        c[3][2][3] = t102;
+        let t44: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75600.0f64 * start.x[0],
+                    75600.0f64,
+                    goal.x[0],
+                ));
+        let t45: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    75600.0f64 * start.y[0],
+                    75600.0f64,
+                    goal.y[0],
+                ));
+        let t46: f64 = t45 - t44;
+        c[0][2][4] = -t46;
+        let t103: f64 = t44 + t45;
+        c[1][2][4] = t103;
+        c[2][2][4] = t46;
+        c[3][2][4] = -t103;
+        let t47: f64 = w[0]
+            * crate::poly::ops::take_from_prod(10.0f64 * start.z[2], 10.0f64, goal.z[2]);
+        let t48: f64 = 175.0f64 * start.x[4];
+        let t49: f64 = w[1]
+            * (w[5] * crate::poly::ops::prod_minus(105.0f64, goal.x[4], t48));
+        let t50: f64 = 175.0f64 * start.y[4];
+        let t51: f64 = w[2]
+            * (w[5] * crate::poly::ops::prod_minus(105.0f64, goal.y[4], t50));
+        let t52: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                5.0f64 * start.yaw[2],
+                5.0f64,
+                goal.yaw[2],
+            );
+        let t53: f64 = t51 + t52;
+        c[0][3][0] = t47 + (t53 - t49);
+        c[1][3][0] = -(t49 + t53 - t47);
         let t123: f64 = t52 - t51;
+        c[2][3][0] = t47 + (t49 + t123);
+        c[3][3][0] = -(t123 - t49 - t47);
+        let t54: f64 = w[0]
+            * crate::poly::ops::plus_prod(60.0f64 * goal.z[1], 60.0f64, start.z[1]);
+        let t55: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2310.0f64 * goal.x[3],
+                    3150.0f64,
+                    start.x[3],
+                ));
+        let t56: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2310.0f64 * goal.y[3],
+                    3150.0f64,
+                    start.y[3],
+                ));
+        let t57: f64 = w[3]
+            * crate::poly::ops::plus_prod(30.0f64 * goal.yaw[1], 30.0f64, start.yaw[1]);
+        let t58: f64 = t56 + t57;
+        c[0][3][1] = -(t54 + (t58 - t55));
+        c[1][3][1] = t55 + t58 - t54;
         let t124: f64 = t57 - t56;
+        c[2][3][1] = -(t54 + (t55 + t124));
+        c[3][3][1] = t124 - t55 - t54;
+        let t59: f64 = w[0]
+            * crate::poly::ops::take_from_prod(
+                120.0f64 * start.z[0],
+                120.0f64,
+                goal.z[0],
+            );
+        let t60: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    26460.0f64 * start.x[2],
+                    22260.0f64,
+                    goal.x[2],
+                ));
+        let t61: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    26460.0f64 * start.y[2],
+                    22260.0f64,
+                    goal.y[2],
+                ));
+        let t62: f64 = w[3]
+            * crate::poly::ops::take_from_prod(
+                60.0f64 * start.yaw[0],
+                60.0f64,
+                goal.yaw[0],
+            );
+        let t63: f64 = t61 + t62;
+        c[0][3][2] = t59 + (t63 - t60);
+        c[1][3][2] = -(t60 + t63 - t59);
         let t125: f64 = t62 - t61;
-        [
-            [
-                [t0 + (t4 - t1), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [t5 + (t9 - t6), -(t10 + (t14 - t11)), t15 + (t19 - t16), -t22, t25],
-                [
-                    -(t26 + (t30 - t27)),
-                    t31 + (t35 - t32),
-                    -(t36 + (t40 - t37)),
-                    t43,
-                    -t46,
-                ],
-                [t47 + (t53 - t49), -(t54 + (t58 - t55)), t59 + (t63 - t60), -t66, t69],
-                [-t72, t75, -t78, t81, -t84],
-                [t87, -t90, t93, -t96, t99],
-            ],
-            [
-                [t0 - (t1 + t4), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [-(t6 + t9 - t5), t11 + t14 - t10, -(t16 + t19 - t15), t100, -t101],
-                [t27 + t30 - t26, -(t32 + t35 - t31), t37 + t40 - t36, -t102, t103],
-                [-(t49 + t53 - t47), t55 + t58 - t54, -(t60 + t63 - t59), t104, -t105],
-                [t106, -t107, t108, -t109, t110],
-                [-t111, t112, -t113, t114, -t115],
-            ],
-            [
-                [t0 + (t1 + t116), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [t5 + (t6 + t117), -(t10 + (t11 + t118)), t15 + (t16 + t119), t22, -t25],
-                [
-                    -(t26 + (t27 + t120)),
-                    t31 + (t32 + t121),
-                    -(t36 + (t37 + t122)),
-                    -t43,
-                    t46,
-                ],
-                [
-                    t47 + (t49 + t123),
-                    -(t54 + (t55 + t124)),
-                    t59 + (t60 + t125),
-                    t66,
-                    -t69,
-                ],
-                [t72, -t75, t78, -t81, t84],
-                [-t87, t90, -t93, t96, -t99],
-            ],
-            [
-                [t0 - (t116 - t1), 0.0f64, 0.0f64, 0.0f64, 0.0f64],
-                [-(t117 - t6 - t5), t118 - t11 - t10, -(t119 - t16 - t15), -t100, t101],
-                [t120 - t27 - t26, -(t121 - t32 - t31), t122 - t37 - t36, t102, -t103],
-                [
-                    -(t123 - t49 - t47),
-                    t124 - t55 - t54,
-                    -(t125 - t60 - t59),
-                    -t104,
-                    t105,
-                ],
-                [-t106, t107, -t108, t109, -t110],
-                [t111, -t112, t113, -t114, t115],
-            ],
-        ]
+        c[2][3][2] = t59 + (t60 + t125);
+        c[3][3][2] = -(t125 - t60 - t59);
+        let t64: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    109200.0f64 * goal.x[1],
+                    117600.0f64,
+                    start.x[1],
+                ));
+        let t65: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    109200.0f64 * goal.y[1],
+                    117600.0f64,
+                    start.y[1],
+                ));
+        let t66: f64 = t65 - t64;
+        c[0][3][3] = -t66;
+        let t104: f64 = t64 + t65;
+        c[1][3][3] = t104;
+        c[2][3][3] = t66;
+        c[3][3][3] = -t104;
+        let t67: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    226800.0f64 * start.x[0],
+                    226800.0f64,
+                    goal.x[0],
+                ));
+        let t68: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    226800.0f64 * start.y[0],
+                    226800.0f64,
+                    goal.y[0],
+                ));
+        let t69: f64 = t68 - t67;
+        c[0][3][4] = t69;
+        let t105: f64 = t67 + t68;
+        c[1][3][4] = -t105;
+        c[2][3][4] = -t69;
+        c[3][3][4] = t105;
+        let t70: f64 = w[1]
+            * (w[5] * crate::poly::ops::prod_minus(140.0f64, goal.x[4], t48));
+        let t71: f64 = w[2]
+            * (w[5] * crate::poly::ops::prod_minus(140.0f64, goal.y[4], t50));
+        let t72: f64 = t71 - t70;
+        c[0][4][0] = -t72;
+        let t106: f64 = t70 + t71;
+        c[1][4][0] = t106;
+        c[2][4][0] = t72;
+        c[3][4][0] = -t106;
+        let t73: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2940.0f64 * goal.x[3],
+                    3360.0f64,
+                    start.x[3],
+                ));
+        let t74: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    2940.0f64 * goal.y[3],
+                    3360.0f64,
+                    start.y[3],
+                ));
+        let t75: f64 = t74 - t73;
+        c[0][4][1] = t75;
+        let t107: f64 = t73 + t74;
+        c[1][4][1] = -t107;
+        c[2][4][1] = -t75;
+        c[3][4][1] = t107;
+        let t76: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    29400.0f64 * start.x[2],
+                    27300.0f64,
+                    goal.x[2],
+                ));
+        let t77: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    29400.0f64 * start.y[2],
+                    27300.0f64,
+                    goal.y[2],
+                ));
+        let t78: f64 = t77 - t76;
+        c[0][4][2] = -t78;
+        let t108: f64 = t76 + t77;
+        c[1][4][2] = t108;
+        c[2][4][2] = t78;
+        c[3][4][2] = -t108;
+        let t79: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    130200.0f64 * goal.x[1],
+                    134400.0f64,
+                    start.x[1],
+                ));
+        let t80: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    130200.0f64 * goal.y[1],
+                    134400.0f64,
+                    start.y[1],
+                ));
+        let t81: f64 = t80 - t79;
+        c[0][4][3] = t81;
+        let t109: f64 = t79 + t80;
+        c[1][4][3] = -t109;
+        c[2][4][3] = -t81;
+        c[3][4][3] = t109;
+        let t82: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    264600.0f64 * start.x[0],
+                    264600.0f64,
+                    goal.x[0],
+                ));
+        let t83: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    264600.0f64 * start.y[0],
+                    264600.0f64,
+                    goal.y[0],
+                ));
+        let t84: f64 = t83 - t82;
+        c[0][4][4] = -t84;
+        let t110: f64 = t82 + t83;
+        c[1][4][4] = t110;
+        c[2][4][4] = t84;
+        c[3][4][4] = -t110;
+        let t85: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    63.0f64 * start.x[4],
+                    63.0f64,
+                    goal.x[4],
+                ));
+        let t86: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    63.0f64 * start.y[4],
+                    63.0f64,
+                    goal.y[4],
+                ));
+        let t87: f64 = t86 - t85;
+        c[0][5][0] = t87;
+        let t111: f64 = t85 + t86;
+        c[1][5][0] = -t111;
+        c[2][5][0] = -t87;
+        c[3][5][0] = t111;
+        let t88: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    1260.0f64 * goal.x[3],
+                    1260.0f64,
+                    start.x[3],
+                ));
+        let t89: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    1260.0f64 * goal.y[3],
+                    1260.0f64,
+                    start.y[3],
+                ));
+        let t90: f64 = t89 - t88;
+        c[0][5][1] = -t90;
+        let t112: f64 = t88 + t89;
+        c[1][5][1] = t112;
+        c[2][5][1] = t90;
+        c[3][5][1] = -t112;
+        let t91: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    11340.0f64 * start.x[2],
+                    11340.0f64,
+                    goal.x[2],
+                ));
+        let t92: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    11340.0f64 * start.y[2],
+                    11340.0f64,
+                    goal.y[2],
+                ));
+        let t93: f64 = t92 - t91;
+        c[0][5][2] = t93;
+        let t113: f64 = t91 + t92;
+        c[1][5][2] = -t113;
+        c[2][5][2] = -t93;
+        c[3][5][2] = t113;
+        let t94: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    52920.0f64 * goal.x[1],
+                    52920.0f64,
+                    start.x[1],
+                ));
+        let t95: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::plus_prod(
+                    52920.0f64 * goal.y[1],
+                    52920.0f64,
+                    start.y[1],
+                ));
+        let t96: f64 = t95 - t94;
+        c[0][5][3] = -t96;
+        let t114: f64 = t94 + t95;
+        c[1][5][3] = t114;
+        c[2][5][3] = t96;
+        c[3][5][3] = -t114;
+        let t97: f64 = w[1]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    105840.0f64 * start.x[0],
+                    105840.0f64,
+                    goal.x[0],
+                ));
+        let t98: f64 = w[2]
+            * (w[5]
+                * crate::poly::ops::take_from_prod(
+                    105840.0f64 * start.y[0],
+                    105840.0f64,
+                    goal.y[0],
+                ));
+        let t99: f64 = t98 - t97;
+        c[0][5][4] = t99;
+        let t115: f64 = t97 + t98;
+        c[1][5][4] = -t115;
+        c[2][5][4] = -t99;
+        c[3][5][4] = t115;
+        c
     }
     /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
     /// coefficients (the powers that vanish identically are left out).
@@ -479,55 +1433,275 @@ pub mod d59 {
         [
             [
                 c[0][0][0],
-                s * (s * (s * (s * c[0][1][4] + c[0][1][3]) + c[0][1][2]) + c[0][1][1])
-                    + c[0][1][0],
-                s * (s * (s * (s * c[0][2][4] + c[0][2][3]) + c[0][2][2]) + c[0][2][1])
-                    + c[0][2][0],
-                s * (s * (s * (s * c[0][3][4] + c[0][3][3]) + c[0][3][2]) + c[0][3][1])
-                    + c[0][3][0],
-                s * (s * (s * (s * c[0][4][4] + c[0][4][3]) + c[0][4][2]) + c[0][4][1])
-                    + c[0][4][0],
-                s * (s * (s * (s * c[0][5][4] + c[0][5][3]) + c[0][5][2]) + c[0][5][1])
-                    + c[0][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
+                            s,
+                            c[0][1][2],
+                        ),
+                        s,
+                        c[0][1][1],
+                    ),
+                    s,
+                    c[0][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
+                            s,
+                            c[0][2][2],
+                        ),
+                        s,
+                        c[0][2][1],
+                    ),
+                    s,
+                    c[0][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
+                            s,
+                            c[0][3][2],
+                        ),
+                        s,
+                        c[0][3][1],
+                    ),
+                    s,
+                    c[0][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][4][4], c[0][4][3]),
+                            s,
+                            c[0][4][2],
+                        ),
+                        s,
+                        c[0][4][1],
+                    ),
+                    s,
+                    c[0][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[0][5][4], c[0][5][3]),
+                            s,
+                            c[0][5][2],
+                        ),
+                        s,
+                        c[0][5][1],
+                    ),
+                    s,
+                    c[0][5][0],
+                ),
             ],
             [
                 c[1][0][0],
-                s * (s * (s * (s * c[1][1][4] + c[1][1][3]) + c[1][1][2]) + c[1][1][1])
-                    + c[1][1][0],
-                s * (s * (s * (s * c[1][2][4] + c[1][2][3]) + c[1][2][2]) + c[1][2][1])
-                    + c[1][2][0],
-                s * (s * (s * (s * c[1][3][4] + c[1][3][3]) + c[1][3][2]) + c[1][3][1])
-                    + c[1][3][0],
-                s * (s * (s * (s * c[1][4][4] + c[1][4][3]) + c[1][4][2]) + c[1][4][1])
-                    + c[1][4][0],
-                s * (s * (s * (s * c[1][5][4] + c[1][5][3]) + c[1][5][2]) + c[1][5][1])
-                    + c[1][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
+                            s,
+                            c[1][1][2],
+                        ),
+                        s,
+                        c[1][1][1],
+                    ),
+                    s,
+                    c[1][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
+                            s,
+                            c[1][2][2],
+                        ),
+                        s,
+                        c[1][2][1],
+                    ),
+                    s,
+                    c[1][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
+                            s,
+                            c[1][3][2],
+                        ),
+                        s,
+                        c[1][3][1],
+                    ),
+                    s,
+                    c[1][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][4][4], c[1][4][3]),
+                            s,
+                            c[1][4][2],
+                        ),
+                        s,
+                        c[1][4][1],
+                    ),
+                    s,
+                    c[1][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[1][5][4], c[1][5][3]),
+                            s,
+                            c[1][5][2],
+                        ),
+                        s,
+                        c[1][5][1],
+                    ),
+                    s,
+                    c[1][5][0],
+                ),
             ],
             [
                 c[2][0][0],
-                s * (s * (s * (s * c[2][1][4] + c[2][1][3]) + c[2][1][2]) + c[2][1][1])
-                    + c[2][1][0],
-                s * (s * (s * (s * c[2][2][4] + c[2][2][3]) + c[2][2][2]) + c[2][2][1])
-                    + c[2][2][0],
-                s * (s * (s * (s * c[2][3][4] + c[2][3][3]) + c[2][3][2]) + c[2][3][1])
-                    + c[2][3][0],
-                s * (s * (s * (s * c[2][4][4] + c[2][4][3]) + c[2][4][2]) + c[2][4][1])
-                    + c[2][4][0],
-                s * (s * (s * (s * c[2][5][4] + c[2][5][3]) + c[2][5][2]) + c[2][5][1])
-                    + c[2][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
+                            s,
+                            c[2][1][2],
+                        ),
+                        s,
+                        c[2][1][1],
+                    ),
+                    s,
+                    c[2][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
+                            s,
+                            c[2][2][2],
+                        ),
+                        s,
+                        c[2][2][1],
+                    ),
+                    s,
+                    c[2][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
+                            s,
+                            c[2][3][2],
+                        ),
+                        s,
+                        c[2][3][1],
+                    ),
+                    s,
+                    c[2][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][4][4], c[2][4][3]),
+                            s,
+                            c[2][4][2],
+                        ),
+                        s,
+                        c[2][4][1],
+                    ),
+                    s,
+                    c[2][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[2][5][4], c[2][5][3]),
+                            s,
+                            c[2][5][2],
+                        ),
+                        s,
+                        c[2][5][1],
+                    ),
+                    s,
+                    c[2][5][0],
+                ),
             ],
             [
                 c[3][0][0],
-                s * (s * (s * (s * c[3][1][4] + c[3][1][3]) + c[3][1][2]) + c[3][1][1])
-                    + c[3][1][0],
-                s * (s * (s * (s * c[3][2][4] + c[3][2][3]) + c[3][2][2]) + c[3][2][1])
-                    + c[3][2][0],
-                s * (s * (s * (s * c[3][3][4] + c[3][3][3]) + c[3][3][2]) + c[3][3][1])
-                    + c[3][3][0],
-                s * (s * (s * (s * c[3][4][4] + c[3][4][3]) + c[3][4][2]) + c[3][4][1])
-                    + c[3][4][0],
-                s * (s * (s * (s * c[3][5][4] + c[3][5][3]) + c[3][5][2]) + c[3][5][1])
-                    + c[3][5][0],
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
+                            s,
+                            c[3][1][2],
+                        ),
+                        s,
+                        c[3][1][1],
+                    ),
+                    s,
+                    c[3][1][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
+                            s,
+                            c[3][2][2],
+                        ),
+                        s,
+                        c[3][2][1],
+                    ),
+                    s,
+                    c[3][2][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
+                            s,
+                            c[3][3][2],
+                        ),
+                        s,
+                        c[3][3][1],
+                    ),
+                    s,
+                    c[3][3][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][4][4], c[3][4][3]),
+                            s,
+                            c[3][4][2],
+                        ),
+                        s,
+                        c[3][4][1],
+                    ),
+                    s,
+                    c[3][4][0],
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::prod_plus(s, c[3][5][4], c[3][5][3]),
+                            s,
+                            c[3][5][2],
+                        ),
+                        s,
+                        c[3][5][1],
+                    ),
+                    s,
+                    c[3][5][0],
+                ),
             ],
         ]
     }
@@ -559,14 +1733,57 @@ pub mod d59 {
                 start.z[0],
                 tf * start.z[1],
                 t0 * t1,
-                tf * (tf * (t3 - t2) - (6.0f64 * start.z[1] + 4.0f64 * goal.z[1]))
-                    + (10.0f64 * goal.z[0] - 10.0f64 * start.z[0]),
-                -(tf
-                    * (tf * (goal.z[2] - t2)
-                        - (8.0f64 * start.z[1] + 7.0f64 * goal.z[1]))
-                    + (15.0f64 * goal.z[0] - 15.0f64 * start.z[0])),
-                tf * (tf * (t3 - t0) - (3.0f64 * start.z[1] + 3.0f64 * goal.z[1]))
-                    + (6.0f64 * goal.z[0] - 6.0f64 * start.z[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            4.0f64 * goal.z[1],
+                            6.0f64,
+                            start.z[1],
+                        ),
+                        t3 - t2,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        10.0f64 * start.z[0],
+                        10.0f64,
+                        goal.z[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            7.0f64 * goal.z[1],
+                            8.0f64,
+                            start.z[1],
+                        ),
+                        goal.z[2] - t2,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        15.0f64 * start.z[0],
+                        15.0f64,
+                        goal.z[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            3.0f64 * goal.z[1],
+                            3.0f64,
+                            start.z[1],
+                        ),
+                        t3 - t0,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        6.0f64 * start.z[0],
+                        6.0f64,
+                        goal.z[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -578,46 +1795,167 @@ pub mod d59 {
                 t1 * (0.5f64 * start.x[2]),
                 0.16666666666666666f64 * start.x[3] * t4,
                 t5 * t6,
-                tf
-                    * (tf
-                        * (tf * (tf * (t8 - t7) - (goal.x[3] + 2.5f64 * start.x[3]))
-                            + (10.5f64 * goal.x[2] - 17.5f64 * start.x[2]))
-                        - (70.0f64 * start.x[1] + 56.0f64 * goal.x[1]))
-                    + (126.0f64 * goal.x[0] - 126.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t10 - t9)
-                                - (6.666666666666667f64 * start.x[3]
-                                    + 3.8333333333333335f64 * goal.x[3]))
-                            + (38.5f64 * goal.x[2] - 52.5f64 * start.x[2]))
-                        - (224.0f64 * start.x[1] + 196.0f64 * goal.x[1]))
-                    + (420.0f64 * goal.x[0] - 420.0f64 * start.x[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (0.25f64 * goal.x[4] - t9)
-                                - (7.5f64 * start.x[3] + 5.5f64 * goal.x[3]))
-                            + (53.0f64 * goal.x[2] - 63.0f64 * start.x[2]))
-                        - (280.0f64 * start.x[1] + 260.0f64 * goal.x[1]))
-                    + (540.0f64 * goal.x[0] - 540.0f64 * start.x[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t10 - t7)
-                                - (4.0f64 * start.x[3] + 3.5f64 * goal.x[3]))
-                            + (32.5f64 * goal.x[2] - 35.0f64 * start.x[2]))
-                        - (160.0f64 * start.x[1] + 155.0f64 * goal.x[1]))
-                    + (315.0f64 * goal.x[0] - 315.0f64 * start.x[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (t8 - t5)
-                                - (0.8333333333333334f64 * start.x[3]
-                                    + 0.8333333333333334f64 * goal.x[3]))
-                            + (7.5f64 * goal.x[2] - 7.5f64 * start.x[2]))
-                        - (35.0f64 * start.x[1] + 35.0f64 * goal.x[1]))
-                    + (70.0f64 * goal.x[0] - 70.0f64 * start.x[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::prod_plus(2.5f64, start.x[3], goal.x[3]),
+                                t8 - t7,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                17.5f64 * start.x[2],
+                                10.5f64,
+                                goal.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            56.0f64 * goal.x[1],
+                            70.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        126.0f64 * start.x[0],
+                        126.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.8333333333333335f64 * goal.x[3],
+                                    6.666666666666667f64,
+                                    start.x[3],
+                                ),
+                                t10 - t9,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                52.5f64 * start.x[2],
+                                38.5f64,
+                                goal.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            196.0f64 * goal.x[1],
+                            224.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        420.0f64 * start.x[0],
+                        420.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    5.5f64 * goal.x[3],
+                                    7.5f64,
+                                    start.x[3],
+                                ),
+                                crate::poly::ops::prod_minus(0.25f64, goal.x[4], t9),
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                63.0f64 * start.x[2],
+                                53.0f64,
+                                goal.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            260.0f64 * goal.x[1],
+                            280.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        540.0f64 * start.x[0],
+                        540.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.5f64 * goal.x[3],
+                                    4.0f64,
+                                    start.x[3],
+                                ),
+                                t10 - t7,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                35.0f64 * start.x[2],
+                                32.5f64,
+                                goal.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            155.0f64 * goal.x[1],
+                            160.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        315.0f64 * start.x[0],
+                        315.0f64,
+                        goal.x[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    0.8333333333333334f64 * goal.x[3],
+                                    0.8333333333333334f64,
+                                    start.x[3],
+                                ),
+                                t8 - t5,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.x[2],
+                                7.5f64,
+                                goal.x[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            35.0f64 * goal.x[1],
+                            35.0f64,
+                            start.x[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.x[0],
+                        70.0f64,
+                        goal.x[0],
+                    ),
+                ),
             ],
             [
                 start.y[0],
@@ -625,59 +1963,223 @@ pub mod d59 {
                 t1 * (0.5f64 * start.y[2]),
                 t4 * (0.16666666666666666f64 * start.y[3]),
                 t6 * t11,
-                tf
-                    * (tf
-                        * (tf * (tf * (t13 - t12) - (goal.y[3] + 2.5f64 * start.y[3]))
-                            + (10.5f64 * goal.y[2] - 17.5f64 * start.y[2]))
-                        - (70.0f64 * start.y[1] + 56.0f64 * goal.y[1]))
-                    + (126.0f64 * goal.y[0] - 126.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t15 - t14)
-                                - (6.666666666666667f64 * start.y[3]
-                                    + 3.8333333333333335f64 * goal.y[3]))
-                            + (38.5f64 * goal.y[2] - 52.5f64 * start.y[2]))
-                        - (224.0f64 * start.y[1] + 196.0f64 * goal.y[1]))
-                    + (420.0f64 * goal.y[0] - 420.0f64 * start.y[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (0.25f64 * goal.y[4] - t14)
-                                - (7.5f64 * start.y[3] + 5.5f64 * goal.y[3]))
-                            + (53.0f64 * goal.y[2] - 63.0f64 * start.y[2]))
-                        - (280.0f64 * start.y[1] + 260.0f64 * goal.y[1]))
-                    + (540.0f64 * goal.y[0] - 540.0f64 * start.y[0]),
-                -(tf
-                    * (tf
-                        * (tf
-                            * (tf * (t15 - t12)
-                                - (4.0f64 * start.y[3] + 3.5f64 * goal.y[3]))
-                            + (32.5f64 * goal.y[2] - 35.0f64 * start.y[2]))
-                        - (160.0f64 * start.y[1] + 155.0f64 * goal.y[1]))
-                    + (315.0f64 * goal.y[0] - 315.0f64 * start.y[0])),
-                tf
-                    * (tf
-                        * (tf
-                            * (tf * (t13 - t11)
-                                - (0.8333333333333334f64 * start.y[3]
-                                    + 0.8333333333333334f64 * goal.y[3]))
-                            + (7.5f64 * goal.y[2] - 7.5f64 * start.y[2]))
-                        - (35.0f64 * start.y[1] + 35.0f64 * goal.y[1]))
-                    + (70.0f64 * goal.y[0] - 70.0f64 * start.y[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::prod_plus(2.5f64, start.y[3], goal.y[3]),
+                                t13 - t12,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                17.5f64 * start.y[2],
+                                10.5f64,
+                                goal.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            56.0f64 * goal.y[1],
+                            70.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        126.0f64 * start.y[0],
+                        126.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.8333333333333335f64 * goal.y[3],
+                                    6.666666666666667f64,
+                                    start.y[3],
+                                ),
+                                t15 - t14,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                52.5f64 * start.y[2],
+                                38.5f64,
+                                goal.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            196.0f64 * goal.y[1],
+                            224.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        420.0f64 * start.y[0],
+                        420.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    5.5f64 * goal.y[3],
+                                    7.5f64,
+                                    start.y[3],
+                                ),
+                                crate::poly::ops::prod_minus(0.25f64, goal.y[4], t14),
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                63.0f64 * start.y[2],
+                                53.0f64,
+                                goal.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            260.0f64 * goal.y[1],
+                            280.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        540.0f64 * start.y[0],
+                        540.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    3.5f64 * goal.y[3],
+                                    4.0f64,
+                                    start.y[3],
+                                ),
+                                t15 - t12,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                35.0f64 * start.y[2],
+                                32.5f64,
+                                goal.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            155.0f64 * goal.y[1],
+                            160.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        315.0f64 * start.y[0],
+                        315.0f64,
+                        goal.y[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_minus(
+                        crate::poly::ops::prod_plus(
+                            crate::poly::ops::take_from_prod(
+                                crate::poly::ops::plus_prod(
+                                    0.8333333333333334f64 * goal.y[3],
+                                    0.8333333333333334f64,
+                                    start.y[3],
+                                ),
+                                t13 - t11,
+                                tf,
+                            ),
+                            tf,
+                            crate::poly::ops::take_from_prod(
+                                7.5f64 * start.y[2],
+                                7.5f64,
+                                goal.y[2],
+                            ),
+                        ),
+                        tf,
+                        crate::poly::ops::plus_prod(
+                            35.0f64 * goal.y[1],
+                            35.0f64,
+                            start.y[1],
+                        ),
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        70.0f64 * start.y[0],
+                        70.0f64,
+                        goal.y[0],
+                    ),
+                ),
             ],
             [
                 start.yaw[0],
                 tf * start.yaw[1],
                 t1 * t16,
-                tf * (tf * (t18 - t17) - (6.0f64 * start.yaw[1] + 4.0f64 * goal.yaw[1]))
-                    + (10.0f64 * goal.yaw[0] - 10.0f64 * start.yaw[0]),
-                -(tf
-                    * (tf * (goal.yaw[2] - t17)
-                        - (8.0f64 * start.yaw[1] + 7.0f64 * goal.yaw[1]))
-                    + (15.0f64 * goal.yaw[0] - 15.0f64 * start.yaw[0])),
-                tf * (tf * (t18 - t16) - (3.0f64 * start.yaw[1] + 3.0f64 * goal.yaw[1]))
-                    + (6.0f64 * goal.yaw[0] - 6.0f64 * start.yaw[0]),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            4.0f64 * goal.yaw[1],
+                            6.0f64,
+                            start.yaw[1],
+                        ),
+                        t18 - t17,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        10.0f64 * start.yaw[0],
+                        10.0f64,
+                        goal.yaw[0],
+                    ),
+                ),
+                -crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            7.0f64 * goal.yaw[1],
+                            8.0f64,
+                            start.yaw[1],
+                        ),
+                        goal.yaw[2] - t17,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        15.0f64 * start.yaw[0],
+                        15.0f64,
+                        goal.yaw[0],
+                    ),
+                ),
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::take_from_prod(
+                        crate::poly::ops::plus_prod(
+                            3.0f64 * goal.yaw[1],
+                            3.0f64,
+                            start.yaw[1],
+                        ),
+                        t18 - t16,
+                        tf,
+                    ),
+                    tf,
+                    crate::poly::ops::take_from_prod(
+                        6.0f64 * start.yaw[0],
+                        6.0f64,
+                        goal.yaw[0],
+                    ),
+                ),
                 0.0f64,
                 0.0f64,
                 0.0f64,
@@ -1079,6 +2581,17 @@ pub mod energy {
         }
     }
 }
+/// Gauss-Legendre nodes and weights on [0, 1] (node, weight), exact for the squares
+/// of the hover thrusts (degree <= 10 in tau): the energy (34) of a plan in builds
+/// without the feature `energy` (and so without the generated primitive (37)).
+pub const GAUSS_LEGENDRE_HOVER: [(f64, f64); 6] = [
+    (0.033765242898423975f64, 0.08566224618958525f64),
+    (0.1693953067668677f64, 0.1803807865240693f64),
+    (0.3806904069584015f64, 0.23395696728634563f64),
+    (0.6193095930415985f64, 0.23395696728634563f64),
+    (0.8306046932331324f64, 0.1803807865240693f64),
+    (0.966234757101576f64, 0.08566224618958525f64),
+];
 /// Nominal pitch and roll (30) under the hover model, and their extrema (31).
 pub mod angles {
     /// Pitch and roll (30) for degrees 3/7.
@@ -2321,38 +3834,25 @@ pub mod sa37 {
             ],
         }
     }
-    /// `P_i` and `N_i` in tau (lowest power first) at one `s`: `T_i = P_i / D^3` and
-    /// `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived symbolically by
-    /// planner-gen (`small_angle::Atoms`). `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
-    pub fn sa_at(pc: &SaPieces, s: f64, w: &[f64; 6]) -> ([[f64; 6]; 4], [[f64; 6]; 4]) {
+    /// `P_i` and `N_i` in tau (lowest power first) at one `s`, into `p` and `n`:
+    /// `T_i = P_i / D^3` and `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived
+    /// symbolically by planner-gen (`small_angle::Atoms`).
+    /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
+    pub fn sa_at(
+        pc: &SaPieces,
+        s: f64,
+        w: &[f64; 6],
+        p: &mut [[f64; 6]; 4],
+        n: &mut [[f64; 6]; 4],
+    ) {
         let t0: f64 = 2.0f64 * pc.x[2];
-        let t1: f64 = 3.0f64 * pc.x[3];
-        let t2: f64 = 4.0f64 * pc.x[4];
-        let t3: f64 = 5.0f64 * pc.x[5];
-        let t4: f64 = 6.0f64 * pc.x[3];
-        let t5: f64 = 12.0f64 * pc.x[4];
-        let t6: f64 = 20.0f64 * pc.x[5];
         let t7: f64 = 2.0f64 * pc.y[2];
-        let t8: f64 = 3.0f64 * pc.y[3];
-        let t9: f64 = 4.0f64 * pc.y[4];
-        let t10: f64 = 5.0f64 * pc.y[5];
-        let t11: f64 = 6.0f64 * pc.y[3];
-        let t12: f64 = 12.0f64 * pc.y[4];
-        let t13: f64 = 20.0f64 * pc.y[5];
         let t14: f64 = pc.d[0] * pc.d[0];
         let t15: f64 = pc.d[0] * pc.d[1];
-        let t16: f64 = t15 + t15;
         let t17: f64 = pc.d[1] * pc.d[1];
         let t18: f64 = pc.d[0] * t14;
-        let t19: f64 = pc.d[1] * t14 + pc.d[0] * t16;
-        let t20: f64 = pc.d[1] * t16 + pc.d[0] * t17;
-        let t21: f64 = pc.d[1] * t17;
         let t22: f64 = s * s;
         let t23: f64 = 2.0f64 * t22;
-        let t24: f64 = pc.x[1] * t17;
-        let t25: f64 = t0 * t17;
-        let t26: f64 = pc.y[1] * t17;
-        let t27: f64 = t7 * t17;
         let t28: f64 = w[0] * (pc.d[0] * t18);
         let t29: f64 = 0.5f64 * w[1];
         let t30: f64 = (t23 * (pc.x[0] * t17)
@@ -2364,6 +3864,13 @@ pub mod sa37 {
         let t34: f64 = pc.psi[0] * t18 * t33;
         let t35: f64 = t28 - t30;
         let t36: f64 = t34 + (t35 - t32);
+        p[0][0] = t36;
+        let t4: f64 = 6.0f64 * pc.x[3];
+        let t11: f64 = 6.0f64 * pc.y[3];
+        let t16: f64 = t15 + t15;
+        let t19: f64 = pc.d[1] * t14 + pc.d[0] * t16;
+        let t24: f64 = pc.x[1] * t17;
+        let t26: f64 = pc.y[1] * t17;
         let t37: f64 = w[0] * (pc.d[1] * t18 + pc.d[0] * t19);
         let t38: f64 = (t23 * t24
             + (t22 * (t4 * t14 + t0 * t16) - t23 * (t0 * t15 + t24))) * t29;
@@ -2372,6 +3879,14 @@ pub mod sa37 {
         let t40: f64 = (pc.psi[1] * t18 + pc.psi[0] * t19) * t33;
         let t41: f64 = t37 - t38;
         let t42: f64 = t40 + (t41 - t39);
+        p[0][1] = t42;
+        let t1: f64 = 3.0f64 * pc.x[3];
+        let t5: f64 = 12.0f64 * pc.x[4];
+        let t8: f64 = 3.0f64 * pc.y[3];
+        let t12: f64 = 12.0f64 * pc.y[4];
+        let t20: f64 = pc.d[1] * t16 + pc.d[0] * t17;
+        let t25: f64 = t0 * t17;
+        let t27: f64 = t7 * t17;
         let t43: f64 = w[0] * (pc.d[1] * t19 + pc.d[0] * t20);
         let t44: f64 = (t23 * (pc.x[2] * t17)
             + (t22 * (t25 + (t5 * t14 + t4 * t16)) - t23 * (t1 * t15 + t25))) * t29;
@@ -2380,6 +3895,12 @@ pub mod sa37 {
         let t46: f64 = (pc.psi[1] * t19 + pc.psi[0] * t20) * t33;
         let t47: f64 = t43 - t44;
         let t48: f64 = t46 + (t47 - t45);
+        p[0][2] = t48;
+        let t2: f64 = 4.0f64 * pc.x[4];
+        let t6: f64 = 20.0f64 * pc.x[5];
+        let t9: f64 = 4.0f64 * pc.y[4];
+        let t13: f64 = 20.0f64 * pc.y[5];
+        let t21: f64 = pc.d[1] * t17;
         let t49: f64 = w[0] * (pc.d[1] * t20 + pc.d[0] * t21);
         let t50: f64 = (t23 * (pc.x[3] * t17)
             + (t22 * (t4 * t17 + (t6 * t14 + t5 * t16)) - t23 * (t2 * t15 + t1 * t17)))
@@ -2389,6 +3910,9 @@ pub mod sa37 {
         let t52: f64 = (pc.psi[1] * t20 + pc.psi[0] * t21) * t33;
         let t53: f64 = t49 - t50;
         let t54: f64 = t52 + (t53 - t51);
+        p[0][3] = t54;
+        let t3: f64 = 5.0f64 * pc.x[5];
+        let t10: f64 = 5.0f64 * pc.y[5];
         let t55: f64 = w[0] * (pc.d[1] * t21);
         let t56: f64 = (t23 * (pc.x[4] * t17)
             + (t22 * (t6 * t16 + t5 * t17) - t23 * (t3 * t15 + t2 * t17))) * t29;
@@ -2397,97 +3921,99 @@ pub mod sa37 {
         let t58: f64 = pc.psi[1] * t21 * t33;
         let t59: f64 = t55 - t56;
         let t60: f64 = t58 + (t59 - t57);
+        p[0][4] = t60;
         let t61: f64 = (t23 * (pc.x[5] * t17) + (t22 * (t6 * t17) - t23 * (t3 * t17)))
             * t29;
         let t62: f64 = (t23 * (t10 * t17) - t22 * (t13 * t17) - t23 * (pc.y[5] * t17))
             * t31;
         let t63: f64 = t61 + t62;
+        p[0][5] = -t63;
         let t64: f64 = t32 + t35 - t34;
+        p[1][0] = t64;
         let t65: f64 = t39 + t41 - t40;
+        p[1][1] = t65;
         let t66: f64 = t45 + t47 - t46;
+        p[1][2] = t66;
         let t67: f64 = t51 + t53 - t52;
+        p[1][3] = t67;
         let t68: f64 = t57 + t59 - t58;
+        p[1][4] = t68;
         let t69: f64 = t62 - t61;
+        p[1][5] = t69;
         let t70: f64 = t28 + t30;
         let t71: f64 = t34 + (t32 + t70);
+        p[2][0] = t71;
         let t72: f64 = t37 + t38;
         let t73: f64 = t40 + (t39 + t72);
+        p[2][1] = t73;
         let t74: f64 = t43 + t44;
         let t75: f64 = t46 + (t45 + t74);
+        p[2][2] = t75;
         let t76: f64 = t49 + t50;
         let t77: f64 = t52 + (t51 + t76);
+        p[2][3] = t77;
         let t78: f64 = t55 + t56;
         let t79: f64 = t58 + (t57 + t78);
+        p[2][4] = t79;
+        p[2][5] = t63;
         let t80: f64 = t70 - t32 - t34;
+        p[3][0] = t80;
         let t81: f64 = t72 - t39 - t40;
+        p[3][1] = t81;
         let t82: f64 = t74 - t45 - t46;
+        p[3][2] = t82;
         let t83: f64 = t76 - t51 - t52;
+        p[3][3] = t83;
         let t84: f64 = t78 - t57 - t58;
+        p[3][4] = t84;
         let t85: f64 = t61 - t62;
+        p[3][5] = t85;
+        n[0][0] = pc.d[0] * t42 - 3.0f64 * (pc.d[1] * t36);
         let t86: f64 = 2.0f64 * t48;
-        let t87: f64 = 3.0f64 * t54;
-        let t88: f64 = 4.0f64 * t60;
-        let t89: f64 = 5.0f64 * t63;
         let t90: f64 = pc.d[1] * t42;
+        n[0][1] = t90 + pc.d[0] * t86 - 3.0f64 * t90;
+        let t87: f64 = 3.0f64 * t54;
+        n[0][2] = pc.d[1] * t86 + pc.d[0] * t87 - 3.0f64 * (pc.d[1] * t48);
+        let t88: f64 = 4.0f64 * t60;
+        n[0][3] = pc.d[1] * t87 + pc.d[0] * t88 - 3.0f64 * (pc.d[1] * t54);
+        let t89: f64 = 5.0f64 * t63;
         let t91: f64 = pc.d[0] * t89;
+        n[0][4] = pc.d[1] * t88 - t91 - 3.0f64 * (pc.d[1] * t60);
         let t92: f64 = pc.d[1] * t89;
         let t93: f64 = 3.0f64 * (pc.d[1] * t63);
+        n[0][5] = t93 - t92;
+        n[1][0] = pc.d[0] * t65 - 3.0f64 * (pc.d[1] * t64);
         let t94: f64 = 2.0f64 * t66;
-        let t95: f64 = 3.0f64 * t67;
-        let t96: f64 = 4.0f64 * t68;
-        let t97: f64 = 5.0f64 * t69;
         let t98: f64 = pc.d[1] * t65;
+        n[1][1] = t98 + pc.d[0] * t94 - 3.0f64 * t98;
+        let t95: f64 = 3.0f64 * t67;
+        n[1][2] = pc.d[1] * t94 + pc.d[0] * t95 - 3.0f64 * (pc.d[1] * t66);
+        let t96: f64 = 4.0f64 * t68;
+        n[1][3] = pc.d[1] * t95 + pc.d[0] * t96 - 3.0f64 * (pc.d[1] * t67);
+        let t97: f64 = 5.0f64 * t69;
+        n[1][4] = pc.d[1] * t96 + pc.d[0] * t97 - 3.0f64 * (pc.d[1] * t68);
+        n[1][5] = pc.d[1] * t97 - 3.0f64 * (pc.d[1] * t69);
+        n[2][0] = pc.d[0] * t73 - 3.0f64 * (pc.d[1] * t71);
         let t99: f64 = 2.0f64 * t75;
-        let t100: f64 = 3.0f64 * t77;
-        let t101: f64 = 4.0f64 * t79;
         let t102: f64 = pc.d[1] * t73;
+        n[2][1] = t102 + pc.d[0] * t99 - 3.0f64 * t102;
+        let t100: f64 = 3.0f64 * t77;
+        n[2][2] = pc.d[1] * t99 + pc.d[0] * t100 - 3.0f64 * (pc.d[1] * t75);
+        let t101: f64 = 4.0f64 * t79;
+        n[2][3] = pc.d[1] * t100 + pc.d[0] * t101 - 3.0f64 * (pc.d[1] * t77);
+        n[2][4] = t91 + pc.d[1] * t101 - 3.0f64 * (pc.d[1] * t79);
+        n[2][5] = t92 - t93;
+        n[3][0] = pc.d[0] * t81 - 3.0f64 * (pc.d[1] * t80);
         let t103: f64 = 2.0f64 * t82;
-        let t104: f64 = 3.0f64 * t83;
-        let t105: f64 = 4.0f64 * t84;
-        let t106: f64 = 5.0f64 * t85;
         let t107: f64 = pc.d[1] * t81;
-        (
-            [
-                [t36, t42, t48, t54, t60, -t63],
-                [t64, t65, t66, t67, t68, t69],
-                [t71, t73, t75, t77, t79, t63],
-                [t80, t81, t82, t83, t84, t85],
-            ],
-            [
-                [
-                    pc.d[0] * t42 - 3.0f64 * (pc.d[1] * t36),
-                    t90 + pc.d[0] * t86 - 3.0f64 * t90,
-                    pc.d[1] * t86 + pc.d[0] * t87 - 3.0f64 * (pc.d[1] * t48),
-                    pc.d[1] * t87 + pc.d[0] * t88 - 3.0f64 * (pc.d[1] * t54),
-                    pc.d[1] * t88 - t91 - 3.0f64 * (pc.d[1] * t60),
-                    t93 - t92,
-                ],
-                [
-                    pc.d[0] * t65 - 3.0f64 * (pc.d[1] * t64),
-                    t98 + pc.d[0] * t94 - 3.0f64 * t98,
-                    pc.d[1] * t94 + pc.d[0] * t95 - 3.0f64 * (pc.d[1] * t66),
-                    pc.d[1] * t95 + pc.d[0] * t96 - 3.0f64 * (pc.d[1] * t67),
-                    pc.d[1] * t96 + pc.d[0] * t97 - 3.0f64 * (pc.d[1] * t68),
-                    pc.d[1] * t97 - 3.0f64 * (pc.d[1] * t69),
-                ],
-                [
-                    pc.d[0] * t73 - 3.0f64 * (pc.d[1] * t71),
-                    t102 + pc.d[0] * t99 - 3.0f64 * t102,
-                    pc.d[1] * t99 + pc.d[0] * t100 - 3.0f64 * (pc.d[1] * t75),
-                    pc.d[1] * t100 + pc.d[0] * t101 - 3.0f64 * (pc.d[1] * t77),
-                    t91 + pc.d[1] * t101 - 3.0f64 * (pc.d[1] * t79),
-                    t92 - t93,
-                ],
-                [
-                    pc.d[0] * t81 - 3.0f64 * (pc.d[1] * t80),
-                    t107 + pc.d[0] * t103 - 3.0f64 * t107,
-                    pc.d[1] * t103 + pc.d[0] * t104 - 3.0f64 * (pc.d[1] * t82),
-                    pc.d[1] * t104 + pc.d[0] * t105 - 3.0f64 * (pc.d[1] * t83),
-                    pc.d[1] * t105 + pc.d[0] * t106 - 3.0f64 * (pc.d[1] * t84),
-                    pc.d[1] * t106 - 3.0f64 * (pc.d[1] * t85),
-                ],
-            ],
-        )
+        n[3][1] = t107 + pc.d[0] * t103 - 3.0f64 * t107;
+        let t104: f64 = 3.0f64 * t83;
+        n[3][2] = pc.d[1] * t103 + pc.d[0] * t104 - 3.0f64 * (pc.d[1] * t82);
+        let t105: f64 = 4.0f64 * t84;
+        n[3][3] = pc.d[1] * t104 + pc.d[0] * t105 - 3.0f64 * (pc.d[1] * t83);
+        let t106: f64 = 5.0f64 * t85;
+        n[3][4] = pc.d[1] * t105 + pc.d[0] * t106 - 3.0f64 * (pc.d[1] * t84);
+        n[3][5] = pc.d[1] * t106 - 3.0f64 * (pc.d[1] * t85);
     }
     /// At one `tau`: `P_i(tau, s)` (9 coefficients in `s`, lowest first), `D(tau, s)^3`
     /// (7) and `D(tau, s)` (3), from the pieces' tau-derivatives there (`sa_atoms`).
@@ -3255,84 +4781,27 @@ pub mod sa59 {
             ],
         }
     }
-    /// `P_i` and `N_i` in tau (lowest power first) at one `s`: `T_i = P_i / D^3` and
-    /// `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived symbolically by
-    /// planner-gen (`small_angle::Atoms`). `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
+    /// `P_i` and `N_i` in tau (lowest power first) at one `s`, into `p` and `n`:
+    /// `T_i = P_i / D^3` and `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived
+    /// symbolically by planner-gen (`small_angle::Atoms`).
+    /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
     pub fn sa_at(
         pc: &SaPieces,
         s: f64,
         w: &[f64; 6],
-    ) -> ([[f64; 13]; 4], [[f64; 15]; 4]) {
+        p: &mut [[f64; 13]; 4],
+        n: &mut [[f64; 15]; 4],
+    ) {
         let t0: f64 = 2.0f64 * pc.d[2];
-        let t1: f64 = 3.0f64 * pc.d[3];
-        let t2: f64 = 6.0f64 * pc.d[3];
         let t3: f64 = 2.0f64 * pc.x[2];
-        let t4: f64 = 3.0f64 * pc.x[3];
-        let t5: f64 = 4.0f64 * pc.x[4];
-        let t6: f64 = 5.0f64 * pc.x[5];
-        let t7: f64 = 6.0f64 * pc.x[6];
-        let t8: f64 = 7.0f64 * pc.x[7];
-        let t9: f64 = 6.0f64 * pc.x[3];
-        let t10: f64 = 12.0f64 * pc.x[4];
-        let t11: f64 = 20.0f64 * pc.x[5];
-        let t12: f64 = 30.0f64 * pc.x[6];
-        let t13: f64 = 42.0f64 * pc.x[7];
         let t14: f64 = 2.0f64 * pc.y[2];
-        let t15: f64 = 3.0f64 * pc.y[3];
-        let t16: f64 = 4.0f64 * pc.y[4];
-        let t17: f64 = 5.0f64 * pc.y[5];
-        let t18: f64 = 6.0f64 * pc.y[6];
-        let t19: f64 = 7.0f64 * pc.y[7];
-        let t20: f64 = 6.0f64 * pc.y[3];
-        let t21: f64 = 12.0f64 * pc.y[4];
-        let t22: f64 = 20.0f64 * pc.y[5];
-        let t23: f64 = 30.0f64 * pc.y[6];
-        let t24: f64 = 42.0f64 * pc.y[7];
         let t25: f64 = pc.d[0] * pc.d[0];
         let t26: f64 = pc.d[0] * pc.d[1];
-        let t27: f64 = t26 + t26;
-        let t28: f64 = pc.d[0] * pc.d[2];
         let t29: f64 = pc.d[1] * pc.d[1];
-        let t30: f64 = t28 + (t28 + t29);
-        let t31: f64 = pc.d[0] * pc.d[3];
-        let t32: f64 = pc.d[1] * pc.d[2];
-        let t33: f64 = t31 + (t32 + (t31 + t32));
-        let t34: f64 = pc.d[1] * pc.d[3];
-        let t35: f64 = t34 + (t34 + pc.d[2] * pc.d[2]);
-        let t36: f64 = pc.d[2] * pc.d[3];
-        let t37: f64 = t36 + t36;
-        let t38: f64 = pc.d[3] * pc.d[3];
         let t39: f64 = pc.d[0] * t25;
-        let t40: f64 = pc.d[1] * t25 + pc.d[0] * t27;
-        let t41: f64 = pc.d[0] * t30 + (pc.d[2] * t25 + pc.d[1] * t27);
-        let t42: f64 = pc.d[0] * t33 + (pc.d[1] * t30 + (pc.d[3] * t25 + pc.d[2] * t27));
-        let t43: f64 = pc.d[0] * t35 + (pc.d[1] * t33 + (pc.d[3] * t27 + pc.d[2] * t30));
-        let t44: f64 = pc.d[0] * t37 + (pc.d[1] * t35 + (pc.d[3] * t30 + pc.d[2] * t33));
-        let t45: f64 = pc.d[0] * t38 + (pc.d[1] * t37 + (pc.d[3] * t33 + pc.d[2] * t35));
-        let t46: f64 = pc.d[1] * t38 + (pc.d[3] * t35 + pc.d[2] * t37);
-        let t47: f64 = pc.d[3] * t37 + pc.d[2] * t38;
-        let t48: f64 = pc.d[3] * t38;
         let t49: f64 = s * s;
         let t50: f64 = 2.0f64 * t49;
         let t51: f64 = pc.d[0] * t0;
-        let t52: f64 = t29 + t51;
-        let t53: f64 = pc.d[1] * t0;
-        let t54: f64 = t32 + (pc.d[0] * t1 + t53);
-        let t55: f64 = pc.d[1] * t1;
-        let t56: f64 = pc.d[2] * t0;
-        let t57: f64 = t34 + (t55 + t56);
-        let t58: f64 = pc.d[3] * t0;
-        let t59: f64 = pc.d[2] * t1 + t58;
-        let t60: f64 = pc.d[3] * t1;
-        let t61: f64 = t53 + pc.d[0] * t2;
-        let t62: f64 = t56 + pc.d[1] * t2;
-        let t63: f64 = t58 + pc.d[2] * t2;
-        let t64: f64 = pc.d[3] * t2;
-        let t65: f64 = t53 + t53;
-        let t66: f64 = t55 + (t55 + t0 * t0);
-        let t67: f64 = t0 * t1;
-        let t68: f64 = t67 + t67;
-        let t69: f64 = t1 * t1;
         let t70: f64 = w[0] * (pc.d[0] * t39);
         let t71: f64 = 0.5f64 * w[1];
         let t72: f64 = (t50 * (pc.x[0] * t29)
@@ -3345,6 +4814,16 @@ pub mod sa59 {
         let t76: f64 = pc.psi[0] * t39 * t75;
         let t77: f64 = t70 - t72;
         let t78: f64 = t76 + (t77 - t74);
+        p[0][0] = t78;
+        let t2: f64 = 6.0f64 * pc.d[3];
+        let t9: f64 = 6.0f64 * pc.x[3];
+        let t20: f64 = 6.0f64 * pc.y[3];
+        let t27: f64 = t26 + t26;
+        let t40: f64 = pc.d[1] * t25 + pc.d[0] * t27;
+        let t52: f64 = t29 + t51;
+        let t53: f64 = pc.d[1] * t0;
+        let t61: f64 = t53 + pc.d[0] * t2;
+        let t65: f64 = t53 + t53;
         let t79: f64 = w[0] * (pc.d[1] * t39 + pc.d[0] * t40);
         let t80: f64 = (t50 * (pc.x[1] * t29 + pc.x[0] * t65)
             + (t49 * (t9 * t25 + t3 * t27)
@@ -3356,6 +4835,21 @@ pub mod sa59 {
         let t82: f64 = (pc.psi[1] * t39 + pc.psi[0] * t40) * t75;
         let t83: f64 = t79 - t80;
         let t84: f64 = t82 + (t83 - t81);
+        p[0][1] = t84;
+        let t1: f64 = 3.0f64 * pc.d[3];
+        let t4: f64 = 3.0f64 * pc.x[3];
+        let t10: f64 = 12.0f64 * pc.x[4];
+        let t15: f64 = 3.0f64 * pc.y[3];
+        let t21: f64 = 12.0f64 * pc.y[4];
+        let t28: f64 = pc.d[0] * pc.d[2];
+        let t30: f64 = t28 + (t28 + t29);
+        let t32: f64 = pc.d[1] * pc.d[2];
+        let t41: f64 = pc.d[0] * t30 + (pc.d[2] * t25 + pc.d[1] * t27);
+        let t54: f64 = t32 + (pc.d[0] * t1 + t53);
+        let t55: f64 = pc.d[1] * t1;
+        let t56: f64 = pc.d[2] * t0;
+        let t62: f64 = t56 + pc.d[1] * t2;
+        let t66: f64 = t55 + (t55 + t0 * t0);
         let t85: f64 = w[0] * (pc.d[0] * t41 + (pc.d[2] * t39 + pc.d[1] * t40));
         let t86: f64 = (t50 * (pc.x[0] * t66 + (pc.x[2] * t29 + pc.x[1] * t65))
             + (t49 * (t3 * t30 + (t10 * t25 + t9 * t27))
@@ -3368,6 +4862,20 @@ pub mod sa59 {
         let t88: f64 = (pc.psi[0] * t41 + (pc.psi[2] * t39 + pc.psi[1] * t40)) * t75;
         let t89: f64 = t85 - t86;
         let t90: f64 = t88 + (t89 - t87);
+        p[0][2] = t90;
+        let t5: f64 = 4.0f64 * pc.x[4];
+        let t11: f64 = 20.0f64 * pc.x[5];
+        let t16: f64 = 4.0f64 * pc.y[4];
+        let t22: f64 = 20.0f64 * pc.y[5];
+        let t31: f64 = pc.d[0] * pc.d[3];
+        let t33: f64 = t31 + (t32 + (t31 + t32));
+        let t34: f64 = pc.d[1] * pc.d[3];
+        let t42: f64 = pc.d[0] * t33 + (pc.d[1] * t30 + (pc.d[3] * t25 + pc.d[2] * t27));
+        let t57: f64 = t34 + (t55 + t56);
+        let t58: f64 = pc.d[3] * t0;
+        let t63: f64 = t58 + pc.d[2] * t2;
+        let t67: f64 = t0 * t1;
+        let t68: f64 = t67 + t67;
         let t91: f64 = w[0]
             * (pc.d[0] * t42 + (pc.d[1] * t41 + (pc.d[3] * t39 + pc.d[2] * t40)));
         let t92: f64 = (t50
@@ -3387,6 +4895,16 @@ pub mod sa59 {
             + (pc.psi[1] * t41 + (pc.psi[3] * t39 + pc.psi[2] * t40))) * t75;
         let t95: f64 = t91 - t92;
         let t96: f64 = t94 + (t95 - t93);
+        p[0][3] = t96;
+        let t6: f64 = 5.0f64 * pc.x[5];
+        let t12: f64 = 30.0f64 * pc.x[6];
+        let t17: f64 = 5.0f64 * pc.y[5];
+        let t23: f64 = 30.0f64 * pc.y[6];
+        let t35: f64 = t34 + (t34 + pc.d[2] * pc.d[2]);
+        let t43: f64 = pc.d[0] * t35 + (pc.d[1] * t33 + (pc.d[3] * t27 + pc.d[2] * t30));
+        let t59: f64 = pc.d[2] * t1 + t58;
+        let t64: f64 = pc.d[3] * t2;
+        let t69: f64 = t1 * t1;
         let t97: f64 = w[0]
             * (pc.d[0] * t43 + (pc.d[1] * t42 + (pc.d[3] * t40 + pc.d[2] * t41)));
         let t98: f64 = (t50
@@ -3415,6 +4933,15 @@ pub mod sa59 {
             + (pc.psi[1] * t42 + (pc.psi[3] * t40 + pc.psi[2] * t41))) * t75;
         let t101: f64 = t97 - t98;
         let t102: f64 = t100 + (t101 - t99);
+        p[0][4] = t102;
+        let t7: f64 = 6.0f64 * pc.x[6];
+        let t13: f64 = 42.0f64 * pc.x[7];
+        let t18: f64 = 6.0f64 * pc.y[6];
+        let t24: f64 = 42.0f64 * pc.y[7];
+        let t36: f64 = pc.d[2] * pc.d[3];
+        let t37: f64 = t36 + t36;
+        let t44: f64 = pc.d[0] * t37 + (pc.d[1] * t35 + (pc.d[3] * t30 + pc.d[2] * t33));
+        let t60: f64 = pc.d[3] * t1;
         let t103: f64 = w[0]
             * (pc.d[0] * t44 + (pc.d[1] * t43 + (pc.d[3] * t41 + pc.d[2] * t42)));
         let t104: f64 = (t50
@@ -3449,6 +4976,11 @@ pub mod sa59 {
             + (pc.psi[1] * t43 + (pc.psi[3] * t41 + pc.psi[2] * t42))) * t75;
         let t107: f64 = t103 - t104;
         let t108: f64 = t106 + (t107 - t105);
+        p[0][5] = t108;
+        let t8: f64 = 7.0f64 * pc.x[7];
+        let t19: f64 = 7.0f64 * pc.y[7];
+        let t38: f64 = pc.d[3] * pc.d[3];
+        let t45: f64 = pc.d[0] * t38 + (pc.d[1] * t37 + (pc.d[3] * t33 + pc.d[2] * t35));
         let t109: f64 = w[0]
             * (pc.d[0] * t45 + (pc.d[1] * t44 + (pc.d[3] * t42 + pc.d[2] * t43)));
         let t110: f64 = (t50
@@ -3483,6 +5015,8 @@ pub mod sa59 {
             + (pc.psi[1] * t44 + (pc.psi[3] * t42 + pc.psi[2] * t43))) * t75;
         let t113: f64 = t109 - t110;
         let t114: f64 = t112 + (t113 - t111);
+        p[0][6] = t114;
+        let t46: f64 = pc.d[1] * t38 + (pc.d[3] * t35 + pc.d[2] * t37);
         let t115: f64 = w[0]
             * (pc.d[0] * t46 + (pc.d[1] * t45 + (pc.d[3] * t43 + pc.d[2] * t44)));
         let t116: f64 = (t50
@@ -3510,6 +5044,8 @@ pub mod sa59 {
             + (pc.psi[1] * t45 + (pc.psi[3] * t43 + pc.psi[2] * t44))) * t75;
         let t119: f64 = t115 - t116;
         let t120: f64 = t118 + (t119 - t117);
+        p[0][7] = t120;
+        let t47: f64 = pc.d[3] * t37 + pc.d[2] * t38;
         let t121: f64 = w[0]
             * (pc.d[0] * t47 + (pc.d[1] * t46 + (pc.d[3] * t44 + pc.d[2] * t45)));
         let t122: f64 = (t50
@@ -3529,6 +5065,8 @@ pub mod sa59 {
             + (pc.psi[1] * t46 + (pc.psi[3] * t44 + pc.psi[2] * t45))) * t75;
         let t125: f64 = t121 - t122;
         let t126: f64 = t124 + (t125 - t123);
+        p[0][8] = t126;
+        let t48: f64 = pc.d[3] * t38;
         let t127: f64 = w[0]
             * (pc.d[0] * t48 + (pc.d[1] * t47 + (pc.d[3] * t45 + pc.d[2] * t46)));
         let t128: f64 = (t50 * (pc.x[5] * t69 + (pc.x[7] * t66 + pc.x[6] * t68))
@@ -3543,6 +5081,7 @@ pub mod sa59 {
             + (pc.psi[1] * t47 + (pc.psi[3] * t45 + pc.psi[2] * t46))) * t75;
         let t131: f64 = t127 - t128;
         let t132: f64 = t130 + (t131 - t129);
+        p[0][9] = t132;
         let t133: f64 = w[0] * (pc.d[1] * t48 + (pc.d[3] * t46 + pc.d[2] * t47));
         let t134: f64 = (t50 * (pc.x[7] * t68 + pc.x[6] * t69)
             + (t49 * (t13 * t37 + t12 * t38)
@@ -3554,6 +5093,7 @@ pub mod sa59 {
         let t136: f64 = (pc.psi[1] * t48 + (pc.psi[3] * t46 + pc.psi[2] * t47)) * t75;
         let t137: f64 = t133 - t134;
         let t138: f64 = t136 + (t137 - t135);
+        p[0][10] = t138;
         let t139: f64 = w[0] * (pc.d[3] * t47 + pc.d[2] * t48);
         let t140: f64 = (t50 * (pc.x[7] * t69)
             + (t49 * (t13 * t38) - (t50 * (t8 * t60) + t49 * (pc.x[7] * t64)))) * t71;
@@ -3562,294 +5102,261 @@ pub mod sa59 {
         let t142: f64 = (pc.psi[3] * t47 + pc.psi[2] * t48) * t75;
         let t143: f64 = t139 - t140;
         let t144: f64 = t142 + (t143 - t141);
+        p[0][11] = t144;
         let t145: f64 = w[0] * (pc.d[3] * t48);
         let t146: f64 = pc.psi[3] * t48 * t75;
         let t147: f64 = t145 + t146;
+        p[0][12] = t147;
         let t148: f64 = t74 + t77 - t76;
+        p[1][0] = t148;
         let t149: f64 = t81 + t83 - t82;
+        p[1][1] = t149;
         let t150: f64 = t87 + t89 - t88;
+        p[1][2] = t150;
         let t151: f64 = t93 + t95 - t94;
+        p[1][3] = t151;
         let t152: f64 = t99 + t101 - t100;
+        p[1][4] = t152;
         let t153: f64 = t105 + t107 - t106;
+        p[1][5] = t153;
         let t154: f64 = t111 + t113 - t112;
+        p[1][6] = t154;
         let t155: f64 = t117 + t119 - t118;
+        p[1][7] = t155;
         let t156: f64 = t123 + t125 - t124;
+        p[1][8] = t156;
         let t157: f64 = t129 + t131 - t130;
+        p[1][9] = t157;
         let t158: f64 = t135 + t137 - t136;
+        p[1][10] = t158;
         let t159: f64 = t141 + t143 - t142;
+        p[1][11] = t159;
         let t160: f64 = t145 - t146;
+        p[1][12] = t160;
         let t161: f64 = t70 + t72;
         let t162: f64 = t76 + (t74 + t161);
+        p[2][0] = t162;
         let t163: f64 = t79 + t80;
         let t164: f64 = t82 + (t81 + t163);
+        p[2][1] = t164;
         let t165: f64 = t85 + t86;
         let t166: f64 = t88 + (t87 + t165);
+        p[2][2] = t166;
         let t167: f64 = t91 + t92;
         let t168: f64 = t94 + (t93 + t167);
+        p[2][3] = t168;
         let t169: f64 = t97 + t98;
         let t170: f64 = t100 + (t99 + t169);
+        p[2][4] = t170;
         let t171: f64 = t103 + t104;
         let t172: f64 = t106 + (t105 + t171);
+        p[2][5] = t172;
         let t173: f64 = t109 + t110;
         let t174: f64 = t112 + (t111 + t173);
+        p[2][6] = t174;
         let t175: f64 = t115 + t116;
         let t176: f64 = t118 + (t117 + t175);
+        p[2][7] = t176;
         let t177: f64 = t121 + t122;
         let t178: f64 = t124 + (t123 + t177);
+        p[2][8] = t178;
         let t179: f64 = t127 + t128;
         let t180: f64 = t130 + (t129 + t179);
+        p[2][9] = t180;
         let t181: f64 = t133 + t134;
         let t182: f64 = t136 + (t135 + t181);
+        p[2][10] = t182;
         let t183: f64 = t139 + t140;
         let t184: f64 = t142 + (t141 + t183);
+        p[2][11] = t184;
+        p[2][12] = t147;
         let t185: f64 = t161 - t74 - t76;
+        p[3][0] = t185;
         let t186: f64 = t163 - t81 - t82;
+        p[3][1] = t186;
         let t187: f64 = t165 - t87 - t88;
+        p[3][2] = t187;
         let t188: f64 = t167 - t93 - t94;
+        p[3][3] = t188;
         let t189: f64 = t169 - t99 - t100;
+        p[3][4] = t189;
         let t190: f64 = t171 - t105 - t106;
+        p[3][5] = t190;
         let t191: f64 = t173 - t111 - t112;
+        p[3][6] = t191;
         let t192: f64 = t175 - t117 - t118;
+        p[3][7] = t192;
         let t193: f64 = t177 - t123 - t124;
+        p[3][8] = t193;
         let t194: f64 = t179 - t129 - t130;
+        p[3][9] = t194;
         let t195: f64 = t181 - t135 - t136;
+        p[3][10] = t195;
         let t196: f64 = t183 - t141 - t142;
+        p[3][11] = t196;
+        p[3][12] = t160;
+        n[0][0] = pc.d[0] * t84 - 3.0f64 * (pc.d[1] * t78);
         let t197: f64 = 2.0f64 * t90;
-        let t198: f64 = 3.0f64 * t96;
-        let t199: f64 = 4.0f64 * t102;
-        let t200: f64 = 5.0f64 * t108;
-        let t201: f64 = 6.0f64 * t114;
-        let t202: f64 = 7.0f64 * t120;
-        let t203: f64 = 8.0f64 * t126;
-        let t204: f64 = 9.0f64 * t132;
-        let t205: f64 = 10.0f64 * t138;
-        let t206: f64 = 11.0f64 * t144;
-        let t207: f64 = 12.0f64 * t147;
         let t208: f64 = pc.d[1] * t84;
+        n[0][1] = t208 + pc.d[0] * t197 - 3.0f64 * (t208 + t0 * t78);
+        let t198: f64 = 3.0f64 * t96;
+        n[0][2] = pc.d[0] * t198 + (pc.d[2] * t84 + pc.d[1] * t197)
+            - 3.0f64 * (pc.d[1] * t90 + (t1 * t78 + t0 * t84));
+        let t199: f64 = 4.0f64 * t102;
+        n[0][3] = pc.d[0] * t199 + (pc.d[1] * t198 + (pc.d[3] * t84 + pc.d[2] * t197))
+            - 3.0f64 * (pc.d[1] * t96 + (t1 * t84 + t0 * t90));
+        let t200: f64 = 5.0f64 * t108;
+        n[0][4] = pc.d[0] * t200 + (pc.d[1] * t199 + (pc.d[3] * t197 + pc.d[2] * t198))
+            - 3.0f64 * (pc.d[1] * t102 + (t1 * t90 + t0 * t96));
+        let t201: f64 = 6.0f64 * t114;
+        n[0][5] = pc.d[0] * t201 + (pc.d[1] * t200 + (pc.d[3] * t198 + pc.d[2] * t199))
+            - 3.0f64 * (pc.d[1] * t108 + (t1 * t96 + t0 * t102));
+        let t202: f64 = 7.0f64 * t120;
+        n[0][6] = pc.d[0] * t202 + (pc.d[1] * t201 + (pc.d[3] * t199 + pc.d[2] * t200))
+            - 3.0f64 * (pc.d[1] * t114 + (t1 * t102 + t0 * t108));
+        let t203: f64 = 8.0f64 * t126;
+        n[0][7] = pc.d[0] * t203 + (pc.d[1] * t202 + (pc.d[3] * t200 + pc.d[2] * t201))
+            - 3.0f64 * (pc.d[1] * t120 + (t1 * t108 + t0 * t114));
+        let t204: f64 = 9.0f64 * t132;
+        n[0][8] = pc.d[0] * t204 + (pc.d[1] * t203 + (pc.d[3] * t201 + pc.d[2] * t202))
+            - 3.0f64 * (pc.d[1] * t126 + (t1 * t114 + t0 * t120));
+        let t205: f64 = 10.0f64 * t138;
+        n[0][9] = pc.d[0] * t205 + (pc.d[1] * t204 + (pc.d[3] * t202 + pc.d[2] * t203))
+            - 3.0f64 * (pc.d[1] * t132 + (t1 * t120 + t0 * t126));
+        let t206: f64 = 11.0f64 * t144;
+        n[0][10] = pc.d[0] * t206 + (pc.d[1] * t205 + (pc.d[3] * t203 + pc.d[2] * t204))
+            - 3.0f64 * (pc.d[1] * t138 + (t1 * t126 + t0 * t132));
+        let t207: f64 = 12.0f64 * t147;
         let t209: f64 = pc.d[0] * t207;
+        n[0][11] = t209 + (pc.d[1] * t206 + (pc.d[3] * t204 + pc.d[2] * t205))
+            - 3.0f64 * (pc.d[1] * t144 + (t1 * t132 + t0 * t138));
         let t210: f64 = pc.d[1] * t207;
-        let t211: f64 = pc.d[2] * t207;
         let t212: f64 = pc.d[1] * t147;
+        n[0][12] = t210 + (pc.d[3] * t205 + pc.d[2] * t206)
+            - 3.0f64 * (t212 + (t1 * t138 + t0 * t144));
+        let t211: f64 = pc.d[2] * t207;
         let t213: f64 = t0 * t147;
+        n[0][13] = pc.d[3] * t206 + t211 - 3.0f64 * (t1 * t144 + t213);
         let t214: f64 = pc.d[3] * t207 - 3.0f64 * (t1 * t147);
+        n[0][14] = t214;
+        n[1][0] = pc.d[0] * t149 - 3.0f64 * (pc.d[1] * t148);
         let t215: f64 = 2.0f64 * t150;
-        let t216: f64 = 3.0f64 * t151;
-        let t217: f64 = 4.0f64 * t152;
-        let t218: f64 = 5.0f64 * t153;
-        let t219: f64 = 6.0f64 * t154;
-        let t220: f64 = 7.0f64 * t155;
-        let t221: f64 = 8.0f64 * t156;
-        let t222: f64 = 9.0f64 * t157;
-        let t223: f64 = 10.0f64 * t158;
-        let t224: f64 = 11.0f64 * t159;
-        let t225: f64 = 12.0f64 * t160;
         let t226: f64 = pc.d[1] * t149;
+        n[1][1] = t226 + pc.d[0] * t215 - 3.0f64 * (t226 + t0 * t148);
+        let t216: f64 = 3.0f64 * t151;
+        n[1][2] = pc.d[0] * t216 + (pc.d[2] * t149 + pc.d[1] * t215)
+            - 3.0f64 * (pc.d[1] * t150 + (t1 * t148 + t0 * t149));
+        let t217: f64 = 4.0f64 * t152;
+        n[1][3] = pc.d[0] * t217 + (pc.d[1] * t216 + (pc.d[3] * t149 + pc.d[2] * t215))
+            - 3.0f64 * (pc.d[1] * t151 + (t1 * t149 + t0 * t150));
+        let t218: f64 = 5.0f64 * t153;
+        n[1][4] = pc.d[0] * t218 + (pc.d[1] * t217 + (pc.d[3] * t215 + pc.d[2] * t216))
+            - 3.0f64 * (pc.d[1] * t152 + (t1 * t150 + t0 * t151));
+        let t219: f64 = 6.0f64 * t154;
+        n[1][5] = pc.d[0] * t219 + (pc.d[1] * t218 + (pc.d[3] * t216 + pc.d[2] * t217))
+            - 3.0f64 * (pc.d[1] * t153 + (t1 * t151 + t0 * t152));
+        let t220: f64 = 7.0f64 * t155;
+        n[1][6] = pc.d[0] * t220 + (pc.d[1] * t219 + (pc.d[3] * t217 + pc.d[2] * t218))
+            - 3.0f64 * (pc.d[1] * t154 + (t1 * t152 + t0 * t153));
+        let t221: f64 = 8.0f64 * t156;
+        n[1][7] = pc.d[0] * t221 + (pc.d[1] * t220 + (pc.d[3] * t218 + pc.d[2] * t219))
+            - 3.0f64 * (pc.d[1] * t155 + (t1 * t153 + t0 * t154));
+        let t222: f64 = 9.0f64 * t157;
+        n[1][8] = pc.d[0] * t222 + (pc.d[1] * t221 + (pc.d[3] * t219 + pc.d[2] * t220))
+            - 3.0f64 * (pc.d[1] * t156 + (t1 * t154 + t0 * t155));
+        let t223: f64 = 10.0f64 * t158;
+        n[1][9] = pc.d[0] * t223 + (pc.d[1] * t222 + (pc.d[3] * t220 + pc.d[2] * t221))
+            - 3.0f64 * (pc.d[1] * t157 + (t1 * t155 + t0 * t156));
+        let t224: f64 = 11.0f64 * t159;
+        n[1][10] = pc.d[0] * t224 + (pc.d[1] * t223 + (pc.d[3] * t221 + pc.d[2] * t222))
+            - 3.0f64 * (pc.d[1] * t158 + (t1 * t156 + t0 * t157));
+        let t225: f64 = 12.0f64 * t160;
         let t227: f64 = pc.d[0] * t225;
+        n[1][11] = t227 + (pc.d[1] * t224 + (pc.d[3] * t222 + pc.d[2] * t223))
+            - 3.0f64 * (pc.d[1] * t159 + (t1 * t157 + t0 * t158));
         let t228: f64 = pc.d[1] * t225;
-        let t229: f64 = pc.d[2] * t225;
         let t230: f64 = pc.d[1] * t160;
+        n[1][12] = t228 + (pc.d[3] * t223 + pc.d[2] * t224)
+            - 3.0f64 * (t230 + (t1 * t158 + t0 * t159));
+        let t229: f64 = pc.d[2] * t225;
         let t231: f64 = t0 * t160;
+        n[1][13] = pc.d[3] * t224 + t229 - 3.0f64 * (t1 * t159 + t231);
         let t232: f64 = pc.d[3] * t225 - 3.0f64 * (t1 * t160);
+        n[1][14] = t232;
+        n[2][0] = pc.d[0] * t164 - 3.0f64 * (pc.d[1] * t162);
         let t233: f64 = 2.0f64 * t166;
-        let t234: f64 = 3.0f64 * t168;
-        let t235: f64 = 4.0f64 * t170;
-        let t236: f64 = 5.0f64 * t172;
-        let t237: f64 = 6.0f64 * t174;
-        let t238: f64 = 7.0f64 * t176;
-        let t239: f64 = 8.0f64 * t178;
-        let t240: f64 = 9.0f64 * t180;
-        let t241: f64 = 10.0f64 * t182;
-        let t242: f64 = 11.0f64 * t184;
         let t243: f64 = pc.d[1] * t164;
+        n[2][1] = t243 + pc.d[0] * t233 - 3.0f64 * (t243 + t0 * t162);
+        let t234: f64 = 3.0f64 * t168;
+        n[2][2] = pc.d[0] * t234 + (pc.d[2] * t164 + pc.d[1] * t233)
+            - 3.0f64 * (pc.d[1] * t166 + (t1 * t162 + t0 * t164));
+        let t235: f64 = 4.0f64 * t170;
+        n[2][3] = pc.d[0] * t235 + (pc.d[1] * t234 + (pc.d[3] * t164 + pc.d[2] * t233))
+            - 3.0f64 * (pc.d[1] * t168 + (t1 * t164 + t0 * t166));
+        let t236: f64 = 5.0f64 * t172;
+        n[2][4] = pc.d[0] * t236 + (pc.d[1] * t235 + (pc.d[3] * t233 + pc.d[2] * t234))
+            - 3.0f64 * (pc.d[1] * t170 + (t1 * t166 + t0 * t168));
+        let t237: f64 = 6.0f64 * t174;
+        n[2][5] = pc.d[0] * t237 + (pc.d[1] * t236 + (pc.d[3] * t234 + pc.d[2] * t235))
+            - 3.0f64 * (pc.d[1] * t172 + (t1 * t168 + t0 * t170));
+        let t238: f64 = 7.0f64 * t176;
+        n[2][6] = pc.d[0] * t238 + (pc.d[1] * t237 + (pc.d[3] * t235 + pc.d[2] * t236))
+            - 3.0f64 * (pc.d[1] * t174 + (t1 * t170 + t0 * t172));
+        let t239: f64 = 8.0f64 * t178;
+        n[2][7] = pc.d[0] * t239 + (pc.d[1] * t238 + (pc.d[3] * t236 + pc.d[2] * t237))
+            - 3.0f64 * (pc.d[1] * t176 + (t1 * t172 + t0 * t174));
+        let t240: f64 = 9.0f64 * t180;
+        n[2][8] = pc.d[0] * t240 + (pc.d[1] * t239 + (pc.d[3] * t237 + pc.d[2] * t238))
+            - 3.0f64 * (pc.d[1] * t178 + (t1 * t174 + t0 * t176));
+        let t241: f64 = 10.0f64 * t182;
+        n[2][9] = pc.d[0] * t241 + (pc.d[1] * t240 + (pc.d[3] * t238 + pc.d[2] * t239))
+            - 3.0f64 * (pc.d[1] * t180 + (t1 * t176 + t0 * t178));
+        let t242: f64 = 11.0f64 * t184;
+        n[2][10] = pc.d[0] * t242 + (pc.d[1] * t241 + (pc.d[3] * t239 + pc.d[2] * t240))
+            - 3.0f64 * (pc.d[1] * t182 + (t1 * t178 + t0 * t180));
+        n[2][11] = t209 + (pc.d[1] * t242 + (pc.d[3] * t240 + pc.d[2] * t241))
+            - 3.0f64 * (pc.d[1] * t184 + (t1 * t180 + t0 * t182));
+        n[2][12] = t210 + (pc.d[3] * t241 + pc.d[2] * t242)
+            - 3.0f64 * (t212 + (t1 * t182 + t0 * t184));
+        n[2][13] = t211 + pc.d[3] * t242 - 3.0f64 * (t213 + t1 * t184);
+        n[2][14] = t214;
+        n[3][0] = pc.d[0] * t186 - 3.0f64 * (pc.d[1] * t185);
         let t244: f64 = 2.0f64 * t187;
-        let t245: f64 = 3.0f64 * t188;
-        let t246: f64 = 4.0f64 * t189;
-        let t247: f64 = 5.0f64 * t190;
-        let t248: f64 = 6.0f64 * t191;
-        let t249: f64 = 7.0f64 * t192;
-        let t250: f64 = 8.0f64 * t193;
-        let t251: f64 = 9.0f64 * t194;
-        let t252: f64 = 10.0f64 * t195;
-        let t253: f64 = 11.0f64 * t196;
         let t254: f64 = pc.d[1] * t186;
-        (
-            [
-                [
-                    t78,
-                    t84,
-                    t90,
-                    t96,
-                    t102,
-                    t108,
-                    t114,
-                    t120,
-                    t126,
-                    t132,
-                    t138,
-                    t144,
-                    t147,
-                ],
-                [
-                    t148,
-                    t149,
-                    t150,
-                    t151,
-                    t152,
-                    t153,
-                    t154,
-                    t155,
-                    t156,
-                    t157,
-                    t158,
-                    t159,
-                    t160,
-                ],
-                [
-                    t162,
-                    t164,
-                    t166,
-                    t168,
-                    t170,
-                    t172,
-                    t174,
-                    t176,
-                    t178,
-                    t180,
-                    t182,
-                    t184,
-                    t147,
-                ],
-                [
-                    t185,
-                    t186,
-                    t187,
-                    t188,
-                    t189,
-                    t190,
-                    t191,
-                    t192,
-                    t193,
-                    t194,
-                    t195,
-                    t196,
-                    t160,
-                ],
-            ],
-            [
-                [
-                    pc.d[0] * t84 - 3.0f64 * (pc.d[1] * t78),
-                    t208 + pc.d[0] * t197 - 3.0f64 * (t208 + t0 * t78),
-                    pc.d[0] * t198 + (pc.d[2] * t84 + pc.d[1] * t197)
-                        - 3.0f64 * (pc.d[1] * t90 + (t1 * t78 + t0 * t84)),
-                    pc.d[0] * t199 + (pc.d[1] * t198 + (pc.d[3] * t84 + pc.d[2] * t197))
-                        - 3.0f64 * (pc.d[1] * t96 + (t1 * t84 + t0 * t90)),
-                    pc.d[0] * t200 + (pc.d[1] * t199 + (pc.d[3] * t197 + pc.d[2] * t198))
-                        - 3.0f64 * (pc.d[1] * t102 + (t1 * t90 + t0 * t96)),
-                    pc.d[0] * t201 + (pc.d[1] * t200 + (pc.d[3] * t198 + pc.d[2] * t199))
-                        - 3.0f64 * (pc.d[1] * t108 + (t1 * t96 + t0 * t102)),
-                    pc.d[0] * t202 + (pc.d[1] * t201 + (pc.d[3] * t199 + pc.d[2] * t200))
-                        - 3.0f64 * (pc.d[1] * t114 + (t1 * t102 + t0 * t108)),
-                    pc.d[0] * t203 + (pc.d[1] * t202 + (pc.d[3] * t200 + pc.d[2] * t201))
-                        - 3.0f64 * (pc.d[1] * t120 + (t1 * t108 + t0 * t114)),
-                    pc.d[0] * t204 + (pc.d[1] * t203 + (pc.d[3] * t201 + pc.d[2] * t202))
-                        - 3.0f64 * (pc.d[1] * t126 + (t1 * t114 + t0 * t120)),
-                    pc.d[0] * t205 + (pc.d[1] * t204 + (pc.d[3] * t202 + pc.d[2] * t203))
-                        - 3.0f64 * (pc.d[1] * t132 + (t1 * t120 + t0 * t126)),
-                    pc.d[0] * t206 + (pc.d[1] * t205 + (pc.d[3] * t203 + pc.d[2] * t204))
-                        - 3.0f64 * (pc.d[1] * t138 + (t1 * t126 + t0 * t132)),
-                    t209 + (pc.d[1] * t206 + (pc.d[3] * t204 + pc.d[2] * t205))
-                        - 3.0f64 * (pc.d[1] * t144 + (t1 * t132 + t0 * t138)),
-                    t210 + (pc.d[3] * t205 + pc.d[2] * t206)
-                        - 3.0f64 * (t212 + (t1 * t138 + t0 * t144)),
-                    pc.d[3] * t206 + t211 - 3.0f64 * (t1 * t144 + t213),
-                    t214,
-                ],
-                [
-                    pc.d[0] * t149 - 3.0f64 * (pc.d[1] * t148),
-                    t226 + pc.d[0] * t215 - 3.0f64 * (t226 + t0 * t148),
-                    pc.d[0] * t216 + (pc.d[2] * t149 + pc.d[1] * t215)
-                        - 3.0f64 * (pc.d[1] * t150 + (t1 * t148 + t0 * t149)),
-                    pc.d[0] * t217 + (pc.d[1] * t216 + (pc.d[3] * t149 + pc.d[2] * t215))
-                        - 3.0f64 * (pc.d[1] * t151 + (t1 * t149 + t0 * t150)),
-                    pc.d[0] * t218 + (pc.d[1] * t217 + (pc.d[3] * t215 + pc.d[2] * t216))
-                        - 3.0f64 * (pc.d[1] * t152 + (t1 * t150 + t0 * t151)),
-                    pc.d[0] * t219 + (pc.d[1] * t218 + (pc.d[3] * t216 + pc.d[2] * t217))
-                        - 3.0f64 * (pc.d[1] * t153 + (t1 * t151 + t0 * t152)),
-                    pc.d[0] * t220 + (pc.d[1] * t219 + (pc.d[3] * t217 + pc.d[2] * t218))
-                        - 3.0f64 * (pc.d[1] * t154 + (t1 * t152 + t0 * t153)),
-                    pc.d[0] * t221 + (pc.d[1] * t220 + (pc.d[3] * t218 + pc.d[2] * t219))
-                        - 3.0f64 * (pc.d[1] * t155 + (t1 * t153 + t0 * t154)),
-                    pc.d[0] * t222 + (pc.d[1] * t221 + (pc.d[3] * t219 + pc.d[2] * t220))
-                        - 3.0f64 * (pc.d[1] * t156 + (t1 * t154 + t0 * t155)),
-                    pc.d[0] * t223 + (pc.d[1] * t222 + (pc.d[3] * t220 + pc.d[2] * t221))
-                        - 3.0f64 * (pc.d[1] * t157 + (t1 * t155 + t0 * t156)),
-                    pc.d[0] * t224 + (pc.d[1] * t223 + (pc.d[3] * t221 + pc.d[2] * t222))
-                        - 3.0f64 * (pc.d[1] * t158 + (t1 * t156 + t0 * t157)),
-                    t227 + (pc.d[1] * t224 + (pc.d[3] * t222 + pc.d[2] * t223))
-                        - 3.0f64 * (pc.d[1] * t159 + (t1 * t157 + t0 * t158)),
-                    t228 + (pc.d[3] * t223 + pc.d[2] * t224)
-                        - 3.0f64 * (t230 + (t1 * t158 + t0 * t159)),
-                    pc.d[3] * t224 + t229 - 3.0f64 * (t1 * t159 + t231),
-                    t232,
-                ],
-                [
-                    pc.d[0] * t164 - 3.0f64 * (pc.d[1] * t162),
-                    t243 + pc.d[0] * t233 - 3.0f64 * (t243 + t0 * t162),
-                    pc.d[0] * t234 + (pc.d[2] * t164 + pc.d[1] * t233)
-                        - 3.0f64 * (pc.d[1] * t166 + (t1 * t162 + t0 * t164)),
-                    pc.d[0] * t235 + (pc.d[1] * t234 + (pc.d[3] * t164 + pc.d[2] * t233))
-                        - 3.0f64 * (pc.d[1] * t168 + (t1 * t164 + t0 * t166)),
-                    pc.d[0] * t236 + (pc.d[1] * t235 + (pc.d[3] * t233 + pc.d[2] * t234))
-                        - 3.0f64 * (pc.d[1] * t170 + (t1 * t166 + t0 * t168)),
-                    pc.d[0] * t237 + (pc.d[1] * t236 + (pc.d[3] * t234 + pc.d[2] * t235))
-                        - 3.0f64 * (pc.d[1] * t172 + (t1 * t168 + t0 * t170)),
-                    pc.d[0] * t238 + (pc.d[1] * t237 + (pc.d[3] * t235 + pc.d[2] * t236))
-                        - 3.0f64 * (pc.d[1] * t174 + (t1 * t170 + t0 * t172)),
-                    pc.d[0] * t239 + (pc.d[1] * t238 + (pc.d[3] * t236 + pc.d[2] * t237))
-                        - 3.0f64 * (pc.d[1] * t176 + (t1 * t172 + t0 * t174)),
-                    pc.d[0] * t240 + (pc.d[1] * t239 + (pc.d[3] * t237 + pc.d[2] * t238))
-                        - 3.0f64 * (pc.d[1] * t178 + (t1 * t174 + t0 * t176)),
-                    pc.d[0] * t241 + (pc.d[1] * t240 + (pc.d[3] * t238 + pc.d[2] * t239))
-                        - 3.0f64 * (pc.d[1] * t180 + (t1 * t176 + t0 * t178)),
-                    pc.d[0] * t242 + (pc.d[1] * t241 + (pc.d[3] * t239 + pc.d[2] * t240))
-                        - 3.0f64 * (pc.d[1] * t182 + (t1 * t178 + t0 * t180)),
-                    t209 + (pc.d[1] * t242 + (pc.d[3] * t240 + pc.d[2] * t241))
-                        - 3.0f64 * (pc.d[1] * t184 + (t1 * t180 + t0 * t182)),
-                    t210 + (pc.d[3] * t241 + pc.d[2] * t242)
-                        - 3.0f64 * (t212 + (t1 * t182 + t0 * t184)),
-                    t211 + pc.d[3] * t242 - 3.0f64 * (t213 + t1 * t184),
-                    t214,
-                ],
-                [
-                    pc.d[0] * t186 - 3.0f64 * (pc.d[1] * t185),
-                    t254 + pc.d[0] * t244 - 3.0f64 * (t254 + t0 * t185),
-                    pc.d[0] * t245 + (pc.d[2] * t186 + pc.d[1] * t244)
-                        - 3.0f64 * (pc.d[1] * t187 + (t1 * t185 + t0 * t186)),
-                    pc.d[0] * t246 + (pc.d[1] * t245 + (pc.d[3] * t186 + pc.d[2] * t244))
-                        - 3.0f64 * (pc.d[1] * t188 + (t1 * t186 + t0 * t187)),
-                    pc.d[0] * t247 + (pc.d[1] * t246 + (pc.d[3] * t244 + pc.d[2] * t245))
-                        - 3.0f64 * (pc.d[1] * t189 + (t1 * t187 + t0 * t188)),
-                    pc.d[0] * t248 + (pc.d[1] * t247 + (pc.d[3] * t245 + pc.d[2] * t246))
-                        - 3.0f64 * (pc.d[1] * t190 + (t1 * t188 + t0 * t189)),
-                    pc.d[0] * t249 + (pc.d[1] * t248 + (pc.d[3] * t246 + pc.d[2] * t247))
-                        - 3.0f64 * (pc.d[1] * t191 + (t1 * t189 + t0 * t190)),
-                    pc.d[0] * t250 + (pc.d[1] * t249 + (pc.d[3] * t247 + pc.d[2] * t248))
-                        - 3.0f64 * (pc.d[1] * t192 + (t1 * t190 + t0 * t191)),
-                    pc.d[0] * t251 + (pc.d[1] * t250 + (pc.d[3] * t248 + pc.d[2] * t249))
-                        - 3.0f64 * (pc.d[1] * t193 + (t1 * t191 + t0 * t192)),
-                    pc.d[0] * t252 + (pc.d[1] * t251 + (pc.d[3] * t249 + pc.d[2] * t250))
-                        - 3.0f64 * (pc.d[1] * t194 + (t1 * t192 + t0 * t193)),
-                    pc.d[0] * t253 + (pc.d[1] * t252 + (pc.d[3] * t250 + pc.d[2] * t251))
-                        - 3.0f64 * (pc.d[1] * t195 + (t1 * t193 + t0 * t194)),
-                    t227 + (pc.d[1] * t253 + (pc.d[3] * t251 + pc.d[2] * t252))
-                        - 3.0f64 * (pc.d[1] * t196 + (t1 * t194 + t0 * t195)),
-                    t228 + (pc.d[3] * t252 + pc.d[2] * t253)
-                        - 3.0f64 * (t230 + (t1 * t195 + t0 * t196)),
-                    t229 + pc.d[3] * t253 - 3.0f64 * (t231 + t1 * t196),
-                    t232,
-                ],
-            ],
-        )
+        n[3][1] = t254 + pc.d[0] * t244 - 3.0f64 * (t254 + t0 * t185);
+        let t245: f64 = 3.0f64 * t188;
+        n[3][2] = pc.d[0] * t245 + (pc.d[2] * t186 + pc.d[1] * t244)
+            - 3.0f64 * (pc.d[1] * t187 + (t1 * t185 + t0 * t186));
+        let t246: f64 = 4.0f64 * t189;
+        n[3][3] = pc.d[0] * t246 + (pc.d[1] * t245 + (pc.d[3] * t186 + pc.d[2] * t244))
+            - 3.0f64 * (pc.d[1] * t188 + (t1 * t186 + t0 * t187));
+        let t247: f64 = 5.0f64 * t190;
+        n[3][4] = pc.d[0] * t247 + (pc.d[1] * t246 + (pc.d[3] * t244 + pc.d[2] * t245))
+            - 3.0f64 * (pc.d[1] * t189 + (t1 * t187 + t0 * t188));
+        let t248: f64 = 6.0f64 * t191;
+        n[3][5] = pc.d[0] * t248 + (pc.d[1] * t247 + (pc.d[3] * t245 + pc.d[2] * t246))
+            - 3.0f64 * (pc.d[1] * t190 + (t1 * t188 + t0 * t189));
+        let t249: f64 = 7.0f64 * t192;
+        n[3][6] = pc.d[0] * t249 + (pc.d[1] * t248 + (pc.d[3] * t246 + pc.d[2] * t247))
+            - 3.0f64 * (pc.d[1] * t191 + (t1 * t189 + t0 * t190));
+        let t250: f64 = 8.0f64 * t193;
+        n[3][7] = pc.d[0] * t250 + (pc.d[1] * t249 + (pc.d[3] * t247 + pc.d[2] * t248))
+            - 3.0f64 * (pc.d[1] * t192 + (t1 * t190 + t0 * t191));
+        let t251: f64 = 9.0f64 * t194;
+        n[3][8] = pc.d[0] * t251 + (pc.d[1] * t250 + (pc.d[3] * t248 + pc.d[2] * t249))
+            - 3.0f64 * (pc.d[1] * t193 + (t1 * t191 + t0 * t192));
+        let t252: f64 = 10.0f64 * t195;
+        n[3][9] = pc.d[0] * t252 + (pc.d[1] * t251 + (pc.d[3] * t249 + pc.d[2] * t250))
+            - 3.0f64 * (pc.d[1] * t194 + (t1 * t192 + t0 * t193));
+        let t253: f64 = 11.0f64 * t196;
+        n[3][10] = pc.d[0] * t253 + (pc.d[1] * t252 + (pc.d[3] * t250 + pc.d[2] * t251))
+            - 3.0f64 * (pc.d[1] * t195 + (t1 * t193 + t0 * t194));
+        n[3][11] = t227 + (pc.d[1] * t253 + (pc.d[3] * t251 + pc.d[2] * t252))
+            - 3.0f64 * (pc.d[1] * t196 + (t1 * t194 + t0 * t195));
+        n[3][12] = t228 + (pc.d[3] * t252 + pc.d[2] * t253)
+            - 3.0f64 * (t230 + (t1 * t195 + t0 * t196));
+        n[3][13] = t229 + pc.d[3] * t253 - 3.0f64 * (t231 + t1 * t196);
+        n[3][14] = t232;
     }
     /// At one `tau`: `P_i(tau, s)` (9 coefficients in `s`, lowest first), `D(tau, s)^3`
     /// (7) and `D(tau, s)` (3), from the pieces' tau-derivatives there (`sa_atoms`).
@@ -4485,10 +5992,12 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
         c: &sa37::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> (crate::kernel::SaPieces<Self>, [[f64; 6]; 4], [[f64; 6]; 4]) {
-        let pc = sa37::sa_pieces(c, s);
-        let (p, n) = sa37::sa_at(&pc, s, w);
-        (pc, p, n)
+        pc: &mut crate::kernel::SaPieces<Self>,
+        p: &mut [[f64; 6]; 4],
+        n: &mut [[f64; 6]; 4],
+    ) {
+        *pc = sa37::sa_pieces(c, s);
+        sa37::sa_at(pc, s, w, p, n);
     }
     #[inline]
     fn sa_witness(
@@ -4585,10 +6094,12 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
         c: &sa59::SaCoeffs,
         s: f64,
         w: &[f64; 6],
-    ) -> (crate::kernel::SaPieces<Self>, [[f64; 13]; 4], [[f64; 15]; 4]) {
-        let pc = sa59::sa_pieces(c, s);
-        let (p, n) = sa59::sa_at(&pc, s, w);
-        (pc, p, n)
+        pc: &mut crate::kernel::SaPieces<Self>,
+        p: &mut [[f64; 13]; 4],
+        n: &mut [[f64; 15]; 4],
+    ) {
+        *pc = sa59::sa_pieces(c, s);
+        sa59::sa_at(pc, s, w, p, n);
     }
     #[inline]
     fn sa_witness(

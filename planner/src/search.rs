@@ -137,7 +137,19 @@ pub(crate) enum Largest {
 /// certifies everything above its answer infeasible.
 #[inline]
 pub(crate) fn largest<C: Constraints>(c: &C, s_min: f64, at: &mut C::At) -> Largest {
-    match c.start() {
+    largest_from(c, c.start(), s_min, at)
+}
+
+/// [`largest`] from the family's start, found by the caller (so that its frame and the
+/// walk's need not be on the stack at once).
+#[inline]
+pub(crate) fn largest_from<C: Constraints>(
+    c: &C,
+    start: Start<C::Witness>,
+    s_min: f64,
+    at: &mut C::At,
+) -> Largest {
+    match start {
         Start::NoMotion => Largest::NoMotion,
         Start::Infeasible => Largest::Infeasible,
         Start::Unresolved => Largest::Budget(f64::INFINITY),
@@ -163,7 +175,8 @@ pub(crate) enum Walk {
 
 /// The certified walk from `from` towards `end` (either direction; see the module). `at`
 /// holds the family evaluated at the last `s` visited (at the answer, when one is found).
-#[inline]
+/// Out of line: its frame is not on the stack while the start is found.
+#[inline(never)]
 pub(crate) fn walk<C: Constraints>(
     c: &C,
     from: f64,
@@ -233,25 +246,25 @@ pub(crate) fn walk<C: Constraints>(
                 if feasible {
                     return Walk::Found(s);
                 }
-                // The violated constraints' witnesses that certify a step.
+                // The violated constraints' witnesses that certify a step. (Kept from a copy
+                // of the found ones: compacted in place, the copy between slots of one
+                // array was a call of memmove, 1.5 KB of flash on a Cortex-M.)
+                let found = carry;
+                carry.n = 0;
                 for k in 0..MAX_W {
-                    if k >= carry.n {
+                    if k >= found.n {
                         break;
                     }
-                    let w = carry.w[k];
+                    let w = found.w[k];
                     match c.step(at, &w, s, end) {
                         Step::To(r) => {
                             take(r);
-                            if let Some(slot) = carry.w.get_mut(kept) {
-                                *slot = w;
-                            }
-                            kept += 1;
+                            carry.push(w);
                         }
                         Step::Never => return Walk::Empty,
                         Step::Stay => {}
                     }
                 }
-                carry.n = kept;
             }
         }
         if next == s {
@@ -287,7 +300,8 @@ pub const MAX_ITER: usize = 64;
 pub const REFUTE: f64 = 1e-13;
 
 /// `q(x)` by Horner.
-#[inline]
+#[cfg_attr(not(soft_f64), inline)]
+#[cfg_attr(soft_f64, inline(never))]
 pub(crate) fn horner(q: &[f64; NS], x: f64) -> f64 {
     (((q[4] * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]
 }
