@@ -1,6 +1,7 @@
 //! The common JSON mission decoded straight from its bytes, without serde: one pass over the
-//! text, numbers parsed in place (`str::parse::<f64>`, correctly rounded like serde_json's
-//! `float_roundtrip`), no intermediate value. It accepts only what it can prove serde_json
+//! text, numbers converted in place (`fast_float2`, correctly rounded like serde_json's
+//! `float_roundtrip`; JSON's grammar and serde's integers checked here), no intermediate
+//! value. It accepts only what it can prove serde_json
 //! decodes to the same [`MissionFile`] (and `plain_shapes` passes): plain keys of the schema
 //! without escapes, each once; strings without escapes; numbers in JSON's grammar; no
 //! `null`; no `waypoints`. Anything else gives `None`, and the caller takes serde's way,
@@ -13,7 +14,6 @@ use super::schema::{
 /// The mission in `text`, or `None` where serde's decoding must decide.
 pub(super) fn decode(text: &str) -> Option<MissionFile> {
     let mut p = Parser {
-        text,
         b: text.as_bytes(),
         i: 0,
     };
@@ -23,14 +23,13 @@ pub(super) fn decode(text: &str) -> Option<MissionFile> {
 }
 
 struct Parser<'a> {
-    text: &'a str,
     b: &'a [u8],
     i: usize,
 }
 
-/// A JSON number token: its text, and whether it is an integer (no fraction, no exponent).
+/// A JSON number token: its bytes, and whether it is an integer (no fraction, no exponent).
 struct Number<'a> {
-    text: &'a str,
+    text: &'a [u8],
     integer: bool,
 }
 
@@ -106,196 +105,92 @@ impl<'a> Parser<'a> {
     }
 
     /// A number in JSON's grammar: `-? (0 | [1-9][0-9]*) (. [0-9]+)? ([eE] [+-]? [0-9]+)?`.
+    #[inline]
     fn number(&mut self) -> Option<Number<'a>> {
         self.ws();
         let b = self.b;
         let start = self.i;
-        let mut i = start;
-        let digit = |i: usize| b.get(i).is_some_and(u8::is_ascii_digit);
-        if b.get(i) == Some(&b'-') {
-            i += 1;
-        }
-        match b.get(i)? {
-            b'0' => {
-                i += 1;
-                if digit(i) {
-                    return None;
-                }
-            }
-            b'1'..=b'9' => {
-                while digit(i) {
-                    i += 1;
-                }
-            }
-            _ => return None,
+        let int = start + usize::from(b.get(start) == Some(&b'-'));
+        let mut i = digits(b, int);
+        // At least one digit, and no leading zero.
+        if i == int || (b[int] == b'0' && i > int + 1) {
+            return None;
         }
         let mut integer = true;
         if b.get(i) == Some(&b'.') {
-            i += 1;
-            if !digit(i) {
+            let frac = i + 1;
+            i = digits(b, frac);
+            if i == frac {
                 return None;
-            }
-            while digit(i) {
-                i += 1;
             }
             integer = false;
         }
-        if matches!(b.get(i), Some(b'e' | b'E')) {
-            i += 1;
-            if matches!(b.get(i), Some(b'+' | b'-')) {
-                i += 1;
+        if let Some(b'e' | b'E') = b.get(i) {
+            let mut exp = i + 1;
+            if let Some(b'+' | b'-') = b.get(exp) {
+                exp += 1;
             }
-            if !digit(i) {
+            i = digits(b, exp);
+            if i == exp {
                 return None;
-            }
-            while digit(i) {
-                i += 1;
             }
             integer = false;
         }
         self.i = i;
         Some(Number {
-            text: self.text.get(start..i)?,
+            text: &b[start..i],
             integer,
         })
     }
 
     /// An integer token's sign and digits as a `u64` (at most 18 digits: no overflow).
-    fn significand(n: &Number) -> Option<(bool, u64)> {
-        let (negative, digits) = match n.text.strip_prefix('-') {
+    fn significand(token: &[u8]) -> Option<(bool, u64)> {
+        let (negative, digits) = match token.strip_prefix(b"-") {
             Some(d) => (true, d),
-            None => (false, n.text),
+            None => (false, token),
         };
         if digits.len() > 18 {
             return None;
         }
         let mut v = 0u64;
-        for c in digits.bytes() {
+        for &c in digits {
             v = v * 10 + u64::from(c - b'0');
         }
         Some((negative, v))
     }
 
     /// A number as serde_json gives an `f64`: an integer token through `u64` or `i64` (`-0`
-    /// as `-0.0`), any other correctly rounded; out of range (infinite) is serde's error.
+    /// as `-0.0`; more than 18 digits left to serde), any other correctly rounded (by
+    /// `fast_float2`); out of range (infinite) is serde's error.
     ///
-    /// One pass over the digits: a decimal of at most 19 significant digits whose significand
-    /// `m <= 2^53` and exponent `|e| <= 22` is `m * 10^e` or `m / 10^-e` exactly rounded, both
-    /// operands being exact (Clinger's fast path); any other is `str::parse` of the token.
+    /// The crate reads the longest number of its own grammar, `[+-]? [0-9]* (. [0-9]*)?
+    /// ([eE] [+-]? [0-9]+)?` with at least one digit (or `inf`, `nan`), and converts it in
+    /// the same pass; what JSON asks beyond that is checked here on the token it took: no
+    /// sign but `-`, a digit first, no leading zero, a digit after the point. (Its exponent
+    /// is JSON's; a token that stops short of JSON's, `1e`, leaves a byte that no list or
+    /// object takes.)
     fn f64(&mut self) -> Option<f64> {
-        /// `10^k`, exact in `f64` up to `k = 22`.
-        const POW10: [f64; 23] = [
-            1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
-        ];
         self.ws();
-        let b = self.b;
-        let start = self.i;
-        let mut i = start;
-        let at = |i: usize| b.get(i).copied().unwrap_or(0);
-        let negative = at(i) == b'-';
-        if negative {
-            i += 1;
+        let rest = self.b.get(self.i..)?;
+        let (v, len) = fast_float2::parse_partial::<f64, _>(rest).ok()?;
+        let token = rest.get(..len)?;
+        let int = usize::from(token.first() == Some(&b'-'));
+        let end = digits(token, int);
+        if end == int || (token[int] == b'0' && end > int + 1) {
+            return None;
         }
-        // The significand of the significant digits (from the first non-zero one), their
-        // count, and the power of ten of its last digit.
-        let (mut m, mut nd, mut e10) = (0u64, 0u32, 0i32);
-        match at(i) {
-            b'0' => {
-                i += 1;
-                if at(i).is_ascii_digit() {
-                    return None;
-                }
+        self.i += len;
+        match token.get(end) {
+            None => {
+                return Some(match Self::significand(token)? {
+                    (false, m) => m as f64,
+                    (true, 0) => -0.0,
+                    (true, m) => -(m as i64) as f64,
+                })
             }
-            b'1'..=b'9' => {
-                while let Some(d) = eight_digits(b, i) {
-                    m = m.wrapping_mul(100_000_000).wrapping_add(d);
-                    nd += 8;
-                    i += 8;
-                }
-                while at(i).is_ascii_digit() {
-                    m = m.wrapping_mul(10).wrapping_add(u64::from(at(i) - b'0'));
-                    nd += 1;
-                    i += 1;
-                }
-            }
-            _ => return None,
+            Some(b'.') if !token.get(end + 1).is_some_and(u8::is_ascii_digit) => return None,
+            _ => {}
         }
-        let mut integer = true;
-        if at(i) == b'.' {
-            i += 1;
-            if !at(i).is_ascii_digit() {
-                return None;
-            }
-            if m == 0 {
-                // Leading zeros: not significant.
-                while at(i) == b'0' {
-                    e10 -= 1;
-                    i += 1;
-                }
-            }
-            while let Some(d) = eight_digits(b, i) {
-                m = m.wrapping_mul(100_000_000).wrapping_add(d);
-                nd += 8;
-                e10 -= 8;
-                i += 8;
-            }
-            while at(i).is_ascii_digit() {
-                m = m.wrapping_mul(10).wrapping_add(u64::from(at(i) - b'0'));
-                nd += 1;
-                e10 -= 1;
-                i += 1;
-            }
-            integer = false;
-        }
-        let mut exp = 0i32;
-        if matches!(at(i), b'e' | b'E') {
-            i += 1;
-            let minus = at(i) == b'-';
-            if matches!(at(i), b'+' | b'-') {
-                i += 1;
-            }
-            if !at(i).is_ascii_digit() {
-                return None;
-            }
-            while at(i).is_ascii_digit() {
-                // Saturated far beyond any finite double's exponent.
-                exp = (exp * 10 + i32::from(at(i) - b'0')).min(100_000);
-                i += 1;
-            }
-            if minus {
-                exp = -exp;
-            }
-            integer = false;
-        }
-        self.i = i;
-        if integer {
-            // serde_json: through u64 (i64 when negative); more than 18 digits left to it.
-            if nd > 18 {
-                return None;
-            }
-            return Some(match (negative, m) {
-                (false, m) => m as f64,
-                (true, 0) => -0.0,
-                (true, m) => -(m as i64) as f64,
-            });
-        }
-        let e = e10 + exp;
-        if nd <= 19 && m <= 1 << 53 && (-22..=22).contains(&e) {
-            let v = m as f64;
-            let v = if e >= 0 {
-                v * POW10[e as usize]
-            } else {
-                v / POW10[(-e) as usize]
-            };
-            return Some(if negative { -v } else { v });
-        }
-        if nd <= 19 {
-            if let Some(v) = exact_decimal(m, e) {
-                return Some(if negative { -v } else { v });
-            }
-        }
-        let v: f64 = self.text.get(start..i)?.parse().ok()?;
         v.is_finite().then_some(v)
     }
 
@@ -305,7 +200,7 @@ impl<'a> Parser<'a> {
         if !n.integer {
             return None;
         }
-        match Self::significand(&n)? {
+        match Self::significand(n.text)? {
             // `-0` is a float to serde_json: refused as an i64.
             (true, 0) => None,
             (true, v) => Some(-(v as i64)),
@@ -520,72 +415,13 @@ impl<'a> Parser<'a> {
     }
 }
 
-/// `m 10^e` correctly rounded to nearest (ties to even), for `m > 0` and `-20 <= e <= 19`
-/// (else `None`), by integer arithmetic: `m 10^e` exactly in a `u128` (`e >= 0`), or the
-/// quotient of `m 2^(64 + z)` (`m` shifted to the top of its word) by `10^-e` with at least
-/// 60 significant bits and the remainder as the sticky bit; then rounded to 53 bits.
-fn exact_decimal(m: u64, e: i32) -> Option<f64> {
-    const P10: [u128; 21] = {
-        let mut t = [1u128; 21];
-        let mut k = 1;
-        while k < 21 {
-            t[k] = t[k - 1] * 10;
-            k += 1;
-        }
-        t
-    };
-    if m == 0 {
-        return None;
-    }
-    let (q, sticky, exp2) = if e >= 0 {
-        // 10^19 < 2^64: the product fits.
-        let p = *P10.get(usize::try_from(e).ok().filter(|&e| e <= 19)?)?;
-        (u128::from(m) * p, false, 0i32)
-    } else {
-        let d = *P10.get(usize::try_from(-e).ok()?)?;
-        let z = m.leading_zeros();
-        let num = u128::from(m << z) << 64;
-        // num >= 2^127 and d <= 10^20 < 2^67: q >= 2^60.
-        (num / d, num % d != 0, -(z as i32) - 64)
-    };
-    let bits = 128 - q.leading_zeros();
-    if bits <= 53 {
-        // Exact (only for e >= 0: the quotient has more bits).
-        return (!sticky).then(|| q as f64 * pow2(exp2));
-    }
-    let drop = bits - 53;
-    let mant = q >> drop;
-    let rem = q & ((1u128 << drop) - 1);
-    let half = 1u128 << (drop - 1);
-    let up = rem > half || (rem == half && (sticky || mant & 1 == 1));
-    // At most 2^53: exact as an f64; the scale is a power of two in the normal range.
-    let mant = (mant + u128::from(up)) as f64;
-    Some(mant * pow2(exp2 + drop as i32))
-}
-
-/// `2^k` for a `k` of a normal double.
-fn pow2(k: i32) -> f64 {
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
-/// The eight bytes at `i` as the value of eight decimal digits, if they are ASCII digits
-/// (all eight at once in a `u64`, little-endian: the first digit in the lowest byte).
+/// The end of the ASCII digits from `i` on.
 #[inline]
-fn eight_digits(b: &[u8], i: usize) -> Option<u64> {
-    let chunk: [u8; 8] = b.get(i..i.checked_add(8)?)?.try_into().ok()?;
-    let v = u64::from_le_bytes(chunk);
-    const HIGH: u64 = 0xF0F0_F0F0_F0F0_F0F0;
-    const ZEROS: u64 = 0x3030_3030_3030_3030;
-    // Each byte in 0x30..=0x39: high nibble 3, and still 3 after adding 6.
-    if v & HIGH != ZEROS || v.wrapping_add(0x0606_0606_0606_0606) & HIGH != ZEROS {
-        return None;
+fn digits(b: &[u8], mut i: usize) -> usize {
+    while b.get(i).is_some_and(u8::is_ascii_digit) {
+        i += 1;
     }
-    let v = v - ZEROS;
-    // Pairs, then fours, then the eight (each step a multiply-add of neighbours).
-    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
-    let lo = (v & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32));
-    let hi = ((v >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32));
-    Some(lo.wrapping_add(hi) >> 32)
+    i
 }
 
 #[cfg(test)]
@@ -594,12 +430,12 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    /// The integer rounding agrees with `str::parse` (correctly rounded) everywhere it answers:
-    /// random significands of every size, every exponent it takes, ties and near-ties.
+    /// The conversion agrees with `str::parse` (correctly rounded) on the tokens of 17-19
+    /// digit significands that were once rounded here by hand, and on shorter ones: random
+    /// significands of every size, exponents around the fast path's, ties and near-ties.
     #[test]
-    fn exact_decimal_rounds_as_parse() {
+    fn conversion_rounds_as_parse() {
         let mut r = ChaCha8Rng::seed_from_u64(1412);
-        let mut answered = 0;
         for k in 0..300_000u64 {
             let m: u64 = match k % 4 {
                 0 => r.gen(),
@@ -609,25 +445,15 @@ mod tests {
                 _ => r.gen_range(1..10_000_000_000_000_000_000),
             };
             let e = r.gen_range(-24..24);
-            let want: f64 = format!("{m}e{e}").parse().unwrap();
-            if let Some(v) = exact_decimal(m, e) {
-                assert_eq!(v.to_bits(), want.to_bits(), "{m}e{e}");
-                answered += 1;
-            } else {
-                assert!(!(-20..=19).contains(&e), "{m}e{e}");
-            }
-        }
-        assert!(answered > 200_000, "{answered}");
-    }
-
-    #[test]
-    fn eight_digits_at_once() {
-        assert_eq!(eight_digits(b"12345678", 0), Some(12_345_678));
-        assert_eq!(eight_digits(b"x00000009", 1), Some(9));
-        assert_eq!(eight_digits(b"99999999", 0), Some(99_999_999));
-        assert_eq!(eight_digits(b"1234567", 0), None);
-        for bad in [b"1234:678", b"1234/678", b"1234e678", b"\xff2345678"] {
-            assert_eq!(eight_digits(bad, 0), None);
+            let token = format!("{m}e{e}");
+            let want: f64 = token.parse().unwrap();
+            let mut p = Parser {
+                b: token.as_bytes(),
+                i: 0,
+            };
+            let v = p.f64().unwrap_or_else(|| panic!("{token}: not answered"));
+            assert_eq!(v.to_bits(), want.to_bits(), "{token}");
+            assert_eq!(p.i, token.len(), "{token}");
         }
     }
 
@@ -672,6 +498,29 @@ mod tests {
             "--1",
             "1.5e3",
             "2.5E-3",
+            "1.e5",
+            "-.5",
+            "-",
+            "-inf",
+            "+inf",
+            "infinity",
+            "nan",
+            "1.5e",
+            "1e+5",
+            "0e0",
+            "-0e-0",
+            "00",
+            "-01",
+            "0.",
+            "1.5.3",
+            "1ee5",
+            "1e5.5",
+            "-0.0e+00",
+            "12345678901234567890.5",
+            "0.000000000000000000000000000001",
+            "1.00000000000000011102230246251565404236316680908203125",
+            "1.00000000000000011102230246251565404236316680908203124",
+            "2.4703282292062327208828439643411068618252990130716238221279284125033775364e-324",
         ]
         .iter()
         .map(|s| s.to_string())
