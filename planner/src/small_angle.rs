@@ -949,36 +949,37 @@ fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extrem
         return s;
     }
     let (constraint, v, tau) = worst(p.lower, &p.upper, ext);
-    // One `At` besides `a`: the probe's pieces, then each candidate's (swapped in when it is
-    // the best so far).
-    let mut a1 = At::ZERO;
     // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
     // where the margin costs less than `PUSH_GAIN` of `s`.
     if let Constraint::Thrust { rotor, side } = constraint {
         let i = usize::from(rotor & 3);
         let sign = if side == Side::Upper { 1.0 } else { -1.0 };
         let s1 = s * (1.0 + PUSH_PROBE);
-        (a1.pc, a1.rev) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
+        let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
         let t0 = thrusts_at(p, a, s, tau)[i];
-        let t1 = thrusts_from_pieces(p, &a1.pc, &a1.rev, s1, tau)[i];
+        let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
         let rate = sign * (t1 - t0) / (s1 - s);
         if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
             return s;
         }
     }
+    // Each candidate is evaluated into `a` itself (no second `At` on the stack: a model-(5)
+    // plan's deepest frame); `a` is evaluated again at the best `s` if the last candidate
+    // was not it (the same values: the evaluation is a function of `s`).
     let (mut s0, mut v0) = (s, v);
     let mut best = s;
+    let mut held = s;
     let mut s1 = s * (1.0 + PUSH_PROBE);
     for _ in 0..PUSH_STEPS {
-        at_s_into(p, s1, &mut a1);
-        if d_is_small(p, &a1) {
+        at_s_into(p, s1, a);
+        held = s1;
+        if d_is_small(p, a) {
             break;
         }
-        let e1 = extrema(p, &a1, s1);
+        let e1 = extrema(p, a, s1);
         let v1 = slack(&e1);
         if v1 <= -0.5 * FINAL_GUARD && s1 > best {
             best = s1;
-            core::mem::swap(a, &mut a1);
             *ext = e1;
         }
         if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
@@ -989,6 +990,9 @@ fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extrem
             break;
         }
         (s0, v0, s1) = (s1, v1, next);
+    }
+    if held != best {
+        at_s_into(p, best, a);
     }
     best
 }

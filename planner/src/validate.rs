@@ -114,7 +114,9 @@ fn state(fields: [&'static str; 4], s: &FlatState, degrees: Degrees) -> Result<(
 pub(crate) fn mission(m: &Mission) -> Result<(), PlanError> {
     // Nearly every mission passes: the ranges are tested at once, without a branch per
     // field; only a mission that fails one takes the field-by-field way, which names it.
-    if !numbers_in_range(m) {
+    // (Not where f64 is software: there every comparison is a call, and the combined test
+    // would only add flash.)
+    if cfg!(soft_f64) || !numbers_in_range(m) {
         numbers(m)?;
     }
     hover_and_ends(m)
