@@ -6,20 +6,28 @@ use std::process::Command;
 
 use planner::{plan, Degrees, Mission};
 
-/// Builds the static library with the profile the tests run under; returns its path.
+/// Builds the static library with the profile the tests run under (`cargo test` or `cargo
+/// test --release`); returns its path.
 fn static_library() -> PathBuf {
+    // The test binary is target/<profile dir>/deps/c_example-*: the library is beside deps/.
+    let exe = std::env::current_exe().expect("test executable");
+    let dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target profile directory")
+        .to_path_buf();
+    // The profile whose output directory that is ("debug" is the test profile's).
+    let profile = match dir.file_name().and_then(|n| n.to_str()) {
+        Some("debug") | None => "test".to_string(),
+        Some(other) => other.to_string(),
+    };
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
-        .args(["build", "--profile", "test", "-p", "planner-ffi", "--lib"])
+        .args(["build", "--profile", &profile, "-p", "planner-ffi", "--lib"])
         .status()
         .expect("run cargo build");
     assert!(status.success(), "cargo build of the static library failed");
-    // The test binary is target/<profile dir>/deps/c_example-*: the library is beside deps/.
-    let exe = std::env::current_exe().expect("test executable");
-    exe.parent()
-        .and_then(Path::parent)
-        .expect("target profile directory")
-        .join("libplanner_ffi.a")
+    dir.join("libplanner_ffi.a")
 }
 
 fn compile_and_run(compiler: &str, flags: &[&str], source: &str) -> String {
