@@ -1008,7 +1008,7 @@ fn assemble<K: DegreePair>(m: &Mission, p: &Prepared<K>, s: f64) -> Result<Plan,
         });
     }
     let ext = extrema(p, &a, s);
-    Ok(assemble_at(m, p, s, &a, &ext))
+    plan_at(m, p, s, &a, &ext)
 }
 
 /// `Ok(assemble_at(..))` in a frame of its own (the plan is built there, not in the walk's).

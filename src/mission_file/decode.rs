@@ -273,14 +273,11 @@ pub fn decode_toml_as<T: DeserializeOwned>(text: &str) -> Result<T, MissionFileE
 pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     check_size(text, Format::Json)?;
     let text = strip_bom(text);
-    // The shapes first: a list where a table belongs is refused before serde's derived
-    // structs would take it as a sequence of fields. Most missions then decode from the
-    // parsed value; only a failing one is decoded again from the text, tracking the path
-    // of the field and its line for the message.
-    // Most missions: the shapes proved on the text (`plain_shapes`), then decoded straight
-    // from it; whatever that refuses takes the way below, which gives every error.
-    // The commonest missions first: decoded straight from the bytes (`fast_json`), which
-    // takes only what serde decodes to the same file.
+    // Three ways, each taking only what it decodes as the next would: the commonest missions
+    // straight from the bytes (`fast_json`); then those whose shapes are proved on the text
+    // (`plain_shapes`: a list where a table belongs must be refused before serde's derived
+    // structs take it as a sequence of fields) by serde from the text; the rest through the
+    // parsed value (`decode_json_checked`), which words every error.
     if let Some(file) = super::fast_json::decode(text) {
         return Ok(file);
     }
