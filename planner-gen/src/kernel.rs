@@ -66,26 +66,60 @@ fn emit_thrust_coeffs(sy: &Syms, pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStrea
     }
 }
 
-/// `pub fn thrust_at(c, s) -> [[f64; NT]; 4]`: Horner in `s`, structural zeros left out.
+/// `pub fn thrust_at_rotor(c, i, s) -> [f64; NT]` (rotor `i`) and `pub fn thrust_at(c, s) ->
+/// [[f64; NT]; 4]` (the four through it): Horner in `s`, structural zeros left out.
 fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
     let nt = proc_macro2::Literal::usize_unsuffixed(pair.nt());
-    let mut g = crate::emit::graph();
-    let s_node = g.input("s");
-    let mut outs = Vec::new();
-    for (i, ci) in c.iter().enumerate() {
-        for (j, cj) in ci.iter().enumerate() {
-            let acc = sparse_horner(&mut g, cj, s_node, |p| format!("c[{i}][{j}][{p}]"));
-            outs.push(acc.unwrap_or_else(|| g.constant(0.0)));
-        }
-    }
-    let (stmts, exprs) = g.emit(&outs);
-    let body = array_literal(&exprs, &[4, pair.nt()]);
+    let bodies: Vec<TokenStream> = c
+        .iter()
+        .map(|ci| {
+            let mut g = crate::emit::graph();
+            let s_node = g.input("s");
+            let outs: Vec<NodeId> = ci
+                .iter()
+                .enumerate()
+                .map(|(j, cj)| {
+                    let acc = sparse_horner(&mut g, cj, s_node, |p| format!("c[{j}][{p}]"));
+                    acc.unwrap_or_else(|| g.constant(0.0))
+                })
+                .collect();
+            let (stmts, exprs) = g.emit(&outs);
+            let body = array_literal(&exprs, &[pair.nt()]);
+            quote! { #(#stmts)* #body }
+        })
+        .collect();
+    // One body when the rotors' structural zeros agree, else one arm per rotor.
+    let same = bodies
+        .iter()
+        .all(|b| b.to_string() == bodies[0].to_string());
+    let (body, i_arg) = if same {
+        let b = &bodies[0];
+        (quote! { #b }, quote! { _i: usize })
+    } else {
+        let arms = bodies.iter().enumerate().map(|(i, b)| {
+            let i = lit(i);
+            quote! { #i => { #b } }
+        });
+        (
+            quote! { match i & 3 { #(#arms)* _ => [0.0; #nt] } },
+            quote! { i: usize },
+        )
+    };
     quote! {
-        /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
-        /// coefficients (the powers that vanish identically are left out).
-        pub fn thrust_at(c: &[[[f64; 5]; #nt]; 4], s: f64) -> [[f64; #nt]; 4] {
-            #(#stmts)*
+        /// Rotor `i`'s thrust coefficients in `tau` at `s = 1/t_f` (`c`: its prepared
+        /// coefficients): Horner in `s` (the powers that vanish identically are left out).
+        #[inline]
+        pub fn thrust_at_rotor(c: &[[f64; 5]; #nt], #i_arg, s: f64) -> [f64; #nt] {
             #body
+        }
+        /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
+        pub fn thrust_at(c: &[[[f64; 5]; #nt]; 4], s: f64) -> [[f64; #nt]; 4] {
+            [
+                thrust_at_rotor(&c[0], 0, s),
+                thrust_at_rotor(&c[1], 1, s),
+                thrust_at_rotor(&c[2], 2, s),
+                thrust_at_rotor(&c[3], 3, s),
+            ]
         }
     }
 }

@@ -65,6 +65,10 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 #m::thrust_at(c, s)
             }
             #[inline]
+            fn thrust_at_rotor(c: &[[f64; 5]; #nt], i: usize, s: f64) -> [f64; #nt] {
+                #m::thrust_at_rotor(c, i, s)
+            }
+            #[inline]
             fn thrust_extrema(p: &[f64; #nt]) -> Extremum {
                 #m::extrema(p)
             }

@@ -1,11 +1,11 @@
 //! One assembly of a [`Plan`]: the flat outputs at `t_f`, the thrust extrema in seconds, the
 //! binding constraint and the energy index `J` (34), computed one way for every family.
 
-use crate::features::ENERGY;
 use crate::generated::GAUSS_LEGENDRE_HOVER;
-use crate::kernel::{weights, DegreePair, ThrustCoeffs};
+use crate::kernel::{weights, Coeffs, DegreePair, ThrustCoeffs};
 use crate::plan::{Binding, Plan, RotorExtrema, TauPoly};
 use crate::poly::extrema::Extremum;
+use crate::poly::lanes::l;
 use crate::{Degrees, Mission};
 
 /// The flat outputs' coefficients in `tau` (z, x, y, yaw) at `tf`: of the move relative to
@@ -26,36 +26,29 @@ pub(crate) fn energy_coeffs<K: DegreePair>(m: &Mission) -> [f64; crate::kernel::
     K::energy_coeffs(&start, &goal, &weights(m))
 }
 
-/// `J(t_f)` of `m` under the hover model at `s = 1/t_f` (`c`: its prepared thrust
-/// coefficients): by the generated primitive (37); without the feature `energy`, which leaves
-/// that primitive out of the image, by [`energy_by_quadrature`] (the same `J` to rounding).
-pub(crate) fn energy_of<K: DegreePair>(m: &Mission, c: &ThrustCoeffs<K>, s: f64) -> f64 {
-    let tf = 1.0 / s;
-    if ENERGY {
-        K::energy_at(&energy_coeffs::<K>(m), tf)
-    } else {
-        energy_by_quadrature::<K>(c, s)
-    }
+/// `J(t_f)` under the hover model at `s = 1/t_f` (`c`: the prepared thrust coefficients):
+/// [`energy_of_thrusts`] of the thrusts at `s`.
+pub(crate) fn energy_of<K: DegreePair>(c: &ThrustCoeffs<K>, s: f64) -> f64 {
+    energy_of_thrusts::<K>(&K::thrust_at(c, s), s)
 }
 
-/// `J = t_f int_0^1 sum_i T_i^2 dtau` (34)/(35) from the thrusts at `s` by a Gauss-Legendre
-/// rule that is exact for their squares (degree <= 10 in `tau`): a few multiply-adds over
-/// the thrusts the search evaluates anyway, in place of the energy primitive's generated
-/// coefficients (about 12 KB of flash on a Cortex-M4F).
-#[cfg_attr(feature = "energy", allow(dead_code))]
-pub(crate) fn energy_by_quadrature<K: DegreePair>(c: &ThrustCoeffs<K>, s: f64) -> f64 {
-    let t = K::thrust_at(c, s);
-    let mut j = 0.0;
+/// `J = t_f int_0^1 sum_i T_i^2 dtau` (34)/(35) from the thrusts `t` in `tau` at `s`, by a
+/// Gauss-Legendre rule that is exact for their squares (degree <= 10 in `tau`): a plan's `J`
+/// from the thrusts its search evaluated anyway, some 150 multiply-adds, where the generated
+/// primitive (37) costs about 900 operations (and 12 KB of flash on a Cortex-M4F). The same
+/// `J` as the primitive to rounding (tested: 1.1e-13 relative at worst).
+pub(crate) fn energy_of_thrusts<K: DegreePair>(t: &[K::Thrust; 4], s: f64) -> f64 {
+    // One rotor per lane (`poly::lanes`), summed over the rotors at the end.
+    let mut j = [0.0; 4];
     for &(x, wq) in GAUSS_LEGENDRE_HOVER.iter() {
-        for ti in &t {
-            let mut v = 0.0;
-            for &cj in ti.as_ref().iter().rev() {
-                v = v * x + cj;
-            }
-            j += wq * v * v;
+        let mut v = [0.0; 4];
+        for k in (0..K::Thrust::LEN).rev() {
+            let c = l(|i| t[i].as_ref().get(k).copied().unwrap_or(0.0));
+            v = l(|i| v[i] * x + c[i]);
         }
+        j = l(|i| j[i] + wq * v[i] * v[i]);
     }
-    j / s
+    ((j[0] + j[1]) + (j[2] + j[3])) / s
 }
 
 fn tau_poly(c: &[f64; 10], degrees: Degrees, xy: bool) -> TauPoly {
@@ -142,7 +135,7 @@ mod tests {
         let c = thrust_bounds::prepare::<K>(m).c;
         for tf in [0.5, 2.0, 6.962, 20.0, 300.0] {
             let exact = K::energy_at(&energy_coeffs::<K>(m), tf);
-            let quad = energy_by_quadrature::<K>(&c, 1.0 / tf);
+            let quad = energy_of::<K>(&c, 1.0 / tf);
             let rel = (quad - exact).abs() / exact;
             assert!(rel < 1e-12, "{m:?} at tf {tf}: {quad} vs {exact}");
             *worst = worst.max(rel);

@@ -396,7 +396,9 @@ impl<'a, K: DegreePair> Family<'a, K> {
 /// extrema once checked.
 pub(crate) struct At<K: DegreePair> {
     s: f64,
-    t: Option<[K::Thrust; 4]>,
+    /// Rotor `i`'s thrust in `tau` at `s` where bit `i` of `have` is set.
+    t: [K::Thrust; 4],
+    have: u8,
     a: Option<[K::Angle; 2]>,
     /// The exact extrema, after [`Constraints::check`].
     pub eval: Option<Eval>,
@@ -407,7 +409,8 @@ impl<K: DegreePair> At<K> {
     pub(crate) fn new() -> Self {
         At {
             s: 0.0,
-            t: None,
+            t: [K::Thrust::ZERO; 4],
+            have: 0,
             a: None,
             eval: None,
         }
@@ -423,8 +426,26 @@ impl<K: DegreePair> At<K> {
 }
 
 impl<K: DegreePair> Family<'_, K> {
+    /// Rotor `i`'s thrust at `at.s` (a walk's refinement needs only the witness's rotor).
+    fn thrust<'b>(&self, at: &'b mut At<K>, i: usize) -> &'b K::Thrust {
+        let i = i & 3;
+        if at.have & (1 << i) == 0 {
+            at.t[i] = K::thrust_at_rotor(&self.f.p.c[i], i, at.s);
+            at.have |= 1 << i;
+        }
+        &at.t[i]
+    }
+    /// The four rotors' thrusts at `at.s`.
     fn thrusts<'b>(&self, at: &'b mut At<K>) -> &'b [K::Thrust; 4] {
-        at.t.get_or_insert_with(|| K::thrust_at(&self.f.p.c, at.s))
+        if at.have == 0 {
+            at.t = K::thrust_at(&self.f.p.c, at.s);
+            at.have = 15;
+        } else {
+            for i in 0..4 {
+                self.thrust(at, i);
+            }
+        }
+        &at.t
     }
     fn angles<'b>(&self, at: &'b mut At<K>) -> &'b [K::Angle; 2] {
         at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
@@ -466,7 +487,8 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     fn at(&self, s: f64) -> At<K> {
         At {
             s,
-            t: None,
+            t: [K::Thrust::ZERO; 4],
+            have: 0,
             a: None,
             eval: None,
         }
@@ -476,7 +498,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     #[inline]
     fn at_in(&self, at: &mut At<K>, s: f64) {
         at.s = s;
-        at.t = None;
+        at.have = 0;
         at.a = None;
         at.eval = None;
     }
@@ -485,7 +507,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     fn refine(&self, at: &mut At<K>, w: &Witness) -> Option<Witness> {
         let idx = w.idx as usize;
         let (tau, v) = if idx < 4 || !ANGLES {
-            refine(&self.thrusts(at)[idx & 3], w.tau, w.upper)
+            refine(self.thrust(at, idx), w.tau, w.upper)
         } else {
             refine(&self.angles(at)[(idx - 4) & 1], w.tau, w.upper)
         };
@@ -725,23 +747,27 @@ fn largest_feasible_in<K: DegreePair>(
 pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     angles::check_boundary(m)?;
     let f = prepare::<K>(m);
-    // The extrema at the answer are used where the walk left them (not moved out).
+    // The thrusts and extrema at the answer are used where the walk left them.
     let mut at = At::new();
     let s = largest_feasible_in::<K>(m, &f, &mut at)?;
+    let family = Family::<K>::of(&f);
+    if at.s != s {
+        family.at_in(&mut at, s);
+    }
+    let energy = build::energy_of_thrusts::<K>(family.thrusts(&mut at), s);
     let e = at.eval.get_or_insert_with(|| eval(&f, s));
-    Ok(assemble_with::<K>(m, &f, s, e))
+    Ok(assemble_at::<K>(m, s, e, energy))
 }
 
 /// The plan at `s`, with the binding (closest) constraint among thrusts and bounded angles,
-/// and the energy index `J(t_f)` of (34) by the generated primitive (37) (as
-/// [`crate::EnergyIndex::at`]).
+/// and the energy index `J(t_f)` of (34) from the thrusts ([`build::energy_of`]).
 pub(crate) fn assemble<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64) -> Plan {
     assemble_with::<K>(m, f, s, &eval::<K>(f, s))
 }
 
 /// [`assemble`] with the extrema at `s` known.
 pub(crate) fn assemble_with<K: DegreePair>(m: &Mission, f: &Feasible<K>, s: f64, e: &Eval) -> Plan {
-    assemble_at::<K>(m, s, e, build::energy_of::<K>(m, &f.p.c, s))
+    assemble_at::<K>(m, s, e, build::energy_of::<K>(&f.p.c, s))
 }
 
 /// [`assemble_with`] with the energy index's coefficients known (`build::energy_coeffs` of

@@ -101,6 +101,9 @@ pub trait DegreePair {
     fn thrust_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> ThrustCoeffs<Self>;
     /// The thrusts' coefficients in `tau` at `s = 1/t_f` (Horner in `s`).
     fn thrust_at(c: &ThrustCoeffs<Self>, s: f64) -> [Self::Thrust; 4];
+    /// Rotor `i`'s thrust coefficients in `tau` at `s` (`c`: its prepared coefficients):
+    /// bit for bit row `i` of [`DegreePair::thrust_at`].
+    fn thrust_at_rotor(c: &Self::ThrustS, i: usize, s: f64) -> Self::Thrust;
     /// Exact extrema over `tau` in `[0, 1]` of a thrust.
     fn thrust_extrema(p: &Self::Thrust) -> Extremum;
     /// [`DegreePair::thrust_extrema`] of the four rotors' thrusts at once (in lanes where the

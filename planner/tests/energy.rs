@@ -82,7 +82,12 @@ fn generated_energy_equals_quadrature() {
             }
         };
         let j = EnergyIndex::new(&m).unwrap().at(p.tf);
-        assert_eq!(p.energy, j, "the plan's energy is the generated J");
+        // The plan's J (quadrature of its thrusts) is the generated primitive's to rounding.
+        assert!(
+            (p.energy - j).abs() <= 1e-12 * j,
+            "mission {k}: plan J {} generated J {j}",
+            p.energy
+        );
         let quad = quadrature(&p, 16);
         let rel = (j - quad).abs() / quad;
         worst = worst.max(rel);

@@ -157,8 +157,8 @@ fn the_hover_minimal_time_planner_is_always_there() {
     }
 }
 
-/// The energy `J` (34) of a plan is there in every build: by the generated primitive (37)
-/// with `energy`, by quadrature of the thrusts without it (the primitive's value to rounding).
+/// The energy `J` (34) of a plan is there in every build: by quadrature of its thrusts, the
+/// generated primitive's (37) value to rounding.
 #[test]
 fn a_plan_has_its_energy_in_every_build() {
     for degrees in [Degrees::D3_7, Degrees::D5_9] {
@@ -172,11 +172,7 @@ fn a_plan_has_its_energy_in_every_build() {
             }
             let p = plan_min_time(&m).unwrap();
             let j = EnergyIndex::new(&m).unwrap().at(p.tf);
-            if cfg!(feature = "energy") {
-                assert_eq!(p.energy, j);
-            } else {
-                assert!((p.energy - j).abs() <= 1e-12 * j, "{} vs {j}", p.energy);
-            }
+            assert!((p.energy - j).abs() <= 1e-12 * j, "{} vs {j}", p.energy);
             let e = evaluate_at(&m, 1.3 * p.tf).unwrap().energy;
             let j = EnergyIndex::new(&m).unwrap().at(1.3 * p.tf);
             assert!((e - j).abs() <= 1e-12 * j, "{e} vs {j}");
