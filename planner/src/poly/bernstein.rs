@@ -67,6 +67,14 @@ pub fn to_bernstein<const N1: usize>(a: &[f64; N1], table: &[[f64; N1]; N1]) -> 
 /// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
 #[inline(always)]
 fn variations<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
+    // No zero (the usual case): neighbours compared, without branches.
+    if !b.iter().any(|&x| x == 0.0) {
+        let mut v = 0u32;
+        for w in b.windows(2) {
+            v += u32::from((w[1] > 0.0) != (w[0] > 0.0));
+        }
+        return (v, b.first().is_some_and(|&x| x > 0.0));
+    }
     let mut v = 0u32;
     let mut last = 0.0f64;
     let mut first_pos = false;
@@ -86,7 +94,7 @@ fn variations<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
 
 /// `(p(x), p'(x))` by Horner.
 #[inline(always)]
-fn fd(a: &[f64], x: f64) -> (f64, f64) {
+fn fd<const N1: usize>(a: &[f64; N1], x: f64) -> (f64, f64) {
     let mut c = a.iter().rev();
     let mut f = c.next().copied().unwrap_or(0.0);
     let mut d = 0.0f64;
@@ -97,16 +105,28 @@ fn fd(a: &[f64], x: f64) -> (f64, f64) {
     (f, d)
 }
 
-/// Bracketed Newton in `[lo, hi]` on the power form `a` (Bernstein coefficients `b` on the
-/// cell), where the polynomial has the sign `pos_at_lo` just right of `lo`. Over slices: one
-/// copy of the code for every degree.
-fn solve(a: &[f64], b: &[f64], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
-    let n = b.len().saturating_sub(1) as f64;
-    let mut t = 0.5 * n;
+/// Where the control polygon of `b` crosses zero (its last sign change, zeros skipped), in
+/// units of the coefficients' index (`n / 2` if it does not): Newton's start in [`solve`],
+/// usually close to the root.
+#[inline(always)]
+fn crossing<const N1: usize>(b: &[f64; N1]) -> f64 {
+    let mut t = 0.5 * N1.saturating_sub(1) as f64;
+    if !b.iter().any(|&x| x == 0.0) {
+        // No zero (the usual case): the last neighbours of opposite signs, without branches
+        // (`t` as below, with `k - last_i = 1`).
+        let mut last = N1;
+        for k in 1..N1 {
+            if (b[k] > 0.0) != (b[k - 1] > 0.0) {
+                last = k;
+            }
+        }
+        if let (Some(&lb), Some(&c)) = (last.checked_sub(1).and_then(|k| b.get(k)), b.get(last)) {
+            t = (last - 1) as f64 + 1.0 * (lb / (lb - c));
+        }
+        return t;
+    }
     let mut last_i = -1.0f64;
     let mut last_b = 0.0f64;
-    // Newton starts where the control polygon crosses zero (its last sign change, zeros
-    // skipped), usually close to the root.
     for (k, &c) in b.iter().enumerate() {
         if c != 0.0 {
             let k = k as f64;
@@ -117,6 +137,15 @@ fn solve(a: &[f64], b: &[f64], lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
             last_b = c;
         }
     }
+    t
+}
+
+/// Bracketed Newton in `[lo, hi]` on the power form `a` of degree `n`, started at `t / n` of
+/// the cell ([`crossing`] of its Bernstein coefficients), where the polynomial has the sign
+/// `pos_at_lo` just right of `lo` (Horner unrolled for the degree: the hot loop under (5)).
+#[inline(never)]
+fn solve<const N1: usize>(a: &[f64; N1], t: f64, lo: f64, hi: f64, pos_at_lo: bool) -> f64 {
+    let n = N1.saturating_sub(1) as f64;
     let (mut lo, mut hi) = (lo, hi);
     let x = lo + (hi - lo) * (t / n);
     let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
@@ -189,7 +218,7 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
             continue;
         }
         if v == 1 || at_depth == DEPTH {
-            out.push(solve(a, &c.b, lo, hi, pos));
+            out.push(solve(a, crossing(&c.b), lo, hi, pos));
             if v > 1 && hi > out.unresolved_hi {
                 out.unresolved_hi = hi;
             }
