@@ -355,190 +355,64 @@ pub mod d37 {
         c[3][3][4] = -t68;
         c
     }
-    /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
-    /// coefficients (the powers that vanish identically are left out).
+    /// Rotor `i`'s thrust coefficients in `tau` at `s = 1/t_f` (`c`: its prepared
+    /// coefficients): Horner in `s` (the powers that vanish identically are left out).
+    /// The rotors' structural zeros agree: one body for all (`_i` unused).
+    #[inline]
+    pub fn thrust_at_rotor(c: &[[f64; 5]; 4], _i: usize, s: f64) -> [f64; 4] {
+        [
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[0][4], c[0][3]),
+                        s,
+                        c[0][2],
+                    ),
+                    s,
+                    c[0][1],
+                ),
+                s,
+                c[0][0],
+            ),
+            s
+                * crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[1][4], c[1][3]),
+                        s,
+                        c[1][2],
+                    ),
+                    s,
+                    c[1][1],
+                ),
+            s
+                * crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[2][4], c[2][3]),
+                        s,
+                        c[2][2],
+                    ),
+                    s,
+                    c[2][1],
+                ),
+            s
+                * crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[3][4], c[3][3]),
+                        s,
+                        c[3][2],
+                    ),
+                    s,
+                    c[3][1],
+                ),
+        ]
+    }
+    /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
     pub fn thrust_at(c: &[[[f64; 5]; 4]; 4], s: f64) -> [[f64; 4]; 4] {
         [
-            [
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][0][4], c[0][0][3]),
-                            s,
-                            c[0][0][2],
-                        ),
-                        s,
-                        c[0][0][1],
-                    ),
-                    s,
-                    c[0][0][0],
-                ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
-                            s,
-                            c[0][1][2],
-                        ),
-                        s,
-                        c[0][1][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
-                            s,
-                            c[0][2][2],
-                        ),
-                        s,
-                        c[0][2][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
-                            s,
-                            c[0][3][2],
-                        ),
-                        s,
-                        c[0][3][1],
-                    ),
-            ],
-            [
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][0][4], c[1][0][3]),
-                            s,
-                            c[1][0][2],
-                        ),
-                        s,
-                        c[1][0][1],
-                    ),
-                    s,
-                    c[1][0][0],
-                ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
-                            s,
-                            c[1][1][2],
-                        ),
-                        s,
-                        c[1][1][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
-                            s,
-                            c[1][2][2],
-                        ),
-                        s,
-                        c[1][2][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
-                            s,
-                            c[1][3][2],
-                        ),
-                        s,
-                        c[1][3][1],
-                    ),
-            ],
-            [
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][0][4], c[2][0][3]),
-                            s,
-                            c[2][0][2],
-                        ),
-                        s,
-                        c[2][0][1],
-                    ),
-                    s,
-                    c[2][0][0],
-                ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
-                            s,
-                            c[2][1][2],
-                        ),
-                        s,
-                        c[2][1][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
-                            s,
-                            c[2][2][2],
-                        ),
-                        s,
-                        c[2][2][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
-                            s,
-                            c[2][3][2],
-                        ),
-                        s,
-                        c[2][3][1],
-                    ),
-            ],
-            [
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][0][4], c[3][0][3]),
-                            s,
-                            c[3][0][2],
-                        ),
-                        s,
-                        c[3][0][1],
-                    ),
-                    s,
-                    c[3][0][0],
-                ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
-                            s,
-                            c[3][1][2],
-                        ),
-                        s,
-                        c[3][1][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
-                            s,
-                            c[3][2][2],
-                        ),
-                        s,
-                        c[3][2][1],
-                    ),
-                s
-                    * crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
-                            s,
-                            c[3][3][2],
-                        ),
-                        s,
-                        c[3][3][1],
-                    ),
-            ],
+            thrust_at_rotor(&c[0], 0, s),
+            thrust_at_rotor(&c[1], 1, s),
+            thrust_at_rotor(&c[2], 2, s),
+            thrust_at_rotor(&c[3], 3, s),
         ]
     }
     /** Coefficients in `tau` (lowest first) of the reference polynomials (17)/(18) of z, x, y,
@@ -1427,282 +1301,87 @@ pub mod d59 {
         c[3][5][4] = t115;
         c
     }
-    /// The thrusts' coefficients in `tau` at `s = 1/t_f`: Horner in `s` over the prepared
-    /// coefficients (the powers that vanish identically are left out).
+    /// Rotor `i`'s thrust coefficients in `tau` at `s = 1/t_f` (`c`: its prepared
+    /// coefficients): Horner in `s` (the powers that vanish identically are left out).
+    /// The rotors' structural zeros agree: one body for all (`_i` unused).
+    #[inline]
+    pub fn thrust_at_rotor(c: &[[f64; 5]; 6], _i: usize, s: f64) -> [f64; 6] {
+        [
+            c[0][0],
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[1][4], c[1][3]),
+                        s,
+                        c[1][2],
+                    ),
+                    s,
+                    c[1][1],
+                ),
+                s,
+                c[1][0],
+            ),
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[2][4], c[2][3]),
+                        s,
+                        c[2][2],
+                    ),
+                    s,
+                    c[2][1],
+                ),
+                s,
+                c[2][0],
+            ),
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[3][4], c[3][3]),
+                        s,
+                        c[3][2],
+                    ),
+                    s,
+                    c[3][1],
+                ),
+                s,
+                c[3][0],
+            ),
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[4][4], c[4][3]),
+                        s,
+                        c[4][2],
+                    ),
+                    s,
+                    c[4][1],
+                ),
+                s,
+                c[4][0],
+            ),
+            crate::poly::ops::prod_plus(
+                crate::poly::ops::prod_plus(
+                    crate::poly::ops::prod_plus(
+                        crate::poly::ops::prod_plus(s, c[5][4], c[5][3]),
+                        s,
+                        c[5][2],
+                    ),
+                    s,
+                    c[5][1],
+                ),
+                s,
+                c[5][0],
+            ),
+        ]
+    }
+    /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
     pub fn thrust_at(c: &[[[f64; 5]; 6]; 4], s: f64) -> [[f64; 6]; 4] {
         [
-            [
-                c[0][0][0],
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][1][4], c[0][1][3]),
-                            s,
-                            c[0][1][2],
-                        ),
-                        s,
-                        c[0][1][1],
-                    ),
-                    s,
-                    c[0][1][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][2][4], c[0][2][3]),
-                            s,
-                            c[0][2][2],
-                        ),
-                        s,
-                        c[0][2][1],
-                    ),
-                    s,
-                    c[0][2][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][3][4], c[0][3][3]),
-                            s,
-                            c[0][3][2],
-                        ),
-                        s,
-                        c[0][3][1],
-                    ),
-                    s,
-                    c[0][3][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][4][4], c[0][4][3]),
-                            s,
-                            c[0][4][2],
-                        ),
-                        s,
-                        c[0][4][1],
-                    ),
-                    s,
-                    c[0][4][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[0][5][4], c[0][5][3]),
-                            s,
-                            c[0][5][2],
-                        ),
-                        s,
-                        c[0][5][1],
-                    ),
-                    s,
-                    c[0][5][0],
-                ),
-            ],
-            [
-                c[1][0][0],
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][1][4], c[1][1][3]),
-                            s,
-                            c[1][1][2],
-                        ),
-                        s,
-                        c[1][1][1],
-                    ),
-                    s,
-                    c[1][1][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][2][4], c[1][2][3]),
-                            s,
-                            c[1][2][2],
-                        ),
-                        s,
-                        c[1][2][1],
-                    ),
-                    s,
-                    c[1][2][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][3][4], c[1][3][3]),
-                            s,
-                            c[1][3][2],
-                        ),
-                        s,
-                        c[1][3][1],
-                    ),
-                    s,
-                    c[1][3][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][4][4], c[1][4][3]),
-                            s,
-                            c[1][4][2],
-                        ),
-                        s,
-                        c[1][4][1],
-                    ),
-                    s,
-                    c[1][4][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[1][5][4], c[1][5][3]),
-                            s,
-                            c[1][5][2],
-                        ),
-                        s,
-                        c[1][5][1],
-                    ),
-                    s,
-                    c[1][5][0],
-                ),
-            ],
-            [
-                c[2][0][0],
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][1][4], c[2][1][3]),
-                            s,
-                            c[2][1][2],
-                        ),
-                        s,
-                        c[2][1][1],
-                    ),
-                    s,
-                    c[2][1][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][2][4], c[2][2][3]),
-                            s,
-                            c[2][2][2],
-                        ),
-                        s,
-                        c[2][2][1],
-                    ),
-                    s,
-                    c[2][2][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][3][4], c[2][3][3]),
-                            s,
-                            c[2][3][2],
-                        ),
-                        s,
-                        c[2][3][1],
-                    ),
-                    s,
-                    c[2][3][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][4][4], c[2][4][3]),
-                            s,
-                            c[2][4][2],
-                        ),
-                        s,
-                        c[2][4][1],
-                    ),
-                    s,
-                    c[2][4][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[2][5][4], c[2][5][3]),
-                            s,
-                            c[2][5][2],
-                        ),
-                        s,
-                        c[2][5][1],
-                    ),
-                    s,
-                    c[2][5][0],
-                ),
-            ],
-            [
-                c[3][0][0],
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][1][4], c[3][1][3]),
-                            s,
-                            c[3][1][2],
-                        ),
-                        s,
-                        c[3][1][1],
-                    ),
-                    s,
-                    c[3][1][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][2][4], c[3][2][3]),
-                            s,
-                            c[3][2][2],
-                        ),
-                        s,
-                        c[3][2][1],
-                    ),
-                    s,
-                    c[3][2][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][3][4], c[3][3][3]),
-                            s,
-                            c[3][3][2],
-                        ),
-                        s,
-                        c[3][3][1],
-                    ),
-                    s,
-                    c[3][3][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][4][4], c[3][4][3]),
-                            s,
-                            c[3][4][2],
-                        ),
-                        s,
-                        c[3][4][1],
-                    ),
-                    s,
-                    c[3][4][0],
-                ),
-                crate::poly::ops::prod_plus(
-                    crate::poly::ops::prod_plus(
-                        crate::poly::ops::prod_plus(
-                            crate::poly::ops::prod_plus(s, c[3][5][4], c[3][5][3]),
-                            s,
-                            c[3][5][2],
-                        ),
-                        s,
-                        c[3][5][1],
-                    ),
-                    s,
-                    c[3][5][0],
-                ),
-            ],
+            thrust_at_rotor(&c[0], 0, s),
+            thrust_at_rotor(&c[1], 1, s),
+            thrust_at_rotor(&c[2], 2, s),
+            thrust_at_rotor(&c[3], 3, s),
         ]
     }
     /** Coefficients in `tau` (lowest first) of the reference polynomials (17)/(18) of z, x, y,
@@ -5944,6 +5623,10 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
         d37::thrust_at(c, s)
     }
     #[inline]
+    fn thrust_at_rotor(c: &[[f64; 5]; 4], i: usize, s: f64) -> [f64; 4] {
+        d37::thrust_at_rotor(c, i, s)
+    }
+    #[inline]
     fn thrust_extrema(p: &[f64; 4]) -> Extremum {
         d37::extrema(p)
     }
@@ -6044,6 +5727,10 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
     #[inline]
     fn thrust_at(c: &[[[f64; 5]; 6]; 4], s: f64) -> [[f64; 6]; 4] {
         d59::thrust_at(c, s)
+    }
+    #[inline]
+    fn thrust_at_rotor(c: &[[f64; 5]; 6], i: usize, s: f64) -> [f64; 6] {
+        d59::thrust_at_rotor(c, i, s)
     }
     #[inline]
     fn thrust_extrema(p: &[f64; 6]) -> Extremum {

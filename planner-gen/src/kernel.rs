@@ -92,22 +92,26 @@ fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
     let same = bodies
         .iter()
         .all(|b| b.to_string() == bodies[0].to_string());
-    let (body, i_arg) = if same {
+    let (body, i_arg, which) = if same {
         let b = &bodies[0];
-        (quote! { #b }, quote! { _i: usize })
+        let which = " The rotors' structural zeros agree: one body for all (`_i` unused).";
+        (quote! { #b }, quote! { _i: usize }, which)
     } else {
         let arms = bodies.iter().enumerate().map(|(i, b)| {
             let i = lit(i);
             quote! { #i => { #b } }
         });
+        let which = " One arm per rotor (their structural zeros differ).";
         (
             quote! { match i & 3 { #(#arms)* _ => [0.0; #nt] } },
             quote! { i: usize },
+            which,
         )
     };
     quote! {
         /// Rotor `i`'s thrust coefficients in `tau` at `s = 1/t_f` (`c`: its prepared
         /// coefficients): Horner in `s` (the powers that vanish identically are left out).
+        #[doc = #which]
         #[inline]
         pub fn thrust_at_rotor(c: &[[f64; 5]; #nt], #i_arg, s: f64) -> [f64; #nt] {
             #body
