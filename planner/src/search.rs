@@ -248,7 +248,9 @@ pub(crate) fn walk<C: Constraints>(
                 }
                 // The violated constraints' witnesses that certify a step. (Kept from a copy
                 // of the found ones: compacted in place, the copy between slots of one
-                // array was a call of memmove, 1.5 KB of flash on a Cortex-M.)
+                // array was a call of memmove, 1.5 KB of flash on a Cortex-M. One loop shared
+                // with the carried witnesses' above does that too: measured, it took the M4F
+                // minimal image from 63 968 to 65 604 B, over its 64 KB.)
                 let found = carry;
                 carry.n = 0;
                 for k in 0..MAX_W {
