@@ -21,9 +21,13 @@ fn static_library() -> PathBuf {
         Some("debug") | None => "test".to_string(),
         Some(other) => other.to_string(),
     };
+    // Into the target directory the tests run from (also under `--target-dir`).
+    let target = dir.parent().expect("target directory");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
         .args(["build", "--profile", &profile, "-p", "planner-ffi", "--lib"])
+        .arg("--target-dir")
+        .arg(target)
         .status()
         .expect("run cargo build");
     assert!(status.success(), "cargo build of the static library failed");

@@ -415,13 +415,19 @@ fn nearest_root_at_scale(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
 /// Given `q(s) > 0`: the root of `q` nearest to `s` on the way to `end` (either side of
 /// `s`), or `None` if `q > 0` all the way to `end` (see [`nearest_root_at_scale`]).
 ///
-/// Downwards, a root far below `s` (or none) is re-examined: the closed form on `[0, s]`
-/// loses roots where the scaled coefficients are unbalanced (huge `s`, tiny high-order
-/// terms). `x` is halved from `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`;
+/// Downwards, Newton's method from `s` comes first ([`newton_root_below`]): where it certifies
+/// the largest root of `q`, that is the answer, without the closed form. Otherwise a root far
+/// below `s` (or none) is re-examined: the closed form on `[0, s]` loses roots where the
+/// scaled coefficients are unbalanced (huge `s`, tiny high-order terms). `x` is halved from `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`;
 /// then the solve is repeated on `[0, x]`, at the root's own scale.
 pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
-    let r = nearest_root_at_scale(q, s, end);
     let down = end < s && end >= 0.0;
+    if down {
+        if let Some(r) = newton_root_below(q, s) {
+            return Some(r);
+        }
+    }
+    let r = nearest_root_at_scale(q, s, end);
     let deep = match r {
         Some(r) => r < 0.0625 * s,
         None => true,
@@ -445,6 +451,63 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
         return None;
     }
     nearest_root_at_scale(q, x, end)
+}
+
+/// Newton steps that may certify a root in place of the closed form.
+const NEWTON_DOWN: usize = 8;
+
+/// Given `q(x) > 0` (`x > 0`): the root of `q` below `x` by Newton's method from `x`, where it
+/// is certified to be the largest root of `q` (and so the nearest below `x`): `q` vanishes
+/// there to the rounding of its evaluation ([`rounding`]), and every Taylor coefficient of `q`
+/// about it beyond the constant one is positive by more than the rounding of the shift (so
+/// `q(r + t) >= q(r) + c_1 t > 0` for every `t` beyond rounding). `None` where that does not
+/// hold within [`NEWTON_DOWN`] steps (roots above `x`, a root near a turning point, slow
+/// convergence) or the root is within `1e-15` of `x`: the caller's closed form decides.
+///
+/// Near a simple largest root of a quartic that grows beyond it, the usual case of a walk's
+/// witness and of the asymptotic start, the iterates decrease to it quadratically: four or
+/// five steps of a few operations each, and one Taylor shift, where the closed form takes a
+/// resolvent cubic, square roots and a cube root.
+fn newton_root_below(q: &[f64; NS], x: f64) -> Option<f64> {
+    let slope = |r: f64| ((4.0 * q[4] * r + 3.0 * q[3]) * r + 2.0 * q[2]) * r + q[1];
+    let mut r = x;
+    let mut at_root = false;
+    for _ in 0..NEWTON_DOWN {
+        let f = horner(q, r);
+        let d = slope(r);
+        let n = r - f / d;
+        if libm::fabs(f) <= rounding(q, r) {
+            // At the root to rounding: one more step, kept if it lowers |q| (the closed
+            // form's polish), so that the root is as exact as its evaluation allows.
+            if n.is_finite() && libm::fabs(horner(q, n)) < libm::fabs(f) {
+                r = n;
+            }
+            at_root = true;
+            break;
+        }
+        // Downwards only, and not below 0.
+        if !(f > 0.0 && d > 0.0 && n < r && n >= 0.0) {
+            return None;
+        }
+        r = n;
+    }
+    if !(at_root && libm::fabs(horner(q, r)) <= rounding(q, r)) {
+        return None;
+    }
+    if !(x - r >= 1e-15 * x) {
+        return None;
+    }
+    // The Taylor coefficients about r, and the magnitudes each was summed from.
+    let mut c = *q;
+    let mut m = q.map(libm::fabs);
+    for i in 0..NS - 1 {
+        for j in (i..NS - 1).rev() {
+            c[j] += r * c[j + 1];
+            m[j] += r * m[j + 1];
+        }
+    }
+    let sure = |k: usize| m[k] == 0.0 || c[k] > 64.0 * f64::EPSILON * m[k];
+    (c[1] > 64.0 * f64::EPSILON * m[1] && (2..NS).all(sure)).then_some(r)
 }
 
 /// `q` has no root in `(a, b)` (`0 <= a < b`, `q(a), q(b) > 0`), by Descartes' rule on
@@ -490,7 +553,8 @@ fn positive_beyond(q: &[f64; NS], x: f64) -> bool {
 /// (top - k))`; halving `x` from `B` while `q`'s Taylor coefficients at `x / 2` stay positive
 /// brings the search to a scale `x` within a factor 2 of the largest root, where the closed
 /// form is well conditioned. (One solve on the whole `[0, B]` lost roots far below `B`: a
-/// tiny move with moving ends has `q_4` tiny and `B` huge, issue 13.)
+/// tiny move with moving ends has `q_4` tiny and `B` huge, issue 13.) The root is Newton's
+/// from `x` where that certifies it ([`newton_root_below`]), else the closed form's.
 pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
     let lc = *q.get(top)?;
     if !(lc > 0.0) {
@@ -525,6 +589,9 @@ pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
         x = half;
     }
     // q > 0 on [x, inf): the largest root lies below x.
+    if let Some(r) = newton_root_below(q, x) {
+        return Some(r);
+    }
     Some(nearest_root_at_scale(q, x, 0.0).unwrap_or(0.0))
 }
 
@@ -571,6 +638,65 @@ mod tests {
         assert!((r - 0.01).abs() < 1e-15, "{r}");
         assert!(no_root_between(&q, 0.011, 1e5) && !no_root_between(&q, 0.009, 1e5));
         assert!(nearest_root(&q, 1.0e5, 0.02).is_none_or(|r| r < 0.02));
+    }
+
+    /// Newton's root below `x` is certified or declined: where it is given, it is the
+    /// largest root of `q` to rounding (the closed form's, and `q > 0` on a dense grid above
+    /// it); it is declined with a root above `x`, at a double root, and for NaN.
+    #[test]
+    fn newton_root_below_is_the_largest_root_or_none() {
+        let mut r = crate::poly::test_util::Lcg(14);
+        let (mut given, mut declined) = (0, 0);
+        for case in 0..20_000 {
+            // (s - a)(s - b)(s^2 + c s + d) scaled, roots a < b in (0, 1) or complex pairs.
+            let (a, b) = (r.next(), r.next());
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            let (c, d) = (r.next() * 2.0 - 1.0, r.next() + 0.3);
+            let k = 10f64.powi(case % 7 - 3);
+            let quad = [lo * hi, -(lo + hi), 1.0];
+            let other = [d, c, 1.0];
+            let mut q = [0.0; NS];
+            for (i, &u) in quad.iter().enumerate() {
+                for (j, &v) in other.iter().enumerate() {
+                    q[i + j] += k * u * v;
+                }
+            }
+            let x = hi + (1.0 - hi) * r.next() + 1e-3;
+            if !(horner(&q, x) > 0.0) {
+                continue;
+            }
+            match newton_root_below(&q, x) {
+                Some(root) => {
+                    given += 1;
+                    // The largest real root of q is hi (c^2 <= 1 < 4 d: the other factor has
+                    // none): q vanishes there to rounding, and it is not the lower root.
+                    assert!(
+                        horner(&q, root).abs() <= rounding(&q, root),
+                        "{q:?}: {root}"
+                    );
+                    assert!(
+                        hi - lo < 1e-6 || root > 0.5 * (lo + hi),
+                        "{q:?}: {root} vs {hi}"
+                    );
+                    for g in 1..=64 {
+                        let t = root + (x - root) * g as f64 / 64.0;
+                        assert!(horner(&q, t) > 0.0, "{q:?}: q({t}) <= 0 above {root}");
+                    }
+                }
+                None => declined += 1,
+            }
+        }
+        assert!(
+            given > 10_000 && declined > 0,
+            "{given} given, {declined} declined"
+        );
+        // A root above x: q = (s - 0.2)(s - 0.5)(s - 0.6)(s - 0.9), positive at 0.55.
+        let q = [0.054, -0.528, 1.69, -2.2, 1.0];
+        assert!(horner(&q, 0.55) > 0.0 && newton_root_below(&q, 0.55).is_none());
+        // A double root: (s - 0.5)^2 (s + 1)^2.
+        let q = [0.25, -0.5, -0.75, 1.0, 1.0];
+        assert!(newton_root_below(&q, 0.9).is_none());
+        assert!(newton_root_below(&[f64::NAN, 1.0, 0.0, 0.0, 1.0], 0.9).is_none());
     }
 
     /// The witness of issue 13 item 1: three candidates clamped onto the current point,

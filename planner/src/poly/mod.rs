@@ -43,4 +43,4 @@ mod ladder_test;
 #[cfg(test)]
 mod roots_test;
 #[cfg(test)]
-mod test_util;
+pub(crate) mod test_util;
