@@ -497,13 +497,15 @@ fn newton_root_below(q: &[f64; NS], x: f64) -> Option<f64> {
     if !(x - r >= 1e-15 * x) {
         return None;
     }
-    // The Taylor coefficients about r, and the magnitudes each was summed from.
+    // The Taylor coefficients about r, and the magnitudes each was summed from (about |r|:
+    // the polish may leave a root at 0 a rounding below it).
     let mut c = *q;
     let mut m = q.map(libm::fabs);
+    let ra = libm::fabs(r);
     for i in 0..NS - 1 {
         for j in (i..NS - 1).rev() {
             c[j] += r * c[j + 1];
-            m[j] += r * m[j + 1];
+            m[j] += ra * m[j + 1];
         }
     }
     let sure = |k: usize| m[k] == 0.0 || c[k] > 64.0 * f64::EPSILON * m[k];
