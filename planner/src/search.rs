@@ -454,7 +454,7 @@ pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
 }
 
 /// Newton steps that may certify a root in place of the closed form.
-const NEWTON_DOWN: usize = 8;
+const NEWTON_DOWN: usize = 12;
 
 /// Given `q(x) > 0` (`x > 0`): the root of `q` below `x` by Newton's method from `x`, where it
 /// is certified to be the largest root of `q` (and so the nearest below `x`): `q` vanishes
