@@ -320,6 +320,24 @@ pub(crate) fn rounding(q: &[f64; NS], x: f64) -> f64 {
     64.0 * f64::EPSILON * a
 }
 
+/// `q'(x)` by Horner.
+#[inline]
+fn slope(q: &[f64; NS], x: f64) -> f64 {
+    ((4.0 * q[4] * x + 3.0 * q[3]) * x + 2.0 * q[2]) * x + q[1]
+}
+
+/// The Taylor coefficients of `q` about `x`: `q(x + t) = sum_k c_k t^k`.
+#[inline]
+fn taylor_shift(q: &[f64; NS], x: f64) -> [f64; NS] {
+    let mut c = *q;
+    for i in 0..NS - 1 {
+        for j in (i..NS - 1).rev() {
+            c[j] += x * c[j + 1];
+        }
+    }
+    c
+}
+
 /// Where the witness polynomial `q` takes a walk from `s` towards `end`. `mag[p]` bounds the
 /// magnitudes `q`'s coefficient `q[p]` was summed from: where they cancel (a thrust at
 /// `tau = 1` does not depend on `s`, its higher coefficients are rounding), `q(s)` carries
@@ -347,8 +365,7 @@ pub const NEAR: f64 = 1e-9;
 /// One Newton step on `a` from `r`, kept only if it stays in `[0, 1]` and lowers `|a|`.
 fn newton_toward(a: &[f64; NS], r: f64) -> f64 {
     let f = horner(a, r);
-    let d = ((4.0 * a[4] * r + 3.0 * a[3]) * r + 2.0 * a[2]) * r + a[1];
-    let n = r - f / d;
+    let n = r - f / slope(a, r);
     if n.is_finite() && (0.0..=1.0).contains(&n) && libm::fabs(horner(a, n)) < libm::fabs(f) {
         n
     } else {
@@ -369,14 +386,7 @@ fn nearest_root_at_scale(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     let down = end < s && end >= 0.0;
     let (b, h) = if down { (0.0, s) } else { (s, end - s) };
     // Taylor shift to b, then scale.
-    let mut c = *q;
-    if b != 0.0 {
-        for i in 0..NS - 1 {
-            for j in (i..NS - 1).rev() {
-                c[j] += b * c[j + 1];
-            }
-        }
-    }
+    let c = if b != 0.0 { taylor_shift(q, b) } else { *q };
     let mut a = [0.0; NS];
     let mut f = 1.0;
     for p in 0..NS {
@@ -418,8 +428,9 @@ fn nearest_root_at_scale(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
 /// Downwards, Newton's method from `s` comes first ([`newton_root_below`]): where it certifies
 /// the largest root of `q`, that is the answer, without the closed form. Otherwise a root far
 /// below `s` (or none) is re-examined: the closed form on `[0, s]` loses roots where the
-/// scaled coefficients are unbalanced (huge `s`, tiny high-order terms). `x` is halved from `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`;
-/// then the solve is repeated on `[0, x]`, at the root's own scale.
+/// scaled coefficients are unbalanced (huge `s`, tiny high-order terms). `x` is halved from
+/// `s` while Descartes' rule certifies `q > 0` on `[x / 2, s]`; then the solve is repeated on
+/// `[0, x]`, at the root's own scale.
 pub(crate) fn nearest_root(q: &[f64; NS], s: f64, end: f64) -> Option<f64> {
     let down = end < s && end >= 0.0;
     if down {
@@ -469,12 +480,11 @@ const NEWTON_DOWN: usize = 12;
 /// five steps of a few operations each, and one Taylor shift, where the closed form takes a
 /// resolvent cubic, square roots and a cube root.
 fn newton_root_below(q: &[f64; NS], x: f64) -> Option<f64> {
-    let slope = |r: f64| ((4.0 * q[4] * r + 3.0 * q[3]) * r + 2.0 * q[2]) * r + q[1];
     let mut r = x;
     let mut at_root = false;
     for _ in 0..NEWTON_DOWN {
         let f = horner(q, r);
-        let d = slope(r);
+        let d = slope(q, r);
         let n = r - f / d;
         if libm::fabs(f) <= rounding(q, r) {
             // At the root to rounding: one more step, kept if it lowers |q| (the closed
@@ -499,15 +509,8 @@ fn newton_root_below(q: &[f64; NS], x: f64) -> Option<f64> {
     }
     // The Taylor coefficients about r, and the magnitudes each was summed from (about |r|:
     // the polish may leave a root at 0 a rounding below it).
-    let mut c = *q;
-    let mut m = q.map(libm::fabs);
-    let ra = libm::fabs(r);
-    for i in 0..NS - 1 {
-        for j in (i..NS - 1).rev() {
-            c[j] += r * c[j + 1];
-            m[j] += ra * m[j + 1];
-        }
-    }
+    let c = taylor_shift(q, r);
+    let m = taylor_shift(&q.map(libm::fabs), libm::fabs(r));
     let sure = |k: usize| m[k] == 0.0 || c[k] > 64.0 * f64::EPSILON * m[k];
     (c[1] > 64.0 * f64::EPSILON * m[1] && (2..NS).all(sure)).then_some(r)
 }
@@ -538,12 +541,7 @@ fn no_root_between(q: &[f64; NS], a: f64, b: f64) -> bool {
 /// `q(x + t) = sum_k c_k t^k` has no negative coefficient and `c_0 > 0`: then `q > 0` on
 /// `[x, inf)` (Descartes' rule of signs).
 fn positive_beyond(q: &[f64; NS], x: f64) -> bool {
-    let mut c = *q;
-    for i in 0..NS - 1 {
-        for j in (i..NS - 1).rev() {
-            c[j] += x * c[j + 1];
-        }
-    }
+    let c = taylor_shift(q, x);
     c[0] > 0.0 && c.iter().all(|&v| v >= 0.0)
 }
 
@@ -642,9 +640,9 @@ mod tests {
         assert!(nearest_root(&q, 1.0e5, 0.02).is_none_or(|r| r < 0.02));
     }
 
-    /// Newton's root below `x` is certified or declined: where it is given, it is the
-    /// largest root of `q` to rounding (the closed form's, and `q > 0` on a dense grid above
-    /// it); it is declined with a root above `x`, at a double root, and for NaN.
+    /// Newton's root below `x` is certified or declined: where it is given, `q` vanishes there
+    /// to rounding, it is not the lower of two separated roots, and `q > 0` on a grid of 64
+    /// points above it; it is declined with a root above `x`, at a double root, and for NaN.
     #[test]
     fn newton_root_below_is_the_largest_root_or_none() {
         let mut r = crate::poly::test_util::Lcg(14);

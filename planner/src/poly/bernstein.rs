@@ -114,14 +114,14 @@ fn crossing<const N1: usize>(b: &[f64; N1]) -> f64 {
     if !b.iter().any(|&x| x == 0.0) {
         // No zero (the usual case): the last neighbours of opposite signs, without branches
         // (`t` as below, with `k - last_i = 1`).
-        let mut last = N1;
+        let mut last = None;
         for k in 1..N1 {
             if (b[k] > 0.0) != (b[k - 1] > 0.0) {
-                last = k;
+                last = Some((k - 1, b[k - 1], b[k]));
             }
         }
-        if let (Some(&lb), Some(&c)) = (last.checked_sub(1).and_then(|k| b.get(k)), b.get(last)) {
-            t = (last - 1) as f64 + 1.0 * (lb / (lb - c));
+        if let Some((k, lb, c)) = last {
+            t = k as f64 + lb / (lb - c);
         }
         return t;
     }
