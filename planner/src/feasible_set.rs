@@ -516,7 +516,9 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         (sign * v - b > REFUTE).then_some(w)
     }
 
-    fn step(&self, _at: &mut At<K>, w: &Witness, s: f64, end: f64) -> Step {
+    /// (`reach` unused: a quartic's root costs little more than the test that would skip it,
+    /// measured on Table I.)
+    fn step(&self, _at: &mut At<K>, w: &Witness, s: f64, end: f64, _reach: f64) -> Step {
         let (q, mag) = self.f.quartic(w);
         search::witness_step(&q, &mag, s, end)
     }

@@ -45,6 +45,11 @@ pub(crate) enum Step {
     To(f64),
     /// The witness fails all the way to the end of the walk.
     Never,
+    /// The witness certifies a step, not as far as the walk's `reach` (not located): it is
+    /// carried, the step is another's.
+    // Only the small-angle family (model (5)) gives it.
+    #[cfg_attr(not(feature = "small-angle"), allow(dead_code))]
+    Short,
     /// Nothing certified (its sign at `s` is within rounding): no step.
     // Only the small-angle family (model (5)) gives it.
     #[cfg_attr(not(feature = "small-angle"), allow(dead_code))]
@@ -97,8 +102,10 @@ pub(crate) trait Constraints {
     /// The witness refined at `s` (towards its constraint's extremum), if it still fails
     /// there by more than [`REFUTE`] against the tightened bound.
     fn refine(&self, at: &mut Self::At, w: &Self::Witness) -> Option<Self::Witness>;
-    /// Where the witness polynomial of `w` takes the walk from `s` towards `end`.
-    fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64) -> Step;
+    /// Where the witness polynomial of `w` takes the walk from `s` towards `end`. The walk
+    /// already goes to `reach` (another witness's step, or `s`): a step that would stop
+    /// short of it may be answered [`Step::Short`] without locating it.
+    fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64, reach: f64) -> Step;
     /// The exact check at `s`: `true` if every constraint holds (against the true bounds);
     /// otherwise the violated constraints' witnesses are pushed to `out` (empty on entry).
     fn check(&self, at: &mut Self::At, s: f64, out: &mut Carry<Self::Witness>) -> bool;
@@ -193,17 +200,17 @@ pub(crate) fn walk<C: Constraints>(
             return Walk::Empty;
         }
         let mut next = s;
-        let mut take = |r: f64| {
-            if (down && r < next) || (!down && r > next) {
-                next = r;
+        let take = |next: &mut f64, r: f64| {
+            if (down && r < *next) || (!down && r > *next) {
+                *next = r;
             }
         };
         c.at_in(at, s);
         if let Some(step) = c.singular(at, s, end) {
             match step {
-                Step::To(r) => take(r),
+                Step::To(r) => take(&mut next, r),
                 Step::Never => return Walk::Empty,
-                Step::Stay => {}
+                Step::Stay | Step::Short => {}
             }
         } else {
             // The carried witnesses that still refute s, compacted in place.
@@ -214,9 +221,11 @@ pub(crate) fn walk<C: Constraints>(
                     break;
                 }
                 if let Some(w) = c.refine(at, &carry.w[k]) {
-                    match c.step(at, &w, s, end) {
-                        Step::To(r) => {
-                            take(r);
+                    match c.step(at, &w, s, end, next) {
+                        step @ (Step::To(_) | Step::Short) => {
+                            if let Step::To(r) = step {
+                                take(&mut next, r);
+                            }
                             if let Some(slot) = carry.w.get_mut(kept) {
                                 *slot = w;
                             }
@@ -258,9 +267,11 @@ pub(crate) fn walk<C: Constraints>(
                         break;
                     }
                     let w = found.w[k];
-                    match c.step(at, &w, s, end) {
-                        Step::To(r) => {
-                            take(r);
+                    match c.step(at, &w, s, end, next) {
+                        step @ (Step::To(_) | Step::Short) => {
+                            if let Step::To(r) = step {
+                                take(&mut next, r);
+                            }
                             carry.push(w);
                         }
                         Step::Never => return Walk::Empty,
@@ -735,7 +746,7 @@ mod walk_tests {
         fn refine(&self, _at: &mut (), _w: &()) -> Option<()> {
             None
         }
-        fn step(&self, _at: &mut (), _w: &(), s: f64, _end: f64) -> Step {
+        fn step(&self, _at: &mut (), _w: &(), s: f64, _end: f64, _reach: f64) -> Step {
             Step::To(s - self.frac * (s - self.s_star))
         }
         fn check(&self, _at: &mut (), s: f64, out: &mut Carry<()>) -> bool {

@@ -51,7 +51,7 @@
 //! extremum from the pieces `D, X, Y, Psi` expanded about the nearer end (exact at the
 //! boundary states, where `D` is often smallest), by (20)-(21) and (23) as the plan's own
 //! samples are. Where `D < 0.25 g` somewhere, the roots of `N_i` lose their place as well: a
-//! 64-point grid of the accurate thrusts and a golden-section polish near a bound find the
+//! 64-point grid of the accurate thrusts and a polish (Brent's method) near a bound find the
 //! extrema.
 
 // `!(x > 0.0)` is meant: NaN fails the test.
@@ -130,8 +130,12 @@ fn piece_at<C: AsRef<[f64]>>(c: &C, tau: f64) -> [f64; 3] {
 
 /// Where `D` is small: extrema within this of their bound are polished.
 const POLISH_SMALL_D: f64 = 1e-2;
-/// Golden-section steps of the polish (from two grid cells to ~1e-12 of them).
+/// Evaluations of the polish at most (golden-section steps alone take two grid cells to
+/// ~1e-12 of them in 56).
 const POLISH_STEPS: usize = 56;
+/// The polish stops once its bracket is within this of its best point (in `tau`): the value
+/// there is then off by `T_i'' tol^2 / 2`, far below its rounding.
+const POLISH_TOL: f64 = 1e-10;
 /// `D` below this times `g` somewhere: the extrema are also sought on a grid.
 const SMALL_D: f64 = 0.25;
 /// Cells of that grid.
@@ -568,10 +572,12 @@ fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
     e
 }
 
-/// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by
-/// golden section on [`thrusts_at`] within a grid cell either side: where `D` is
-/// small the roots of `N_i` are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen).
-/// The most extreme value evaluated is kept.
+/// Rotor `i`'s extremum near `(tau, v)` (`sign` 1: a maximum, -1: a minimum) by Brent's
+/// method (parabolic steps, golden-section ones where a parabola does not shrink the bracket)
+/// on [`thrusts_at`] within a grid cell either side: where `D` is small the roots of `N_i`
+/// are off (by 1.3e-4 in `tau`, 1.5e-6 in `T_i`, seen). At most [`POLISH_STEPS`]
+/// evaluations; it stops once the bracket is within [`POLISH_TOL`] of the best point. The
+/// most extreme value evaluated is kept.
 fn polish<K: DegreePair>(
     p: &Prepared<K>,
     a: &At<K>,
@@ -581,32 +587,77 @@ fn polish<K: DegreePair>(
     v: f64,
     sign: f64,
 ) -> (f64, f64) {
-    let f = |t: f64| sign * thrusts_at(p, a, s, t)[i & 3];
+    // Brent's minimisation of `f = -sign T_i` (R. P. Brent, Algorithms for Minimization
+    // without Derivatives, 1973, ch. 5): `x` the best point, `w` the second best, `v` the
+    // previous `w`.
+    let f = |t: f64| -sign * thrusts_at(p, a, s, t)[i & 3];
     let h = 1.0 / GRID_SMALL_D as f64;
     let (mut lo, mut hi) = ((tau - h).max(0.0), (tau + h).min(1.0));
-    let mut best = (tau, sign * v);
-    let r = 0.618_033_988_749_894_9;
-    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
-    let (mut f1, mut f2) = (f(x1), f(x2));
+    let golden = 0.381_966_011_250_105_1;
+    let (mut x, mut fx) = (tau, -sign * v);
+    let (mut w, mut fw, mut xv, mut fv) = (x, fx, x, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
     for _ in 0..POLISH_STEPS {
-        for (x, fx) in [(x1, f1), (x2, f2)] {
-            if fx > best.1 {
-                best = (x, fx);
+        let mid = 0.5 * (lo + hi);
+        let tol = POLISH_TOL + 4.0 * f64::EPSILON * libm::fabs(x);
+        if libm::fabs(x - mid) <= 2.0 * tol - 0.5 * (hi - lo) {
+            break;
+        }
+        let mut parabolic = false;
+        if libm::fabs(e) > tol {
+            // The parabola through x, w, v: its vertex at x + p / q.
+            let r = (x - w) * (fx - fv);
+            let q = (x - xv) * (fx - fw);
+            let mut pp = (x - xv) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                pp = -pp;
+            }
+            q = libm::fabs(q);
+            // Taken only if it moves less than half the step before last, inside the bracket.
+            if libm::fabs(pp) < libm::fabs(0.5 * q * e) && pp > q * (lo - x) && pp < q * (hi - x) {
+                e = d;
+                d = pp / q;
+                let u = x + d;
+                if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
+                    d = if mid > x { tol } else { -tol };
+                }
+                parabolic = true;
             }
         }
-        if f1 > f2 {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - r * (hi - lo);
-            f1 = f(x1);
+        if !parabolic {
+            e = if x >= mid { lo - x } else { hi - x };
+            d = golden * e;
+        }
+        let u = if libm::fabs(d) >= tol {
+            x + d
+        } else if d > 0.0 {
+            x + tol
         } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + r * (hi - lo);
-            f2 = f(x2);
+            x - tol
+        };
+        let fu = f(u);
+        if fu <= fx {
+            if u >= x {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            (xv, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                lo = u;
+            } else {
+                hi = u;
+            }
+            if fu <= fw || w == x {
+                (xv, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || xv == x || xv == w {
+                (xv, fv) = (u, fu);
+            }
         }
     }
-    (best.0, sign * best.1)
+    (x, -sign * fx)
 }
 
 /// `P_i(tau, s)`, `D(tau, s)^3` and `D(tau, s)` in `s` at one `tau`.
@@ -702,10 +753,15 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     }
     // The carried witnesses come with their grid polynomials, positive at s0: they
     // certify the first step as they are (refined from the next step on).
+    // (One not positive at the step so far has its largest root at or above it: not
+    // isolated.)
     let mut s1 = s0;
     for &(k, g) in at.iter().take(n) {
         if let Some(polys) = grid.get(g) {
-            s1 = s1.min(largest_root_below(&start_candidate(bounds, polys, k), s0));
+            let q = start_candidate(bounds, polys, k);
+            if s1 == s0 || horner_s(&q, s1) > 0.0 {
+                s1 = s1.min(largest_root_below(&q, s0));
+            }
         }
     }
     if s1 >= s0 {
@@ -801,6 +857,9 @@ struct Family<'a, K: DegreePair>(&'a Prepared<K>);
 /// (witnesses often share it), and the exact extrema once checked.
 struct AtS<K: DegreePair> {
     a: At<K>,
+    /// `a.rev` is at this `s` (the walk's steps refuted by carried witnesses need only the
+    /// forward pieces: the reversed ones are evaluated for the exact check).
+    rev: bool,
     cached: Option<(f64, WitnessPolys)>,
     ext: Option<[Extremum; 4]>,
 }
@@ -810,9 +869,19 @@ impl<K: DegreePair> AtS<K> {
     fn empty() -> Self {
         AtS {
             a: At::ZERO,
+            rev: false,
             cached: None,
             ext: None,
         }
+    }
+
+    /// `a.rev` at `s`, if it is not yet.
+    fn with_rev(&mut self, p: &Prepared<K>, s: f64) -> &At<K> {
+        if !self.rev {
+            self.a.rev = K::sa_pieces(&p.rev, s);
+            self.rev = true;
+        }
+        &self.a
     }
 }
 
@@ -833,14 +902,19 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     fn at(&self, s: f64) -> AtS<K> {
         AtS {
             a: at_s(self.0, s),
+            rev: true,
             cached: None,
             ext: None,
         }
     }
 
     /// In place: an `AtS` is 1.8 KB, and the walk's frame is a model-(5) plan's deepest.
+    /// The reversed pieces wait for the exact check ([`AtS::with_rev`]).
     fn at_in(&self, at: &mut AtS<K>, s: f64) {
-        at_s_into(self.0, s, &mut at.a);
+        let p = self.0;
+        let a = &mut at.a;
+        K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p, &mut a.n);
+        at.rev = false;
         at.cached = None;
         at.ext = None;
     }
@@ -864,8 +938,9 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         (sign * (v - b) > REFUTE).then_some(Witness { tau, ..*w })
     }
 
-    /// A witness whose sign at `s` is lost in rounding refutes nothing.
-    fn step(&self, at: &mut AtS<K>, w: &Witness, s: f64, _end: f64) -> Step {
+    /// A witness whose sign at `s` is lost in rounding refutes nothing; one not positive at
+    /// `reach < s` has its largest root at or above it: [`Step::Short`], not isolated.
+    fn step(&self, at: &mut AtS<K>, w: &Witness, s: f64, _end: f64, reach: f64) -> Step {
         let (pw, d3, d1) = match at.cached {
             Some((t, polys)) if t == w.tau => polys,
             _ => {
@@ -876,6 +951,9 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         };
         let (b, sign) = self.bound(w);
         let q = thrust_witness(&pw[w.rotor & 3], &d3, b, sign);
+        if reach < s && horner_s(&q, reach) <= 0.0 {
+            return Step::Short;
+        }
         let mut r = largest_root_below(&q, s);
         // A double root of `D` just above `s` (at a boundary at rest under 3/7,
         // `P_i` has the factor `D^2`, `T_i ~ 1/D`) hides the root below: the
@@ -896,7 +974,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 
     fn check(&self, at: &mut AtS<K>, s: f64, out: &mut Carry<Witness>) -> bool {
         let p = self.0;
-        let ext = extrema(p, &at.a, s);
+        let ext = extrema(p, at.with_rev(p, s), s);
         let (_c, v, _t) = worst(p.lower, &p.upper, &ext);
         #[cfg(feature = "trace")]
         {
@@ -1091,7 +1169,7 @@ fn walk_from<K: DegreePair>(
         Largest::Found(s) => {
             let mut ext = match last.ext {
                 Some(ext) => ext,
-                None => extrema(p, &last.a, s),
+                None => extrema(p, last.with_rev(p, s), s),
             };
             let s = push(p, s, &mut last.a, &mut ext);
             plan_at(m, p, s, &last.a, &ext)
