@@ -1307,6 +1307,50 @@ mod tests {
         }
     }
 
+    /// Where `D` is small, the polish finds each rotor's extremum near a grid point at least
+    /// as extreme as a dense sampling of its two cells (spacing 1.6e-6: below the true
+    /// extremum by `T'' 3e-13` at most), and reports the thrust where it is.
+    #[test]
+    fn polish_finds_the_extremum_of_its_cells() {
+        let mut m = Mission::rest_to_rest(FlatState::at_rest(20.0, 0.0, 4.0, 0.0));
+        m.model = Model::SmallAngle;
+        m.goal.z[2] = -9.75;
+        m.start.y[1] = 0.3;
+        let p = prepare_checked::<D59>(&m);
+        let h = 1.0 / GRID_SMALL_D as f64;
+        let mut polished = 0;
+        for s in [0.08, 0.1, 0.15, 0.2] {
+            let a = at_s(&p, s);
+            assert!(d_is_small(&p, &a), "s = {s}");
+            for i in 0..4 {
+                for sign in [1.0, -1.0] {
+                    let t = |x: f64| thrusts_at(&p, &a, s, x)[i];
+                    // The grid's most extreme point, and the dense sampling around it.
+                    let g = (0..=GRID_SMALL_D).map(|j| j as f64 * h).fold(0.0, |b, x| {
+                        if sign * t(x) > sign * t(b) {
+                            x
+                        } else {
+                            b
+                        }
+                    });
+                    let (lo, hi) = ((g - h).max(0.0), (g + h).min(1.0));
+                    let dense = (0..=20_000)
+                        .map(|k| sign * t(lo + (hi - lo) * k as f64 / 20_000.0))
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    let (at, v) = polish(&p, &a, s, i, g, t(g), sign);
+                    assert_eq!(v, t(at), "s = {s}, rotor {i}, sign {sign}");
+                    assert!(
+                        sign * v >= dense - 1e-15 * (1.0 + dense.abs()),
+                        "s = {s}, rotor {i}, sign {sign}: {} against {dense}",
+                        sign * v
+                    );
+                    polished += usize::from(at != g);
+                }
+            }
+        }
+        assert!(polished > 16, "{polished}");
+    }
+
     /// A root at the current point's scale, found to full precision (Newton must not be
     /// thrown off once converged).
     #[test]
