@@ -115,10 +115,13 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 w: &[f64; 6],
                 pc: &mut crate::kernel::SaPieces<Self>,
                 p: &mut [[f64; #np]; 4],
-                n: &mut [[f64; #nn]; 4],
             ) {
                 *pc = #sa::sa_pieces(c, s);
-                #sa::sa_at(pc, s, w, p, n);
+                #sa::sa_at(pc, s, w, p);
+            }
+            #[inline]
+            fn sa_n(pc: &crate::kernel::SaPieces<Self>, p: &[f64; #np]) -> [f64; #nn] {
+                #sa::sa_n(pc, p)
             }
             #[inline]
             fn sa_witness(c: &#sa::SaCoeffs, tau: f64, w: &[f64; 6]) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {

@@ -137,16 +137,17 @@ pub trait DegreePair {
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> Self::SaCoeffs;
     /// The pieces in `tau` at `s`.
     fn sa_pieces(c: &Self::SaCoeffs, s: f64) -> SaPieces<Self>;
-    /// The pieces, `P_i` and `N_i` in `tau` at `s`, into `pc`, `p` and `n` (in place: 1.3 KB
-    /// under 5/9, no temporary on the stack).
+    /// The pieces and `P_i` in `tau` at `s`, into `pc` and `p` (in place, no temporary on
+    /// the stack).
     fn sa_at(
         c: &Self::SaCoeffs,
         s: f64,
         w: &[f64; 6],
         pc: &mut SaPieces<Self>,
         p: &mut [Self::SaP; 4],
-        n: &mut [Self::SaN; 4],
     );
+    /// A rotor's `N_i` in `tau` from its `P_i` and the pieces at the same `s`.
+    fn sa_n(pc: &SaPieces<Self>, p: &Self::SaP) -> Self::SaN;
     /// `P_i(tau, s)`, `D(tau, s)^3` and `D(tau, s)` in `s` at `tau`.
     fn sa_witness(
         c: &Self::SaCoeffs,

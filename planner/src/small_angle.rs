@@ -474,7 +474,15 @@ fn at_s<K: DegreePair>(p: &Prepared<K>, s: f64) -> At<K> {
 /// [`at_s`] into `a`.
 #[inline(never)]
 fn at_s_into<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>) {
-    K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p, &mut a.n);
+    K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p);
+    complete(p, s, a);
+}
+
+/// The rest of [`at_s_into`] after [`DegreePair::sa_at`]: `N_i` and the reversed pieces.
+fn complete<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>) {
+    for (n, pi) in a.n.iter_mut().zip(a.p.iter()) {
+        *n = K::sa_n(&a.pc, pi);
+    }
     a.rev = K::sa_pieces(&p.rev, s);
 }
 
@@ -774,41 +782,49 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     Some((s1, c))
 }
 
-/// `(N, N')` of `n` at `x`.
-fn eval_n<C: Coeffs<f64>>(n: &C, x: f64) -> (f64, f64) {
-    let (mut v, mut d) = (0.0, 0.0);
-    for &nj in n.as_ref().iter().rev() {
-        d = d * x + v;
-        v = v * x + nj;
-    }
-    (v, d)
+/// `(T, N, N')` at `x` from `P` and `D` there: `T = P / D^3` (the bits of
+/// [`DegreePair::sa_thrust`]), `N = P' D - 3 P D'`, `N' = P'' D - 2 P' D' - 3 P D''` (the
+/// walk's steps refuted by carried witnesses need no `N_i` in `tau`).
+fn thrust_slope<P: Coeffs<f64>, D: Coeffs<f64>>(p: &P, d: &D, x: f64) -> (f64, f64, f64) {
+    let (p0, p1, p2) = eval2(p, x);
+    let (d0, d1, d2) = eval2(d, x);
+    (
+        p0 / (d0 * d0 * d0),
+        p1 * d0 - 3.0 * p0 * d1,
+        p2 * d0 - 2.0 * p1 * d1 - 3.0 * p0 * d2,
+    )
 }
 
 /// Move a witness's `tau` towards the local maximum (`upper`) or minimum of
 /// `T_i` at this `s` by two guarded Newton steps on `N_i` (`dT_i/dtau = N_i / D^4`,
 /// `D > 0`); returns the point and `T_i` there.
 fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
-    let (pi, ni) = (&a.p[w.rotor & 3], &a.n[w.rotor & 3]);
+    let (pi, d) = (&a.p[w.rotor & 3], &a.pc.d);
     let sign = if w.upper { 1.0 } else { -1.0 };
     let mut x = w.tau;
-    let mut v = K::sa_thrust(pi, &a.pc.d, x);
-    for _ in 0..2 {
-        let (f, df) = eval_n(ni, x);
-        // Towards the extremum where the curvature has the right sign.
-        if sign * df < 0.0 {
-            let y = x - f / df;
-            let y = if y > 1.0 {
-                1.0
-            } else if y > 0.0 {
-                y
-            } else {
-                0.0
-            };
-            let vy = K::sa_thrust(pi, &a.pc.d, y);
-            if sign * vy > sign * v {
-                x = y;
-                v = vy;
-            }
+    let (mut v, mut f, mut df) = thrust_slope(pi, d, x);
+    for step in 0..2 {
+        // Towards the extremum where the curvature has the right sign (else the second
+        // step would see the same `N`, `N'`: none).
+        if !(sign * df < 0.0) {
+            break;
+        }
+        let y = x - f / df;
+        let y = if y > 1.0 {
+            1.0
+        } else if y > 0.0 {
+            y
+        } else {
+            0.0
+        };
+        // (The last step needs only `T`.)
+        let (vy, fy, dfy) = if step == 0 {
+            thrust_slope(pi, d, y)
+        } else {
+            (K::sa_thrust(pi, d, y), f, df)
+        };
+        if sign * vy > sign * v {
+            (x, v, f, df) = (y, vy, fy, dfy);
         }
     }
     (x, v)
@@ -857,9 +873,9 @@ struct Family<'a, K: DegreePair>(&'a Prepared<K>);
 /// (witnesses often share it), and the exact extrema once checked.
 struct AtS<K: DegreePair> {
     a: At<K>,
-    /// `a.rev` is at this `s` (the walk's steps refuted by carried witnesses need only the
-    /// forward pieces: the reversed ones are evaluated for the exact check).
-    rev: bool,
+    /// `a.n` and `a.rev` are at this `s` (the walk's steps refuted by carried witnesses need
+    /// only the pieces and `P_i`: the rest is evaluated for the exact check).
+    complete: bool,
     cached: Option<(f64, WitnessPolys)>,
     ext: Option<[Extremum; 4]>,
 }
@@ -869,17 +885,17 @@ impl<K: DegreePair> AtS<K> {
     fn empty() -> Self {
         AtS {
             a: At::ZERO,
-            rev: false,
+            complete: false,
             cached: None,
             ext: None,
         }
     }
 
-    /// `a.rev` at `s`, if it is not yet.
-    fn with_rev(&mut self, p: &Prepared<K>, s: f64) -> &At<K> {
-        if !self.rev {
-            self.a.rev = K::sa_pieces(&p.rev, s);
-            self.rev = true;
+    /// `a` complete at `s` ([`complete`]), if it is not yet.
+    fn completed(&mut self, p: &Prepared<K>, s: f64) -> &At<K> {
+        if !self.complete {
+            complete(p, s, &mut self.a);
+            self.complete = true;
         }
         &self.a
     }
@@ -902,19 +918,19 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     fn at(&self, s: f64) -> AtS<K> {
         AtS {
             a: at_s(self.0, s),
-            rev: true,
+            complete: true,
             cached: None,
             ext: None,
         }
     }
 
     /// In place: an `AtS` is 1.8 KB, and the walk's frame is a model-(5) plan's deepest.
-    /// The reversed pieces wait for the exact check ([`AtS::with_rev`]).
+    /// `N_i` and the reversed pieces wait for the exact check ([`AtS::completed`]).
     fn at_in(&self, at: &mut AtS<K>, s: f64) {
         let p = self.0;
         let a = &mut at.a;
-        K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p, &mut a.n);
-        at.rev = false;
+        K::sa_at(&p.c, s, &p.w, &mut a.pc, &mut a.p);
+        at.complete = false;
         at.cached = None;
         at.ext = None;
     }
@@ -974,7 +990,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 
     fn check(&self, at: &mut AtS<K>, s: f64, out: &mut Carry<Witness>) -> bool {
         let p = self.0;
-        let ext = extrema(p, at.with_rev(p, s), s);
+        let ext = extrema(p, at.completed(p, s), s);
         let (_c, v, _t) = worst(p.lower, &p.upper, &ext);
         #[cfg(feature = "trace")]
         {
@@ -1169,7 +1185,7 @@ fn walk_from<K: DegreePair>(
         Largest::Found(s) => {
             let mut ext = match last.ext {
                 Some(ext) => ext,
-                None => extrema(p, last.with_rev(p, s), s),
+                None => extrema(p, last.completed(p, s), s),
             };
             let s = push(p, s, &mut last.a, &mut ext);
             plan_at(m, p, s, &last.a, &ext)

@@ -157,16 +157,10 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
     }
 }
 
-/// `sa_at`: `P_i` and `N_i` as polynomials in tau at one `s`, from the pieces at that `s`.
-///
-/// As in [`emit_sa_witness`], `P_i = sum_k c_ik w_k U_k` over rotor-independent numerators
-/// `U_k = D^3 u_k`, and so `N_i = sum_k c_ik w_k V_k` with `V_k = U_k' D - 3 U_k D'`
-/// (`d/dtau (U_k / D^3) = V_k / D^4`); both are built once as products of tau-polynomials
-/// (the pieces' tau-derivatives) and combined per rotor, checked symbolically against
-/// [`Atoms::numerators`].
-pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
-    let (np, nn) = tau_sizes(shape);
-    let mut g = Graph::new();
+/// The pieces' tau-derivatives as polynomials in tau at one `s`, from the pieces' inputs
+/// `pc.{d,x,y,psi}[j]`: `atoms[v]` for each atom `v` of `t2` (the `r`-th derivative of a
+/// piece).
+fn tau_atoms(g: &mut Graph, t2: &Atoms, shape: Shape) -> HashMap<Var, SPoly> {
     let mut atoms = HashMap::new();
     for (name, vars, n) in [
         ("d", t2.d.to_vec(), shape.nd),
@@ -192,6 +186,12 @@ pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
             atoms.insert(v, SPoly { lo: 0, c });
         }
     }
+    atoms
+}
+
+/// `P_i` in tau at one `s` (`np` coefficients per rotor) as graph nodes, from the pieces.
+fn p_nodes(g: &mut Graph, t2: &Atoms, shape: Shape, atoms: &HashMap<Var, SPoly>) -> Vec<NodeId> {
+    let (np, _) = tau_sizes(shape);
     let mut scalars = HashMap::new();
     scalars.insert(t2.s, g.input("s"));
     let wn: Vec<NodeId> = (0..4).map(|k| g.input(&format!("w[{k}]"))).collect();
@@ -200,43 +200,23 @@ pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
     let mut memo = HashMap::new();
     let mut up = Vec::new();
     for p in &u {
-        let m = eval_over_s(&mut g, p, None, &scalars, &atoms, &mut memo);
-        up.push(dense(&mut g, &m, np));
+        let m = eval_over_s(g, p, None, &scalars, atoms, &mut memo);
+        up.push(dense(g, &m, np));
     }
-    let p_out = combine_rotors(&mut g, &wn, &up);
-    // N_i = P_i' D - 3 P_i D' (d/dtau (P_i / D^3) = N_i / D^4), checked symbolically.
-    for i in 0..4 {
-        let (p, n) = t2.numerators(i);
-        let d0 = Poly::var(t2.d[0]);
-        let via = &(&t2.total_deriv(&p) * &d0) - &(&p * &Poly::var(t2.d[1])).scale(&q(3, 1));
-        assert_eq!(via, n, "N_{i} is not P_{i}' D - 3 P_{i} D'");
-    }
-    let (dd, d1) = (atoms[&t2.d[0]].clone(), atoms[&t2.d[1]].clone());
-    let three = g.constant(3.0);
-    let mut n_out = Vec::new();
-    for i in 0..4 {
-        let pi = SPoly {
-            lo: 0,
-            c: p_out[i * np..(i + 1) * np].to_vec(),
-        };
-        let dpi = SPoly {
-            lo: 0,
-            c: (1..np)
-                .map(|j| {
-                    let f = g.constant(j as f64);
-                    g.mul(f, pi.c[j])
-                })
-                .collect(),
-        };
-        let a = sp_mul(&mut g, &dpi, &dd);
-        let b = sp_mul(&mut g, &pi, &d1);
-        assert_eq!((a.c.len(), b.c.len()), (nn, nn));
-        for j in 0..nn {
-            let b3 = g.mul(three, b.c[j]);
-            n_out.push(g.sub(a.c[j], b3));
-        }
-    }
-    // Assigned into the caller's arrays (no temporary: they are 1 KB under 5/9), each binding
+    combine_rotors(g, &wn, &up)
+}
+
+/// `sa_at`: `P_i` as polynomials in tau at one `s`, from the pieces at that `s`.
+///
+/// As in [`emit_sa_witness`], `P_i = sum_k c_ik w_k U_k` over rotor-independent numerators
+/// `U_k = D^3 u_k`, built once as products of tau-polynomials (the pieces' tau-derivatives)
+/// and combined per rotor, checked symbolically against [`Atoms::numerators`].
+pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
+    let (np, _) = tau_sizes(shape);
+    let mut g = Graph::new();
+    let atoms = tau_atoms(&mut g, t2, shape);
+    let p_out = p_nodes(&mut g, t2, shape, &atoms);
+    // Assigned into the caller's array (no temporary: it is 400 B under 5/9), each binding
     // just before its first use.
     let mut assign: Vec<(TokenStream, NodeId)> = Vec::new();
     for i in 0..4 {
@@ -245,27 +225,85 @@ pub(crate) fn emit_sa_at(t2: &Atoms, shape: Shape) -> TokenStream {
             assign.push((quote!(p[#il][#jl]), p_out[i * np + j]));
         }
     }
-    for i in 0..4 {
-        for j in 0..nn {
-            let (il, jl) = (lit(i), lit(j));
-            assign.push((quote!(n[#il][#jl]), n_out[i * nn + j]));
+    let stmts = g.emit_assignments(&assign);
+    let npl = lit(np);
+    quote! {
+        /// `P_i` in tau (lowest power first) at one `s`, into `p`: `T_i = P_i / D^3` under
+        /// (5), (19)-(21), (23). Derived symbolically by planner-gen (`small_angle::Atoms`).
+        /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
+        pub fn sa_at(pc: &SaPieces, s: f64, w: &[f64; 6], p: &mut [[f64; #npl]; 4]) {
+            #(#stmts)*
         }
     }
-    let stmts = g.emit_assignments(&assign);
+}
+
+/// `sa_n`: one rotor's `N_i = P_i' D - 3 P_i D'` in tau (`d/dtau (P_i / D^3) = N_i / D^4`),
+/// from its `P_i` and the pieces, checked symbolically against [`Atoms::numerators`]. The
+/// four rotors' `P_i` have the same structural zeros (asserted), which stay zeros here.
+pub(crate) fn emit_sa_n(t2: &Atoms, shape: Shape) -> TokenStream {
+    let (np, nn) = tau_sizes(shape);
+    for i in 0..4 {
+        let (p, n) = t2.numerators(i);
+        let d0 = Poly::var(t2.d[0]);
+        let via = &(&t2.total_deriv(&p) * &d0) - &(&p * &Poly::var(t2.d[1])).scale(&q(3, 1));
+        assert_eq!(via, n, "N_{i} is not P_{i}' D - 3 P_{i} D'");
+    }
+    let mut g = Graph::new();
+    let atoms = tau_atoms(&mut g, t2, shape);
+    // The structural zeros of P_i (the same for every rotor).
+    let zero: Vec<bool> = {
+        let mut gp = Graph::new();
+        let atoms_p = tau_atoms(&mut gp, t2, shape);
+        let p_out = p_nodes(&mut gp, t2, shape, &atoms_p);
+        let zero = |i: usize, j: usize| gp.as_constant(p_out[i * np + j]) == Some(0.0);
+        for i in 1..4 {
+            assert!(
+                (0..np).all(|j| zero(i, j) == zero(0, j)),
+                "P_{i} and P_0 differ in their structural zeros"
+            );
+        }
+        (0..np).map(|j| zero(0, j)).collect()
+    };
+    let pi = SPoly {
+        lo: 0,
+        c: (0..np)
+            .map(|j| {
+                if zero[j] {
+                    g.constant(0.0)
+                } else {
+                    g.input(&format!("p[{j}]"))
+                }
+            })
+            .collect(),
+    };
+    let (dd, d1) = (atoms[&t2.d[0]].clone(), atoms[&t2.d[1]].clone());
+    let three = g.constant(3.0);
+    let dpi = SPoly {
+        lo: 0,
+        c: (1..np)
+            .map(|j| {
+                let f = g.constant(j as f64);
+                g.mul(f, pi.c[j])
+            })
+            .collect(),
+    };
+    let a = sp_mul(&mut g, &dpi, &dd);
+    let b = sp_mul(&mut g, &pi, &d1);
+    assert_eq!((a.c.len(), b.c.len()), (nn, nn));
+    let n_out: Vec<NodeId> = (0..nn)
+        .map(|j| {
+            let b3 = g.mul(three, b.c[j]);
+            g.sub(a.c[j], b3)
+        })
+        .collect();
+    let (stmts, vals) = g.emit(&n_out);
     let (npl, nnl) = (lit(np), lit(nn));
     quote! {
-        /// `P_i` and `N_i` in tau (lowest power first) at one `s`, into `p` and `n`:
-        /// `T_i = P_i / D^3` and `dT_i/dtau = N_i / D^4` under (5), (19)-(21), (23). Derived
-        /// symbolically by planner-gen (`small_angle::Atoms`).
-        /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
-        pub fn sa_at(
-            pc: &SaPieces,
-            s: f64,
-            w: &[f64; 6],
-            p: &mut [[f64; #npl]; 4],
-            n: &mut [[f64; #nnl]; 4],
-        ) {
+        /// One rotor's `N_i` in tau (lowest power first) from its `P_i` ([`sa_at`]) and the
+        /// pieces at the same `s`: `N_i = P_i' D - 3 P_i D'`, `dT_i/dtau = N_i / D^4`.
+        pub fn sa_n(pc: &SaPieces, p: &[f64; #npl]) -> [f64; #nnl] {
             #(#stmts)*
+            [#(#vals),*]
         }
     }
 }

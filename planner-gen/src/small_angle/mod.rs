@@ -35,7 +35,7 @@ use quote::{format_ident, quote};
 
 use crate::lit;
 use crate::model::{Pair, Syms};
-use emitters::{emit_pieces, emit_sa_at, emit_sa_extrema, emit_sa_witness};
+use emitters::{emit_pieces, emit_sa_at, emit_sa_extrema, emit_sa_n, emit_sa_witness};
 
 pub use derivation::{pieces, Atoms};
 
@@ -80,6 +80,7 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
     let at = Atoms::new();
     let pcs = emit_pieces(sy, pair, shape);
     let sa_at = emit_sa_at(&at, shape);
+    let sa_n = emit_sa_n(&at, shape);
     let wit = emit_sa_witness(&at);
     let ext = emit_sa_extrema(shape);
     let m = format_ident!("sa{}", &pair.module()[1..]);
@@ -104,6 +105,7 @@ pub fn emit_pair(sy: &Syms, pair: Pair) -> TokenStream {
             pub const NX: usize = #nxl;
             #pcs
             #sa_at
+            #sa_n
             #wit
             #ext
         }
