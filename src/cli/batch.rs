@@ -1,15 +1,18 @@
 //! `quadplan plan --jsonl`: one JSON mission per input line, one JSON answer per output line,
 //! in input order, planned on every core.
 //!
-//! A reader thread takes lines off the input into a bounded queue; the main thread takes
-//! what is waiting (up to [`CHUNK`] lines), answers them on all cores and writes the answers
-//! in order. When nothing more is waiting it flushes, so an interactive caller that writes one
-//! line and waits gets its answer at once, while a large batch is planned in parallel and
-//! written in large blocks. Memory stays bounded: at most [`QUEUE`] lines wait, each at most
+//! A reader thread reads the input into blocks of lines (one buffer each) and queues them,
+//! a block as soon as the input has nothing more waiting; the main thread takes what is
+//! queued (up to [`CHUNK`] lines), answers it on all cores and writes the answers in order.
+//! When nothing more is waiting it flushes, so an interactive caller that writes one line and
+//! waits gets its answer at once, while a large batch is planned in parallel and written in
+//! large blocks. Memory stays bounded: at most [`QUEUE`] blocks wait, each of at most
+//! [`BLOCK_LINES`] lines and [`BLOCK_BYTES`] bytes past its last line, each line at most
 //! [`MAX_LINE`] bytes.
 
 use std::fmt::Write as _;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::ops::Range;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::sync::Mutex;
@@ -24,16 +27,28 @@ use crate::trajectory::Trajectory;
 
 /// Lines answered together (split across the cores).
 pub const CHUNK: usize = 4096;
-/// Lines read ahead at most.
-pub const QUEUE: usize = 2 * CHUNK;
+/// Lines of one block of the reader at most.
+pub const BLOCK_LINES: usize = 512;
+/// A block is sent once its lines hold this many bytes.
+pub const BLOCK_BYTES: usize = 1 << 18;
+/// Blocks read ahead at most.
+pub const QUEUE: usize = 16;
 /// The longest mission line accepted, bytes (without its newline): a mission's limit. A
 /// longer line is answered with an `"input"` error and skipped.
 pub const MAX_LINE: usize = mission_file::MAX_MISSION_BYTES;
 
+/// Lines read together: their bytes, one after the other, and per line its 1-based number
+/// and its range in `text`, or its length if it was too long.
+#[derive(Default)]
+struct Block {
+    text: Vec<u8>,
+    lines: Vec<(u64, Result<Range<usize>, usize>)>,
+}
+
 /// One input line: its 1-based number and its bytes, or that it was too long.
-struct Line {
+struct Line<'a> {
     number: u64,
-    text: Result<Vec<u8>, usize>,
+    text: Result<&'a [u8], usize>,
 }
 
 /// Answers every non-empty line of `input` on `output`, on all cores.
@@ -45,42 +60,50 @@ pub fn batch<R: Read + Send, W: Write>(input: R, output: W) -> io::Result<()> {
 /// [`batch`] on `threads` threads (1: all on the calling thread).
 pub fn batch_with<R: Read + Send, W: Write>(input: R, output: W, threads: usize) -> io::Result<()> {
     let mut out = BufWriter::with_capacity(1 << 16, output);
-    let (tx, rx) = mpsc::sync_channel::<io::Result<Line>>(QUEUE);
+    let (tx, rx) = mpsc::sync_channel::<io::Result<Block>>(QUEUE);
     std::thread::scope(|scope| {
-        scope.spawn(move || read_lines(input, |line| tx.send(line).is_ok()));
+        scope.spawn(move || read_blocks(input, |block| tx.send(block).is_ok()));
         let result = answer_all(&rx, &mut out, threads.max(1));
-        // Dropping the receiver ends the reader at its next line.
+        // Dropping the receiver ends the reader at its next block.
         drop(rx);
         result
     })?;
     out.flush()
 }
 
-/// The reader: every line (without its newline) to `send`, until the input ends or `send`
-/// refuses.
-fn read_lines<R: Read>(input: R, mut send: impl FnMut(io::Result<Line>) -> bool) {
+/// The reader: every line (without its newline) into blocks, each given to `send` when full
+/// or when the input has nothing more waiting, until the input ends or `send` refuses.
+fn read_blocks<R: Read>(input: R, mut send: impl FnMut(io::Result<Block>) -> bool) {
     let mut input = BufReader::with_capacity(1 << 16, input);
     let mut number = 0u64;
+    let mut block = Block::default();
     loop {
-        let mut bytes = Vec::new();
+        let start = block.text.len();
         let read = (&mut input)
             .take(MAX_LINE as u64 + 1)
-            .read_until(b'\n', &mut bytes);
+            .read_until(b'\n', &mut block.text);
         match read {
             Err(e) => {
                 send(Err(e));
                 return;
             }
-            Ok(0) => return,
+            Ok(0) => {
+                if !block.lines.is_empty() {
+                    send(Ok(block));
+                }
+                return;
+            }
             Ok(_) => {}
         }
         number += 1;
-        if bytes.last() == Some(&b'\n') {
-            bytes.pop();
+        if block.text.last() == Some(&b'\n') {
+            block.text.pop();
         }
-        let text = if bytes.len() > MAX_LINE {
+        let len = block.text.len() - start;
+        let line = if len > MAX_LINE {
+            block.text.truncate(start);
             // Skip the rest of the line.
-            let mut skipped = bytes.len();
+            let mut skipped = len;
             loop {
                 let buf = match input.fill_buf() {
                     Ok(b) => b,
@@ -107,9 +130,13 @@ fn read_lines<R: Read>(input: R, mut send: impl FnMut(io::Result<Line>) -> bool)
             }
             Err(skipped)
         } else {
-            Ok(bytes)
+            Ok(start..block.text.len())
         };
-        if !send(Ok(Line { number, text })) {
+        block.lines.push((number, line));
+        // Sent when full, or when the next line would wait for the input (an interactive
+        // caller's line is answered before it writes the next).
+        let full = block.lines.len() >= BLOCK_LINES || block.text.len() >= BLOCK_BYTES;
+        if (full || input.buffer().is_empty()) && !send(Ok(std::mem::take(&mut block))) {
             return;
         }
     }
@@ -117,49 +144,68 @@ fn read_lines<R: Read>(input: R, mut send: impl FnMut(io::Result<Line>) -> bool)
 
 /// The main loop: chunks of waiting lines, answered in parallel, written in order.
 fn answer_all<W: Write>(
-    rx: &Receiver<io::Result<Line>>,
+    rx: &Receiver<io::Result<Block>>,
     out: &mut W,
     threads: usize,
 ) -> io::Result<()> {
-    let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK);
+    let mut blocks: Vec<Block> = Vec::new();
     let mut answers: Vec<Vec<u8>> = vec![Vec::new()];
-    let mut pending: Option<io::Result<Line>> = None;
+    let mut pending: Option<io::Result<Block>> = None;
     loop {
-        // Block for the first line, then take whatever else is waiting.
+        // Block for the first block of lines, then take whatever else is waiting.
         let first = match pending.take() {
-            Some(l) => l,
+            Some(b) => b,
             None => match rx.recv() {
-                Ok(l) => l,
+                Ok(b) => b,
                 Err(_) => return Ok(()),
             },
         };
-        chunk.push(first?);
+        let first = first?;
+        let mut lines = first.lines.len();
+        blocks.push(first);
         let mut drained = false;
-        while chunk.len() < CHUNK {
+        while lines < CHUNK {
             match rx.try_recv() {
-                Ok(l) => chunk.push(l?),
+                Ok(b) => {
+                    let b = b?;
+                    lines += b.lines.len();
+                    blocks.push(b);
+                }
                 Err(TryRecvError::Empty | TryRecvError::Disconnected) => {
                     drained = true;
                     break;
                 }
             }
         }
-        answer_chunk(&chunk, &mut answers, threads);
+        {
+            let chunk: Vec<Line> = blocks
+                .iter()
+                .flat_map(|b| {
+                    b.lines.iter().map(|(number, r)| Line {
+                        number: *number,
+                        text: match r {
+                            Ok(r) => Ok(b.text.get(r.clone()).unwrap_or_default()),
+                            Err(len) => Err(*len),
+                        },
+                    })
+                })
+                .collect();
+            answer_chunk(&chunk, &mut answers, threads);
+        }
         // (Blocks beyond this chunk's were cleared: empty.)
         for a in &answers {
             out.write_all(a)?;
         }
-        chunk.clear();
+        blocks.clear();
         if drained {
             // Nothing was waiting: the caller may be waiting for these answers.
             match rx.try_recv() {
-                Ok(l) => pending = Some(l),
+                Ok(b) => pending = Some(b),
                 Err(_) => out.flush()?,
             }
         }
     }
 }
-
 /// Lines a thread takes at a time from a chunk (small enough to balance the threads when
 /// some missions cost far more than others, large enough to make the taking free).
 pub const BLOCK: usize = 64;
@@ -167,7 +213,7 @@ pub const BLOCK: usize = 64;
 /// Answers `chunk` into `answers` (one buffer per block of [`BLOCK`] lines, concatenated in
 /// order): the threads take the blocks in turn from a shared counter, so none waits while
 /// another still has many lines to answer.
-fn answer_chunk(chunk: &[Line], answers: &mut Vec<Vec<u8>>, threads: usize) {
+fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) {
     let blocks = chunk.len().div_ceil(BLOCK);
     answers.resize_with(blocks.max(answers.len()), Vec::new);
     for a in answers.iter_mut() {
@@ -203,7 +249,7 @@ fn answer_chunk(chunk: &[Line], answers: &mut Vec<Vec<u8>>, threads: usize) {
     });
 }
 
-fn answer_lines(lines: &[Line], out: &mut Vec<u8>) {
+fn answer_lines(lines: &[Line<'_>], out: &mut Vec<u8>) {
     let mut message = String::new();
     for line in lines {
         answer(line, out, &mut message);
@@ -211,9 +257,9 @@ fn answer_lines(lines: &[Line], out: &mut Vec<u8>) {
 }
 
 /// The answer to one line (nothing for an empty line).
-fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
+fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String) {
     message.clear();
-    let bytes = match &line.text {
+    let bytes = match line.text {
         Ok(b) => b,
         Err(len) => {
             let _ = write!(
@@ -223,17 +269,24 @@ fn answer(line: &Line, out: &mut Vec<u8>, message: &mut String) {
             return write_error(out, message, "input", line.number);
         }
     };
-    let text = match std::str::from_utf8(bytes) {
-        Ok(t) => t.trim(),
-        Err(e) => {
-            let _ = write!(message, "line is not UTF-8: {e}");
-            return write_error(out, message, "input", line.number);
+    // The commonest missions straight from their bytes, the rest as text (the same answers).
+    let route = match mission_file::parse_route_json_fast(bytes) {
+        Some(route) => route,
+        None => {
+            let text = match std::str::from_utf8(bytes) {
+                Ok(t) => t.trim(),
+                Err(e) => {
+                    let _ = write!(message, "line is not UTF-8: {e}");
+                    return write_error(out, message, "input", line.number);
+                }
+            };
+            if text.is_empty() {
+                return;
+            }
+            mission_file::parse_route_json(text)
         }
     };
-    if text.is_empty() {
-        return;
-    }
-    match mission_file::parse_route_json(text) {
+    match route {
         Err(e) => {
             let _ = write!(message, "{e}");
             write_error(out, message, "input", line.number);
@@ -359,6 +412,73 @@ mod tests {
             serde.push(b'\n');
             assert_eq!(out, serde);
         }
+    }
+
+    /// `read_blocks` of `input` read `step` bytes at a time: the blocks' lines as text.
+    fn blocks_of(input: &[u8], step: usize) -> Vec<Vec<(u64, Result<String, usize>)>> {
+        struct Trickle<'a>(&'a [u8], usize);
+        impl Read for Trickle<'_> {
+            fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+                let n = self.0.len().min(self.1).min(buf.len());
+                buf[..n].copy_from_slice(&self.0[..n]);
+                self.0 = &self.0[n..];
+                Ok(n)
+            }
+        }
+        let mut blocks = Vec::new();
+        read_blocks(Trickle(input, step), |b| {
+            let b = b.unwrap();
+            let lines = b.lines.iter().map(|(n, r)| {
+                (
+                    *n,
+                    r.clone()
+                        .map(|r| String::from_utf8(b.text[r].to_vec()).unwrap()),
+                )
+            });
+            blocks.push(lines.collect());
+            true
+        });
+        blocks
+    }
+
+    /// Every line once, in order, numbered; a line arriving on its own (an interactive
+    /// caller) is a block of its own; a large input fills blocks up to their limits.
+    #[test]
+    fn blocks_hold_every_line_in_order_and_wait_for_nothing() {
+        let input: String = (0..3000).map(|i| format!("line {i}\n")).collect();
+        for step in [1, 7, 1 << 20] {
+            let blocks = blocks_of(input.as_bytes(), step);
+            let lines: Vec<_> = blocks.iter().flatten().cloned().collect();
+            assert_eq!(lines.len(), 3000);
+            for (i, (n, text)) in lines.iter().enumerate() {
+                assert_eq!(
+                    (*n, text.as_deref()),
+                    (i as u64 + 1, Ok(&*format!("line {i}")))
+                );
+            }
+            assert!(blocks
+                .iter()
+                .all(|b| !b.is_empty() && b.len() <= BLOCK_LINES));
+            if step == 1 {
+                // Each line waits for its last byte: sent before the next is read.
+                assert_eq!(blocks.len(), 3000);
+            }
+            if step == 1 << 20 {
+                // The reader's buffer holds 64 KiB at a time.
+                assert!(blocks.len() < 3000 / 100, "{}", blocks.len());
+            }
+        }
+        // A last line without its newline, and a line over the limit between two others.
+        let long = format!("a\n{}\nb", "x".repeat(MAX_LINE + 3));
+        let lines: Vec<_> = blocks_of(long.as_bytes(), 1 << 20).concat();
+        assert_eq!(
+            lines,
+            vec![
+                (1, Ok("a".into())),
+                (2, Err(MAX_LINE + 3)),
+                (3, Ok("b".into()))
+            ]
+        );
     }
 
     #[test]

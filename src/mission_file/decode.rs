@@ -278,7 +278,7 @@ pub fn decode_json(text: &str) -> Result<MissionFile, MissionFileError> {
     // (`plain_shapes`: a list where a table belongs must be refused before serde's derived
     // structs take it as a sequence of fields) by serde from the text; the rest through the
     // parsed value (`decode_json_checked`), which words every error.
-    if let Some(file) = super::fast_json::decode(text) {
+    if let Some(file) = super::fast_json::decode(text.as_bytes()) {
         return Ok(file);
     }
     if plain_shapes(text.as_bytes()) {
@@ -454,7 +454,7 @@ mod tests {
             let checked = decode_json_checked(t);
             assert_eq!(fast, checked, "{t}");
             // The direct decoding takes only what serde decodes alike.
-            if let Some(direct) = super::super::fast_json::decode(t) {
+            if let Some(direct) = super::super::fast_json::decode(t.as_bytes()) {
                 assert_eq!(Ok(&direct), checked.as_ref(), "{t}");
                 assert!(plain_shapes(t.as_bytes()), "{t}");
             }

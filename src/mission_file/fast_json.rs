@@ -11,12 +11,11 @@ use super::schema::{
     DegreesName, LimitsFile, MissionFile, ModelName, ObjectiveSpec, StateFile, VehicleFile,
 };
 
-/// The mission in `text`, or `None` where serde's decoding must decide.
-pub(super) fn decode(text: &str) -> Option<MissionFile> {
-    let mut p = Parser {
-        b: text.as_bytes(),
-        i: 0,
-    };
+/// The mission in `text`, or `None` where serde's decoding must decide. What it decodes is
+/// ASCII (every byte outside a string is JSON's, every string a key or a name of the schema),
+/// so `text` need not be known as UTF-8 first.
+pub(super) fn decode(text: &[u8]) -> Option<MissionFile> {
+    let mut p = Parser { b: text, i: 0 };
     let file = p.mission()?;
     p.ws();
     (p.i == p.b.len()).then_some(file)
@@ -457,6 +456,34 @@ mod tests {
         }
     }
 
+    /// What the decoder takes is ASCII, so a batch may give it bytes not yet known as UTF-8:
+    /// a non-ASCII byte anywhere (in a key, a name, a number's place, whitespace; invalid
+    /// UTF-8 or not) leaves the text to serde's way.
+    #[test]
+    fn only_ascii_is_decoded() {
+        let base =
+            r#"{"degrees":"5/9","model":"hover","goal":{"x":[1.5]},"limits":{"margin":0.1}}"#;
+        assert!(decode(base.as_bytes()).is_some());
+        for (at, c) in [
+            (13, '\u{e9}'),
+            (5, '\u{e9}'),
+            (40, '\u{a0}'),
+            (0, '\u{feff}'),
+            (base.len(), '\u{2003}'),
+        ] {
+            let mut t = base.to_string();
+            t.insert(at, c);
+            assert!(decode(t.as_bytes()).is_none(), "{t}");
+        }
+        for at in 0..base.len() {
+            for b in [0x80u8, 0xc3, 0xff] {
+                let mut t = base.as_bytes().to_vec();
+                t.insert(at, b);
+                assert!(decode(&t).is_none(), "{at} {b:#x}");
+            }
+        }
+    }
+
     /// Numbers of every form JSON allows (and some it does not): each decoded as serde_json
     /// decodes it, or left to serde.
     #[test]
@@ -560,7 +587,7 @@ mod tests {
             let text =
                 format!(r#"{{"goal": {{"x": [{t}]}}, "limits": {{"ignore_upper": [{t}]}}}}"#);
             let serde = serde_json::from_str::<MissionFile>(&text).ok();
-            if let Some(fast) = decode(&text) {
+            if let Some(fast) = decode(text.as_bytes()) {
                 let serde = serde.unwrap_or_else(|| panic!("{t}: serde refuses it"));
                 let (a, b) = (&fast.goal.x.as_ref().unwrap()[0], &serde.goal.x.unwrap()[0]);
                 assert_eq!(a.to_bits(), b.to_bits(), "{t}");
@@ -568,7 +595,7 @@ mod tests {
             }
             let float = format!(r#"{{"goal": {{"x": [{t}]}}}}"#);
             let serde = serde_json::from_str::<MissionFile>(&float).ok();
-            match (decode(&float), serde) {
+            match (decode(float.as_bytes()), serde) {
                 (Some(a), Some(b)) => {
                     let (a, b) = (a.goal.x.unwrap()[0], b.goal.x.unwrap()[0]);
                     assert_eq!(a.to_bits(), b.to_bits(), "{t}");

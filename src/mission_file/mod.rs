@@ -93,3 +93,13 @@ pub fn parse_route_toml(text: &str) -> Result<MissionRoute, MissionFileError> {
 pub fn parse_route_json(text: &str) -> Result<MissionRoute, MissionFileError> {
     decode_json(text)?.to_route()
 }
+
+/// [`parse_route_json`] of the commonest missions straight from their bytes (no UTF-8 check
+/// first: what it decodes is ASCII); `None` where [`parse_route_json`] must decide (its answer
+/// is then the same as if this had not been tried).
+pub fn parse_route_json_fast(text: &[u8]) -> Option<Result<MissionRoute, MissionFileError>> {
+    if text.len() > MAX_MISSION_BYTES {
+        return None;
+    }
+    fast_json::decode(text).map(|file| file.to_route())
+}
