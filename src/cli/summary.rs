@@ -2,6 +2,7 @@
 //! few lines for a person.
 
 use std::fmt::Write as _;
+use std::ops::Range;
 
 use planner::{Leg, Mission, Plan};
 use serde::Serialize;
@@ -203,9 +204,9 @@ pub fn write_json(out: &mut Vec<u8>, s: &PlanSummary) {
     out.extend_from_slice(b",\"energy\":");
     num(out, s.energy);
     out.extend_from_slice(b",\"thrust_min\":");
-    nums(out, &s.thrust_min);
+    let thrust_min = written(out, |out| nums(out, &s.thrust_min));
     out.extend_from_slice(b",\"thrust_max\":");
-    nums(out, &s.thrust_max);
+    let thrust_max = written(out, |out| nums(out, &s.thrust_max));
     out.extend_from_slice(b",\"t_thrust_min\":");
     nums(out, &s.t_thrust_min);
     out.extend_from_slice(b",\"t_thrust_max\":");
@@ -223,7 +224,7 @@ pub fn write_json(out: &mut Vec<u8>, s: &PlanSummary) {
         }
     }
     out.extend_from_slice(b"],\"binding\":");
-    binding(out, &s.binding);
+    let top = written(out, |out| binding(out, &s.binding));
     out.extend_from_slice(b",\"objective\":");
     match s.objective {
         ObjectiveSpec::Time => out.extend_from_slice(b"\"time\""),
@@ -259,15 +260,45 @@ pub fn write_json(out: &mut Vec<u8>, s: &PlanSummary) {
         nums(out, &g.z);
         out.extend_from_slice(b",\"yaw\":");
         nums(out, &g.yaw);
+        // A one-leg plan's segment repeats the plan's binding and extrema: their text again.
         out.extend_from_slice(b",\"binding\":");
-        binding(out, &g.binding);
+        if same_binding(&g.binding, &s.binding) {
+            out.extend_from_within(top.clone());
+        } else {
+            binding(out, &g.binding);
+        }
         out.extend_from_slice(b",\"thrust_min\":");
-        nums(out, &g.thrust_min);
+        again(out, &g.thrust_min, &s.thrust_min, &thrust_min);
         out.extend_from_slice(b",\"thrust_max\":");
-        nums(out, &g.thrust_max);
+        again(out, &g.thrust_max, &s.thrust_max, &thrust_max);
         out.push(b'}');
     }
     out.extend_from_slice(b"]}");
+}
+
+/// Where `write` wrote in `out`.
+fn written(out: &mut Vec<u8>, write: impl FnOnce(&mut Vec<u8>)) -> Range<usize> {
+    let start = out.len();
+    write(out);
+    start..out.len()
+}
+
+/// `nums(v)`, as the text at `at` that `nums(same)` wrote where `v` is `same` bit for bit.
+fn again(out: &mut Vec<u8>, v: &[f64; 4], same: &[f64; 4], at: &Range<usize>) {
+    if v.iter().zip(same).all(|(a, b)| a.to_bits() == b.to_bits()) {
+        out.extend_from_within(at.clone());
+    } else {
+        nums(out, v);
+    }
+}
+
+/// `a` and `b` are written alike.
+fn same_binding(a: &BindingSummary, b: &BindingSummary) -> bool {
+    (a.constraint, a.rotor, a.side) == (b.constraint, b.rotor, b.side)
+        && [a.time, a.value, a.bound]
+            .iter()
+            .zip([b.time, b.value, b.bound])
+            .all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// A number as serde_json writes an `f64`.
@@ -332,7 +363,8 @@ mod tests {
 
     /// The direct writer gives serde_json's bytes: planned random missions (both degrees and
     /// models, every objective, angle bounds, faults), and summaries with non-finite numbers,
-    /// angles binding, unbounded rotors and several segments.
+    /// angles binding, unbounded rotors and several segments (a segment's binding and extrema
+    /// written again as the plan's text where they are the plan's, bit for bit).
     #[test]
     fn the_direct_json_is_serde_json_s() {
         let check = |s: &PlanSummary| {
@@ -371,6 +403,9 @@ mod tests {
                     s.segments.push(s.segments[0].clone());
                     s.segments[1].x.clear();
                     s.segments[1].binding.constraint = "a \"quoted\"\n\\ name";
+                    // Segments' extrema other than the plan's (0.0 and -0.0 differ in text).
+                    s.thrust_max[3] = -0.0;
+                    s.segments[1].thrust_min[0] = f64::NAN;
                     check(&s);
                 }
             }
