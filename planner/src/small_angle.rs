@@ -762,12 +762,12 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     // The carried witnesses come with their grid polynomials, positive at s0: they
     // certify the first step as they are (refined from the next step on).
     // (One not positive at the step so far has its largest root at or above it: not
-    // isolated.)
+    // isolated. A NaN there decides nothing: isolated.)
     let mut s1 = s0;
     for &(k, g) in at.iter().take(n) {
         if let Some(polys) = grid.get(g) {
             let q = start_candidate(bounds, polys, k);
-            if s1 == s0 || horner_s(&q, s1) > 0.0 {
+            if s1 == s0 || !(horner_s(&q, s1) <= 0.0) {
                 s1 = s1.min(largest_root_below(&q, s0));
             }
         }
