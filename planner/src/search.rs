@@ -761,6 +761,63 @@ mod walk_tests {
         }
     }
 
+    /// Two witnesses: 0 steps the walk to `s_star`, 1 only a little, and answers
+    /// [`Step::Short`] once 0 has taken the walk past its step.
+    struct ShortToy {
+        s_star: f64,
+        /// How often witness 1 was refined.
+        refined: core::cell::Cell<usize>,
+    }
+
+    impl Constraints for ShortToy {
+        type Witness = u8;
+        type At = f64;
+        fn at(&self, s: f64) -> f64 {
+            s
+        }
+        fn refine(&self, at: &mut f64, w: &u8) -> Option<u8> {
+            if *w == 1 {
+                self.refined.set(self.refined.get() + 1);
+            }
+            (*at > self.s_star).then_some(*w)
+        }
+        fn step(&self, _at: &mut f64, w: &u8, s: f64, _end: f64, reach: f64) -> Step {
+            match (*w, reach < s) {
+                (0, _) => Step::To(self.s_star),
+                (_, true) => Step::Short,
+                (_, false) => Step::To(s * (1.0 - 1e-3)),
+            }
+        }
+        fn check(&self, _at: &mut f64, s: f64, out: &mut Carry<u8>) -> bool {
+            if s <= self.s_star {
+                return true;
+            }
+            out.push(0);
+            out.push(1);
+            false
+        }
+        fn start(&self) -> Start<u8> {
+            let mut c = Carry::empty(0);
+            c.push(0);
+            c.push(1);
+            Start::At(1.0, c)
+        }
+    }
+
+    /// A witness answering `Short` is carried (refined again at the next `s`) and does not
+    /// hold the walk back.
+    #[test]
+    fn a_short_witness_is_carried_and_the_walk_takes_the_longer_step() {
+        let toy = ShortToy {
+            s_star: 0.25,
+            refined: core::cell::Cell::new(0),
+        };
+        let found = largest(&toy, 0.01, &mut 0.0);
+        assert!(matches!(found, Largest::Found(s) if s == 0.25));
+        // At s = 1 (Short, carried) and at s = 0.25 (no longer failing).
+        assert_eq!(toy.refined.get(), 2);
+    }
+
     #[test]
     fn the_walk_finds_the_largest_feasible_s_and_reports_its_budget() {
         // Full steps: one step to s_star.
