@@ -739,10 +739,14 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     // Each carried witness's candidate and grid point.
     let mut at = [(0usize, 0usize); 8];
     let mut n = 0;
+    // `D^3` at s0 per grid point.
+    let mut d3s = [0.0; START_GRID];
+    for (d3, polys) in d3s.iter_mut().zip(grid.iter()) {
+        *d3 = horner_s7(&polys.1, s0);
+    }
     for k in 1..9 {
         let mut top = (0.0, 0usize);
-        for (g, polys) in grid.iter().enumerate() {
-            let d3 = horner_s7(&polys.1, s0);
+        for (g, (polys, &d3)) in grid.iter().zip(d3s.iter()).enumerate() {
             let q = horner_s(&start_candidate(bounds, polys, k), s0);
             if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
                 top = (q / d3, g);
