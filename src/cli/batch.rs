@@ -84,7 +84,8 @@ fn read_blocks<R: Read>(input: R, mut send: impl FnMut(io::Result<Block>) -> boo
             .read_until(b'\n', &mut block.text);
         match read {
             Err(e) => {
-                send(Err(e));
+                block.text.truncate(start);
+                fail(block, e, &mut send);
                 return;
             }
             Ok(0) => {
@@ -108,7 +109,7 @@ fn read_blocks<R: Read>(input: R, mut send: impl FnMut(io::Result<Block>) -> boo
                 let buf = match input.fill_buf() {
                     Ok(b) => b,
                     Err(e) => {
-                        send(Err(e));
+                        fail(block, e, &mut send);
                         return;
                     }
                 };
@@ -142,6 +143,13 @@ fn read_blocks<R: Read>(input: R, mut send: impl FnMut(io::Result<Block>) -> boo
     }
 }
 
+/// A read error after the lines of `block` (answered first).
+fn fail(block: Block, e: io::Error, send: &mut impl FnMut(io::Result<Block>) -> bool) {
+    if block.lines.is_empty() || send(Ok(block)) {
+        send(Err(e));
+    }
+}
+
 /// The main loop: chunks of waiting lines, answered in parallel, written in order.
 fn answer_all<W: Write>(
     rx: &Receiver<io::Result<Block>>,
@@ -166,10 +174,14 @@ fn answer_all<W: Write>(
         let mut drained = false;
         while lines < CHUNK {
             match rx.try_recv() {
-                Ok(b) => {
-                    let b = b?;
+                Ok(Ok(b)) => {
                     lines += b.lines.len();
                     blocks.push(b);
+                }
+                // The lines before a read error are answered first.
+                Ok(Err(e)) => {
+                    pending = Some(Err(e));
+                    break;
                 }
                 Err(TryRecvError::Empty | TryRecvError::Disconnected) => {
                     drained = true;
@@ -192,7 +204,7 @@ fn answer_all<W: Write>(
                 .collect();
             answer_chunk(&chunk, &mut answers, threads);
         }
-        // (Blocks beyond this chunk's were cleared: empty.)
+        // (Shares beyond this chunk's were cleared: empty.)
         for a in &answers {
             out.write_all(a)?;
         }
@@ -206,38 +218,39 @@ fn answer_all<W: Write>(
         }
     }
 }
+
 /// Lines a thread takes at a time from a chunk (small enough to balance the threads when
 /// some missions cost far more than others, large enough to make the taking free).
-pub const BLOCK: usize = 64;
+pub const SHARE: usize = 64;
 
-/// Answers `chunk` into `answers` (one buffer per block of [`BLOCK`] lines, concatenated in
-/// order): the threads take the blocks in turn from a shared counter, so none waits while
+/// Answers `chunk` into `answers` (one buffer per share of [`SHARE`] lines, concatenated in
+/// order): the threads take the shares in turn from a shared counter, so none waits while
 /// another still has many lines to answer.
 fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) {
-    let blocks = chunk.len().div_ceil(BLOCK);
-    answers.resize_with(blocks.max(answers.len()), Vec::new);
+    let shares = chunk.len().div_ceil(SHARE);
+    answers.resize_with(shares.max(answers.len()), Vec::new);
     for a in answers.iter_mut() {
         a.clear();
     }
     // Small chunks (interactive use) stay on this thread.
-    let threads = if chunk.len() < BLOCK {
+    let threads = if chunk.len() < SHARE {
         1
     } else {
-        threads.min(blocks)
+        threads.min(shares)
     };
     if threads <= 1 {
         answer_lines(chunk, &mut answers[0]);
         return;
     }
     let next = AtomicUsize::new(0);
-    let slots: Vec<Mutex<&mut Vec<u8>>> = answers.iter_mut().take(blocks).map(Mutex::new).collect();
+    let slots: Vec<Mutex<&mut Vec<u8>>> = answers.iter_mut().take(shares).map(Mutex::new).collect();
     let work = || loop {
         let b = next.fetch_add(1, Ordering::Relaxed);
-        let lines = chunk.get(b * BLOCK..chunk.len().min((b + 1) * BLOCK));
+        let lines = chunk.get(b * SHARE..chunk.len().min((b + 1) * SHARE));
         let (Some(lines), Some(slot)) = (lines, slots.get(b)) else {
             return;
         };
-        // Each block's slot is taken by one thread only: the lock never waits.
+        // Each share's slot is taken by one thread only: the lock never waits.
         let mut out = slot.lock().unwrap_or_else(|e| e.into_inner());
         answer_lines(lines, &mut out);
     };
@@ -479,6 +492,36 @@ mod tests {
                 (3, Ok("b".into()))
             ]
         );
+    }
+
+    /// A read error ends the batch with that error, after the answers of every whole line
+    /// read before it.
+    #[test]
+    fn the_lines_before_a_read_error_are_answered() {
+        struct Failing<'a>(&'a [u8]);
+        impl Read for Failing<'_> {
+            fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+                if self.0.is_empty() {
+                    return Err(io::Error::other("the disk went away"));
+                }
+                let n = self.0.len().min(buf.len());
+                buf[..n].copy_from_slice(&self.0[..n]);
+                self.0 = &self.0[n..];
+                Ok(n)
+            }
+        }
+        for threads in [1, 2] {
+            let input = format!("{}{{\"goal\"", "{\"goal\": {\"x\": [1.0]}}\n".repeat(3));
+            let mut out = Vec::new();
+            let r = batch_with(Failing(input.as_bytes()), &mut out, threads);
+            assert_eq!(r.unwrap_err().to_string(), "the disk went away");
+            let out = String::from_utf8(out).unwrap();
+            assert_eq!(
+                out.lines().filter(|l| l.starts_with("{\"tf\":")).count(),
+                3,
+                "{out}"
+            );
+        }
     }
 
     #[test]
