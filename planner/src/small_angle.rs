@@ -546,16 +546,9 @@ fn d_is_small<K: DegreePair>(p: &Prepared<K>, a: &At<K>) -> bool {
 /// cancels: its values were off by up to 1.6e-8, issue 13); near a bound, polished.
 fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
     let mut e: [Extremum; 4] = core::array::from_fn(|i| K::sa_extrema(&a.p[i], &a.pc.d, &a.n[i]));
-    // The thrusts at the ends, where many extrema are (evaluated once: the same values).
-    let ends = [thrusts_at(p, a, s, 0.0), thrusts_at(p, a, s, 1.0)];
-    let at = |tau: f64, i: usize| match tau {
-        0.0 => ends[0][i],
-        1.0 => ends[1][i],
-        _ => thrusts_at(p, a, s, tau)[i],
-    };
     for (i, x) in e.iter_mut().enumerate() {
-        x.min = at(x.at_min, i);
-        x.max = at(x.at_max, i);
+        x.min = thrusts_at(p, a, s, x.at_min)[i];
+        x.max = thrusts_at(p, a, s, x.at_max)[i];
     }
     // The ends; and where `D` is small (the roots of `N_i` lose their digits), a
     // grid of the accurate thrusts as well.
@@ -566,11 +559,7 @@ fn extrema<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64) -> [Extremum; 4] {
     let near = if small_d { POLISH_SMALL_D } else { -1.0 };
     for j in 0..=k {
         let tau = j as f64 / k as f64;
-        let t = match j {
-            0 => ends[0],
-            _ if j == k => ends[1],
-            _ => thrusts_at(p, a, s, tau),
-        };
+        let t = thrusts_at(p, a, s, tau);
         for (x, &ti) in e.iter_mut().zip(t.iter()) {
             if ti < x.min {
                 (x.min, x.at_min) = (ti, tau);
