@@ -200,17 +200,23 @@ pub(crate) fn walk<C: Constraints>(
             return Walk::Empty;
         }
         let mut next = s;
-        let take = |next: &mut f64, r: f64| {
-            if (down && r < *next) || (!down && r > *next) {
-                *next = r;
+        // What a step certifies: `None` nothing feasible to the end; else whether its
+        // witness is carried, `next` moved to its root if that goes further.
+        let certified = |next: &mut f64, step: Step| match step {
+            Step::To(r) => {
+                if (down && r < *next) || (!down && r > *next) {
+                    *next = r;
+                }
+                Some(true)
             }
+            Step::Short => Some(true),
+            Step::Stay => Some(false),
+            Step::Never => None,
         };
         c.at_in(at, s);
         if let Some(step) = c.singular(at, s, end) {
-            match step {
-                Step::To(r) => take(&mut next, r),
-                Step::Never => return Walk::Empty,
-                Step::Stay | Step::Short => {}
+            if certified(&mut next, step).is_none() {
+                return Walk::Empty;
             }
         } else {
             // The carried witnesses that still refute s, compacted in place.
@@ -221,18 +227,16 @@ pub(crate) fn walk<C: Constraints>(
                     break;
                 }
                 if let Some(w) = c.refine(at, &carry.w[k]) {
-                    match c.step(at, &w, s, end, next) {
-                        step @ (Step::To(_) | Step::Short) => {
-                            if let Step::To(r) = step {
-                                take(&mut next, r);
-                            }
+                    let step = c.step(at, &w, s, end, next);
+                    match certified(&mut next, step) {
+                        None => return Walk::Empty,
+                        Some(true) => {
                             if let Some(slot) = carry.w.get_mut(kept) {
                                 *slot = w;
                             }
                             kept += 1;
                         }
-                        Step::Never => return Walk::Empty,
-                        Step::Stay => {}
+                        Some(false) => {}
                     }
                 }
             }
@@ -267,15 +271,11 @@ pub(crate) fn walk<C: Constraints>(
                         break;
                     }
                     let w = found.w[k];
-                    match c.step(at, &w, s, end, next) {
-                        step @ (Step::To(_) | Step::Short) => {
-                            if let Step::To(r) = step {
-                                take(&mut next, r);
-                            }
-                            carry.push(w);
-                        }
-                        Step::Never => return Walk::Empty,
-                        Step::Stay => {}
+                    let step = c.step(at, &w, s, end, next);
+                    match certified(&mut next, step) {
+                        None => return Walk::Empty,
+                        Some(true) => carry.push(w),
+                        Some(false) => {}
                     }
                 }
             }
