@@ -316,14 +316,15 @@ fn thrust_witness(p: &[f64; NW], d3: &[f64; ND3], bound: f64, sign: f64) -> [f64
 /// `s` beyond it. `None` if the leading coefficient is not positive.
 #[cfg(test)]
 fn asymptotic_bound(q: &[f64; NW]) -> Option<f64> {
-    bound_from_log(q, asymptotic_log_bound(q)?)
+    bound_from_log(q, asymptotic_log_bound(q, f64::INFINITY)?)
 }
 
 /// `log2` of (an upper bound within a factor 1.1 on) half of Fujiwara's bound
-/// `2 max_k |q_k / q_top|^(1 / (top - k))` on the roots of `q`; `None` unless the leading
-/// coefficient is positive. Cheap enough to rank many witnesses; [`bound_from_log`] turns
-/// it into the bound.
-fn asymptotic_log_bound(q: &[f64; NW]) -> Option<f64> {
+/// `2 max_k |q_k / q_top|^(1 / (top - k))` on the roots of `q`, if it is below `below`;
+/// `None` if not, or unless the leading coefficient is positive. Cheap enough to rank many
+/// witnesses (one that the term next to the top already puts at `below` or beyond takes
+/// no other term); [`bound_from_log`] turns it into the bound.
+fn asymptotic_log_bound(q: &[f64; NW], below: f64) -> Option<f64> {
     let mut mag: f64 = 0.0;
     for v in q {
         mag = mag.max(v.abs());
@@ -345,12 +346,22 @@ fn asymptotic_log_bound(q: &[f64; NW]) -> Option<f64> {
     // `bound_from_log`. Evaluated in log2 with upper bounds, no `pow`.
     let inv = 1.0 / q[top];
     let mut l = f64::NEG_INFINITY;
+    // The term next to the top first: the others cannot lower the bound.
+    if let Some(&next) = q.get(top - 1) {
+        if next != 0.0 && !(log2_upper((next * inv).abs()) < below) {
+            return None;
+        }
+    }
     for (k, &v) in q.iter().enumerate().take(top) {
         if v != 0.0 {
             l = l.max(log2_upper((v * inv).abs()) / (top - k) as f64);
         }
     }
-    Some(l)
+    if l < below {
+        Some(l)
+    } else {
+        None
+    }
 }
 
 /// The root bound from [`asymptotic_log_bound`], `None` unless `q` is positive there.
@@ -703,10 +714,8 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     let mut best = [(f64::INFINITY, 0usize); 9];
     for (g, polys) in grid.iter().enumerate() {
         for (k, b) in best.iter_mut().enumerate() {
-            if let Some(l) = asymptotic_log_bound(&start_candidate(bounds, polys, k)) {
-                if l < b.0 {
-                    *b = (l, g);
-                }
+            if let Some(l) = asymptotic_log_bound(&start_candidate(bounds, polys, k), b.0) {
+                *b = (l, g);
             }
         }
     }
