@@ -21,7 +21,8 @@
 /// Depth of the de Casteljau halving: cells of width `2^-DEPTH` at the deepest level.
 pub const DEPTH: usize = 10;
 /// Bracketed Newton steps per isolated root (Newton inside the bracket, else bisection; the
-/// remaining steps are skipped once a step moves less than 4 ulp).
+/// remaining steps are skipped once a step moves less than 4 ulp, or once two Newton steps in
+/// a row predict the next one below an ulp).
 pub const NEWTON_STEPS: usize = 24;
 /// Every cell of the complete subdivision tree: the bound of the loop over cells.
 const CELLS: usize = (1 << (DEPTH + 1)) - 1;
@@ -149,6 +150,8 @@ fn solve<const N1: usize>(a: &[f64; N1], t: f64, lo: f64, hi: f64, pos_at_lo: bo
     let (mut lo, mut hi) = (lo, hi);
     let x = lo + (hi - lo) * (t / n);
     let mut x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
+    // The last Newton step's length (0 after a bisection: no convergence seen).
+    let mut last = 0.0f64;
     for _ in 0..NEWTON_STEPS {
         let (f, d) = fd(a, x);
         if f == 0.0 {
@@ -160,16 +163,24 @@ fn solve<const N1: usize>(a: &[f64; N1], t: f64, lo: f64, hi: f64, pos_at_lo: bo
             hi = x;
         }
         let step = f / d;
-        if libm::fabs(step) <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON {
+        let len = libm::fabs(step);
+        if len <= 4.0 * f64::EPSILON * libm::fabs(x) || hi - lo <= 4.0 * f64::EPSILON {
             break;
         }
         let xn = x - step;
         // Newton inside the bracket, else bisection of the bracket.
-        x = if xn > lo && xn < hi {
-            xn
+        if xn > lo && xn < hi {
+            x = xn;
+            // Converging as Newton does (`e' = K e^2`, `K` about `len / last^2`), this step
+            // leaves `len^3 / last^2`: below an ulp of `x`, no step is left to take.
+            if len * len * len <= f64::EPSILON * libm::fabs(x) * (last * last) {
+                break;
+            }
+            last = len;
         } else {
-            0.5 * (lo + hi)
-        };
+            x = 0.5 * (lo + hi);
+            last = 0.0;
+        }
     }
     x
 }
@@ -252,4 +263,57 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::generated::bern8;
+    use crate::poly::test_util::{from_roots, ref_roots, Lcg};
+
+    /// Every root in [0, 1] of random octics with separated simple roots is found, each as
+    /// close to the bisection reference (to the last ulp, on the same Horner evaluation) as
+    /// the evaluation's rounding allows: Newton's early stop takes no root short of it.
+    #[test]
+    fn roots_are_found_to_the_rounding_of_the_evaluation() {
+        let mut rng = Lcg(2012);
+        let mut checked = 0;
+        for _ in 0..20_000 {
+            // Roots spread over [-0.5, 1.5], at least 0.02 apart; a random scale.
+            let mut r = [0.0f64; 8];
+            for x in r.iter_mut() {
+                *x = -0.5 + 2.0 * rng.next();
+            }
+            r.sort_by(f64::total_cmp);
+            if r.windows(2).any(|w| w[1] - w[0] < 0.02)
+                || r.iter().any(|x| x.abs() < 1e-3 || (x - 1.0).abs() < 1e-3)
+            {
+                continue;
+            }
+            let c = from_roots(1e3 * (rng.next() - 0.5), &r);
+            let mut a = [0.0f64; 9];
+            a.copy_from_slice(&c);
+            let want = ref_roots(&a);
+            let got = bern8::unit_roots(&a);
+            assert_eq!(got.len, want.len(), "{a:?}");
+            assert!(got.unresolved_hi < 0.0);
+            let mut found: std::vec::Vec<f64> = got.r[..got.len].to_vec();
+            found.sort_by(f64::total_cmp);
+            for (&f, &w) in found.iter().zip(&want) {
+                // The width within which Horner's sign is rounding: eps sum |a_k x^k| / |p'|.
+                let mag: f64 = a
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| (c * w.powi(k as i32)).abs())
+                    .sum();
+                let slope: f64 = (1..9).map(|k| k as f64 * a[k] * w.powi(k as i32 - 1)).sum();
+                let tol = 16.0 * f64::EPSILON * (mag / slope.abs() + w.abs());
+                assert!(
+                    (f - w).abs() <= tol,
+                    "{f} against {w} (tol {tol:e}) in {a:?}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
+    }
 }
