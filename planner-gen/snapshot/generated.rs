@@ -3513,6 +3513,199 @@ pub mod sa37 {
             ],
         }
     }
+    /// [`SaAtoms`] at four `tau` at once, one per lane.
+    #[derive(Clone, Copy, Debug)]
+    pub struct SaAtoms4 {
+        /// `D^(r)`, r = 0..=2.
+        pub d: [[crate::poly::lanes::L; 5]; 3],
+        /// `X^(r)`, r = 0..=2.
+        pub x: [[crate::poly::lanes::L; 5]; 3],
+        /// `Y^(r)`, r = 0..=2.
+        pub y: [[crate::poly::lanes::L; 5]; 3],
+        /// `Psi`.
+        pub psi: [[crate::poly::lanes::L; 5]; 1],
+    }
+    /// [`sa_atoms`] at four `tau` at once: lane by lane its bits.
+    pub fn sa_atoms4(c: &SaCoeffs, tau: crate::poly::lanes::L) -> SaAtoms4 {
+        SaAtoms4 {
+            d: [
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| (c.d[1][2]) * tau[k] + c.d[0][2]),
+                    crate::poly::lanes::l(|k| (c.d[1][3]) * tau[k] + c.d[0][3]),
+                    crate::poly::lanes::l(|k| (c.d[1][4]) * tau[k] + c.d[0][4]),
+                ],
+                [[0.0; 4], [0.0; 4], [c.d[1][2]; 4], [c.d[1][3]; 4], [c.d[1][4]; 4]],
+                [[0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]],
+            ],
+            x: [
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((c.x[5][0]) * tau[k] + c.x[4][0]) * tau[k] + c.x[3][0])
+                            * tau[k] + c.x[2][0]) * tau[k] + c.x[1][0]) * tau[k]
+                            + c.x[0][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.x[5][1]) * tau[k] + c.x[4][1]) * tau[k] + c.x[3][1])
+                            * tau[k] + c.x[2][1]) * tau[k] + c.x[1][1]) * tau[k]
+                            + c.x[0][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.x[5][2]) * tau[k] + c.x[4][2]) * tau[k] + c.x[3][2])
+                            * tau[k] + c.x[2][2]) * tau[k] + c.x[1][2]) * tau[k]
+                            + c.x[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.x[5][3]) * tau[k] + c.x[4][3]) * tau[k] + c.x[3][3])
+                            * tau[k] + c.x[2][3]) * tau[k] + c.x[1][3]) * tau[k]
+                            + c.x[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.x[5][4]) * tau[k] + c.x[4][4]) * tau[k] + c.x[3][4])
+                            * tau[k] + c.x[2][4]) * tau[k] + c.x[1][4]) * tau[k]
+                            + c.x[0][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.x[5][0]) * tau[k] + 4.0f64 * c.x[4][0]) * tau[k]
+                            + 3.0f64 * c.x[3][0]) * tau[k] + 2.0f64 * c.x[2][0]) * tau[k]
+                            + c.x[1][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.x[5][1]) * tau[k] + 4.0f64 * c.x[4][1]) * tau[k]
+                            + 3.0f64 * c.x[3][1]) * tau[k] + 2.0f64 * c.x[2][1]) * tau[k]
+                            + c.x[1][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.x[5][2]) * tau[k] + 4.0f64 * c.x[4][2]) * tau[k]
+                            + 3.0f64 * c.x[3][2]) * tau[k] + 2.0f64 * c.x[2][2]) * tau[k]
+                            + c.x[1][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.x[5][3]) * tau[k] + 4.0f64 * c.x[4][3]) * tau[k]
+                            + 3.0f64 * c.x[3][3]) * tau[k] + 2.0f64 * c.x[2][3]) * tau[k]
+                            + c.x[1][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.x[5][4]) * tau[k] + 4.0f64 * c.x[4][4]) * tau[k]
+                            + 3.0f64 * c.x[3][4]) * tau[k] + 2.0f64 * c.x[2][4]) * tau[k]
+                            + c.x[1][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.x[5][0]) * tau[k] + 12.0f64 * c.x[4][0]) * tau[k]
+                            + 6.0f64 * c.x[3][0]) * tau[k] + 2.0f64 * c.x[2][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.x[5][1]) * tau[k] + 12.0f64 * c.x[4][1]) * tau[k]
+                            + 6.0f64 * c.x[3][1]) * tau[k] + 2.0f64 * c.x[2][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.x[5][2]) * tau[k] + 12.0f64 * c.x[4][2]) * tau[k]
+                            + 6.0f64 * c.x[3][2]) * tau[k] + 2.0f64 * c.x[2][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.x[5][3]) * tau[k] + 12.0f64 * c.x[4][3]) * tau[k]
+                            + 6.0f64 * c.x[3][3]) * tau[k] + 2.0f64 * c.x[2][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.x[5][4]) * tau[k] + 12.0f64 * c.x[4][4]) * tau[k]
+                            + 6.0f64 * c.x[3][4]) * tau[k] + 2.0f64 * c.x[2][4]
+                    }),
+                ],
+            ],
+            y: [
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((c.y[5][0]) * tau[k] + c.y[4][0]) * tau[k] + c.y[3][0])
+                            * tau[k] + c.y[2][0]) * tau[k] + c.y[1][0]) * tau[k]
+                            + c.y[0][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.y[5][1]) * tau[k] + c.y[4][1]) * tau[k] + c.y[3][1])
+                            * tau[k] + c.y[2][1]) * tau[k] + c.y[1][1]) * tau[k]
+                            + c.y[0][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.y[5][2]) * tau[k] + c.y[4][2]) * tau[k] + c.y[3][2])
+                            * tau[k] + c.y[2][2]) * tau[k] + c.y[1][2]) * tau[k]
+                            + c.y[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.y[5][3]) * tau[k] + c.y[4][3]) * tau[k] + c.y[3][3])
+                            * tau[k] + c.y[2][3]) * tau[k] + c.y[1][3]) * tau[k]
+                            + c.y[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((c.y[5][4]) * tau[k] + c.y[4][4]) * tau[k] + c.y[3][4])
+                            * tau[k] + c.y[2][4]) * tau[k] + c.y[1][4]) * tau[k]
+                            + c.y[0][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.y[5][0]) * tau[k] + 4.0f64 * c.y[4][0]) * tau[k]
+                            + 3.0f64 * c.y[3][0]) * tau[k] + 2.0f64 * c.y[2][0]) * tau[k]
+                            + c.y[1][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.y[5][1]) * tau[k] + 4.0f64 * c.y[4][1]) * tau[k]
+                            + 3.0f64 * c.y[3][1]) * tau[k] + 2.0f64 * c.y[2][1]) * tau[k]
+                            + c.y[1][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.y[5][2]) * tau[k] + 4.0f64 * c.y[4][2]) * tau[k]
+                            + 3.0f64 * c.y[3][2]) * tau[k] + 2.0f64 * c.y[2][2]) * tau[k]
+                            + c.y[1][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.y[5][3]) * tau[k] + 4.0f64 * c.y[4][3]) * tau[k]
+                            + 3.0f64 * c.y[3][3]) * tau[k] + 2.0f64 * c.y[2][3]) * tau[k]
+                            + c.y[1][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((5.0f64 * c.y[5][4]) * tau[k] + 4.0f64 * c.y[4][4]) * tau[k]
+                            + 3.0f64 * c.y[3][4]) * tau[k] + 2.0f64 * c.y[2][4]) * tau[k]
+                            + c.y[1][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.y[5][0]) * tau[k] + 12.0f64 * c.y[4][0]) * tau[k]
+                            + 6.0f64 * c.y[3][0]) * tau[k] + 2.0f64 * c.y[2][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.y[5][1]) * tau[k] + 12.0f64 * c.y[4][1]) * tau[k]
+                            + 6.0f64 * c.y[3][1]) * tau[k] + 2.0f64 * c.y[2][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.y[5][2]) * tau[k] + 12.0f64 * c.y[4][2]) * tau[k]
+                            + 6.0f64 * c.y[3][2]) * tau[k] + 2.0f64 * c.y[2][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.y[5][3]) * tau[k] + 12.0f64 * c.y[4][3]) * tau[k]
+                            + 6.0f64 * c.y[3][3]) * tau[k] + 2.0f64 * c.y[2][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((20.0f64 * c.y[5][4]) * tau[k] + 12.0f64 * c.y[4][4]) * tau[k]
+                            + 6.0f64 * c.y[3][4]) * tau[k] + 2.0f64 * c.y[2][4]
+                    }),
+                ],
+            ],
+            psi: [
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| (c.psi[1][2]) * tau[k] + c.psi[0][2]),
+                    crate::poly::lanes::l(|k| (c.psi[1][3]) * tau[k] + c.psi[0][3]),
+                    crate::poly::lanes::l(|k| (c.psi[1][4]) * tau[k] + c.psi[0][4]),
+                ],
+            ],
+        }
+    }
     /// `P_i` in tau (lowest power first) at one `s`, into `p`: `T_i = P_i / D^3` under
     /// (5), (19)-(21), (23). Derived symbolically by planner-gen (`small_angle::Atoms`).
     /// `w = [1/u1max, 1/u2max, 1/u3max, 1/u4max, ..]`.
@@ -3865,6 +4058,448 @@ pub mod sa37 {
             ],
             [t8, t9, t10, t11, t12, t13, t14],
             [a.d[0][2], a.d[0][3], a.d[0][4]],
+        )
+    }
+    /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
+    #[allow(clippy::type_complexity)]
+    pub fn sa_witness4(
+        a: &SaAtoms4,
+        w: &[f64; 6],
+    ) -> (
+        [[crate::poly::lanes::L; 9]; 4],
+        [crate::poly::lanes::L; 7],
+        [crate::poly::lanes::L; 3],
+    ) {
+        let t0: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][2][k]
+        });
+        let t1: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][3][k]
+        });
+        let t2: crate::poly::lanes::L = crate::poly::lanes::l(|k| t1[k] + t1[k]);
+        let t3: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][4][k]
+        });
+        let t4: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            t3[k] + (t3[k] + a.d[0][3][k] * a.d[0][3][k])
+        });
+        let t5: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[0][4][k]
+        });
+        let t6: crate::poly::lanes::L = crate::poly::lanes::l(|k| t5[k] + t5[k]);
+        let t7: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[0][4][k]
+        });
+        let t8: crate::poly::lanes::L = crate::poly::lanes::l(|k| a.d[0][2][k] * t0[k]);
+        let t9: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * t0[k] + a.d[0][2][k] * t2[k]
+        });
+        let t10: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t4[k] + (a.d[0][4][k] * t0[k] + a.d[0][3][k] * t2[k])
+        });
+        let t11: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t6[k] + (a.d[0][4][k] * t2[k] + a.d[0][3][k] * t4[k])
+        });
+        let t12: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t7[k] + (a.d[0][4][k] * t4[k] + a.d[0][3][k] * t6[k])
+        });
+        let t13: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * t6[k] + a.d[0][3][k] * t7[k]
+        });
+        let t14: crate::poly::lanes::L = crate::poly::lanes::l(|k| a.d[0][4][k] * t7[k]);
+        let t15: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[1][2][k]
+        });
+        let t16: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[1][3][k] + a.d[0][3][k] * a.d[1][2][k]
+        });
+        let t17: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[1][2][k]
+                + (a.d[0][2][k] * a.d[1][4][k] + a.d[0][3][k] * a.d[1][3][k])
+        });
+        let t18: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[1][4][k] + a.d[0][4][k] * a.d[1][3][k]
+        });
+        let t19: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[1][4][k]
+        });
+        let t20: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[2][2][k]
+        });
+        let t21: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[2][3][k] + a.d[0][3][k] * a.d[2][2][k]
+        });
+        let t22: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[2][2][k]
+                + (a.d[0][2][k] * a.d[2][4][k] + a.d[0][3][k] * a.d[2][3][k])
+        });
+        let t23: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[2][4][k] + a.d[0][4][k] * a.d[2][3][k]
+        });
+        let t24: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[2][4][k]
+        });
+        let t25: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][2][k]
+        });
+        let t26: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][3][k]
+        });
+        let t27: crate::poly::lanes::L = crate::poly::lanes::l(|k| t26[k] + t26[k]);
+        let t28: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][4][k]
+        });
+        let t29: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            t28[k] + (t28[k] + a.d[1][3][k] * a.d[1][3][k])
+        });
+        let t30: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][3][k] * a.d[1][4][k]
+        });
+        let t31: crate::poly::lanes::L = crate::poly::lanes::l(|k| t30[k] + t30[k]);
+        let t32: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][4][k] * a.d[1][4][k]
+        });
+        let t33: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][2][k] * t8[k])
+        });
+        let t34: f64 = 0.5f64 * w[1];
+        let t35: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][0][k] * t25[k])
+                + (a.x[2][0][k] * t0[k]
+                    - (2.0f64 * (a.x[1][0][k] * t15[k]) + a.x[0][0][k] * t20[k]))) * t34
+        });
+        let t36: f64 = 0.5f64 * w[2];
+        let t37: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][0][k] * t15[k]) + a.y[0][0][k] * t20[k]
+                - a.y[2][0][k] * t0[k] - 2.0f64 * (a.y[0][0][k] * t25[k])) * t36
+        });
+        let t38: f64 = 0.5f64 * w[3];
+        let t39: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.psi[0][2][k] * t8[k] * t38
+        });
+        let t40: crate::poly::lanes::L = crate::poly::lanes::l(|k| t33[k] - t35[k]);
+        let t41: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][3][k] * t8[k] + a.d[0][2][k] * t9[k])
+        });
+        let t42: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][1][k] * t25[k] + a.x[0][0][k] * t27[k])
+                + (a.x[2][1][k] * t0[k] + a.x[2][0][k] * t2[k]
+                    - (2.0f64 * (a.x[1][1][k] * t15[k] + a.x[1][0][k] * t16[k])
+                        + (a.x[0][1][k] * t20[k] + a.x[0][0][k] * t21[k])))) * t34
+        });
+        let t43: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][1][k] * t15[k] + a.y[1][0][k] * t16[k])
+                + (a.y[0][1][k] * t20[k] + a.y[0][0][k] * t21[k])
+                - (a.y[2][1][k] * t0[k] + a.y[2][0][k] * t2[k])
+                - 2.0f64 * (a.y[0][1][k] * t25[k] + a.y[0][0][k] * t27[k])) * t36
+        });
+        let t44: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][3][k] * t8[k] + a.psi[0][2][k] * t9[k]) * t38
+        });
+        let t45: crate::poly::lanes::L = crate::poly::lanes::l(|k| t41[k] - t42[k]);
+        let t46: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t10[k] + (a.d[0][4][k] * t8[k] + a.d[0][3][k] * t9[k]))
+        });
+        let t47: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t29[k]
+                    + (a.x[0][2][k] * t25[k] + a.x[0][1][k] * t27[k]))
+                + (a.x[2][0][k] * t4[k] + (a.x[2][2][k] * t0[k] + a.x[2][1][k] * t2[k])
+                    - (2.0f64
+                        * (a.x[1][0][k] * t17[k]
+                            + (a.x[1][2][k] * t15[k] + a.x[1][1][k] * t16[k]))
+                        + (a.x[0][0][k] * t22[k]
+                            + (a.x[0][2][k] * t20[k] + a.x[0][1][k] * t21[k]))))) * t34
+        });
+        let t48: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t17[k]
+                    + (a.y[1][2][k] * t15[k] + a.y[1][1][k] * t16[k]))
+                + (a.y[0][0][k] * t22[k]
+                    + (a.y[0][2][k] * t20[k] + a.y[0][1][k] * t21[k]))
+                - (a.y[2][0][k] * t4[k] + (a.y[2][2][k] * t0[k] + a.y[2][1][k] * t2[k]))
+                - 2.0f64
+                    * (a.y[0][0][k] * t29[k]
+                        + (a.y[0][2][k] * t25[k] + a.y[0][1][k] * t27[k]))) * t36
+        });
+        let t49: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t10[k] + (a.psi[0][4][k] * t8[k] + a.psi[0][3][k] * t9[k]))
+                * t38
+        });
+        let t50: crate::poly::lanes::L = crate::poly::lanes::l(|k| t46[k] - t47[k]);
+        let t51: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t11[k]
+                    + (a.d[0][4][k] * t9[k] + a.d[0][3][k] * t10[k]))
+        });
+        let t52: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t31[k]
+                    + (a.x[0][1][k] * t29[k]
+                        + (a.x[0][3][k] * t25[k] + a.x[0][2][k] * t27[k])))
+                + (a.x[2][0][k] * t6[k]
+                    + (a.x[2][1][k] * t4[k]
+                        + (a.x[2][3][k] * t0[k] + a.x[2][2][k] * t2[k]))
+                    - (2.0f64
+                        * (a.x[1][0][k] * t18[k]
+                            + (a.x[1][1][k] * t17[k]
+                                + (a.x[1][3][k] * t15[k] + a.x[1][2][k] * t16[k])))
+                        + (a.x[0][0][k] * t23[k]
+                            + (a.x[0][1][k] * t22[k]
+                                + (a.x[0][3][k] * t20[k] + a.x[0][2][k] * t21[k])))))) * t34
+        });
+        let t53: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t18[k]
+                    + (a.y[1][1][k] * t17[k]
+                        + (a.y[1][3][k] * t15[k] + a.y[1][2][k] * t16[k])))
+                + (a.y[0][0][k] * t23[k]
+                    + (a.y[0][1][k] * t22[k]
+                        + (a.y[0][3][k] * t20[k] + a.y[0][2][k] * t21[k])))
+                - (a.y[2][0][k] * t6[k]
+                    + (a.y[2][1][k] * t4[k]
+                        + (a.y[2][3][k] * t0[k] + a.y[2][2][k] * t2[k])))
+                - 2.0f64
+                    * (a.y[0][0][k] * t31[k]
+                        + (a.y[0][1][k] * t29[k]
+                            + (a.y[0][3][k] * t25[k] + a.y[0][2][k] * t27[k])))) * t36
+        });
+        let t54: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t11[k]
+                + (a.psi[0][4][k] * t9[k] + a.psi[0][3][k] * t10[k])) * t38
+        });
+        let t55: crate::poly::lanes::L = crate::poly::lanes::l(|k| t51[k] - t52[k]);
+        let t56: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t12[k]
+                    + (a.d[0][4][k] * t10[k] + a.d[0][3][k] * t11[k]))
+        });
+        let t57: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t32[k]
+                    + (a.x[0][1][k] * t31[k]
+                        + (a.x[0][2][k] * t29[k]
+                            + (a.x[0][4][k] * t25[k] + a.x[0][3][k] * t27[k]))))
+                + (a.x[2][0][k] * t7[k]
+                    + (a.x[2][1][k] * t6[k]
+                        + (a.x[2][2][k] * t4[k]
+                            + (a.x[2][4][k] * t0[k] + a.x[2][3][k] * t2[k])))
+                    - (2.0f64
+                        * (a.x[1][0][k] * t19[k]
+                            + (a.x[1][1][k] * t18[k]
+                                + (a.x[1][2][k] * t17[k]
+                                    + (a.x[1][4][k] * t15[k] + a.x[1][3][k] * t16[k]))))
+                        + (a.x[0][0][k] * t24[k]
+                            + (a.x[0][1][k] * t23[k]
+                                + (a.x[0][2][k] * t22[k]
+                                    + (a.x[0][4][k] * t20[k] + a.x[0][3][k] * t21[k])))))))
+                * t34
+        });
+        let t58: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t19[k]
+                    + (a.y[1][1][k] * t18[k]
+                        + (a.y[1][2][k] * t17[k]
+                            + (a.y[1][4][k] * t15[k] + a.y[1][3][k] * t16[k]))))
+                + (a.y[0][0][k] * t24[k]
+                    + (a.y[0][1][k] * t23[k]
+                        + (a.y[0][2][k] * t22[k]
+                            + (a.y[0][4][k] * t20[k] + a.y[0][3][k] * t21[k]))))
+                - (a.y[2][0][k] * t7[k]
+                    + (a.y[2][1][k] * t6[k]
+                        + (a.y[2][2][k] * t4[k]
+                            + (a.y[2][4][k] * t0[k] + a.y[2][3][k] * t2[k]))))
+                - 2.0f64
+                    * (a.y[0][0][k] * t32[k]
+                        + (a.y[0][1][k] * t31[k]
+                            + (a.y[0][2][k] * t29[k]
+                                + (a.y[0][4][k] * t25[k] + a.y[0][3][k] * t27[k]))))) * t36
+        });
+        let t59: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t12[k]
+                + (a.psi[0][4][k] * t10[k] + a.psi[0][3][k] * t11[k])) * t38
+        });
+        let t60: crate::poly::lanes::L = crate::poly::lanes::l(|k| t56[k] - t57[k]);
+        let t61: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t13[k]
+                    + (a.d[0][4][k] * t11[k] + a.d[0][3][k] * t12[k]))
+        });
+        let t62: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][1][k] * t32[k]
+                    + (a.x[0][2][k] * t31[k]
+                        + (a.x[0][4][k] * t27[k] + a.x[0][3][k] * t29[k])))
+                + (a.x[2][1][k] * t7[k]
+                    + (a.x[2][2][k] * t6[k]
+                        + (a.x[2][4][k] * t2[k] + a.x[2][3][k] * t4[k]))
+                    - (2.0f64
+                        * (a.x[1][1][k] * t19[k]
+                            + (a.x[1][2][k] * t18[k]
+                                + (a.x[1][4][k] * t16[k] + a.x[1][3][k] * t17[k])))
+                        + (a.x[0][1][k] * t24[k]
+                            + (a.x[0][2][k] * t23[k]
+                                + (a.x[0][4][k] * t21[k] + a.x[0][3][k] * t22[k])))))) * t34
+        });
+        let t63: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][1][k] * t19[k]
+                    + (a.y[1][2][k] * t18[k]
+                        + (a.y[1][4][k] * t16[k] + a.y[1][3][k] * t17[k])))
+                + (a.y[0][1][k] * t24[k]
+                    + (a.y[0][2][k] * t23[k]
+                        + (a.y[0][4][k] * t21[k] + a.y[0][3][k] * t22[k])))
+                - (a.y[2][1][k] * t7[k]
+                    + (a.y[2][2][k] * t6[k]
+                        + (a.y[2][4][k] * t2[k] + a.y[2][3][k] * t4[k])))
+                - 2.0f64
+                    * (a.y[0][1][k] * t32[k]
+                        + (a.y[0][2][k] * t31[k]
+                            + (a.y[0][4][k] * t27[k] + a.y[0][3][k] * t29[k])))) * t36
+        });
+        let t64: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t13[k]
+                + (a.psi[0][4][k] * t11[k] + a.psi[0][3][k] * t12[k])) * t38
+        });
+        let t65: crate::poly::lanes::L = crate::poly::lanes::l(|k| t61[k] - t62[k]);
+        let t66: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t14[k]
+                    + (a.d[0][4][k] * t12[k] + a.d[0][3][k] * t13[k]))
+        });
+        let t67: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][2][k] * t32[k]
+                    + (a.x[0][4][k] * t29[k] + a.x[0][3][k] * t31[k]))
+                + (a.x[2][2][k] * t7[k] + (a.x[2][4][k] * t4[k] + a.x[2][3][k] * t6[k])
+                    - (2.0f64
+                        * (a.x[1][2][k] * t19[k]
+                            + (a.x[1][4][k] * t17[k] + a.x[1][3][k] * t18[k]))
+                        + (a.x[0][2][k] * t24[k]
+                            + (a.x[0][4][k] * t22[k] + a.x[0][3][k] * t23[k]))))) * t34
+        });
+        let t68: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][2][k] * t19[k]
+                    + (a.y[1][4][k] * t17[k] + a.y[1][3][k] * t18[k]))
+                + (a.y[0][2][k] * t24[k]
+                    + (a.y[0][4][k] * t22[k] + a.y[0][3][k] * t23[k]))
+                - (a.y[2][2][k] * t7[k] + (a.y[2][4][k] * t4[k] + a.y[2][3][k] * t6[k]))
+                - 2.0f64
+                    * (a.y[0][2][k] * t32[k]
+                        + (a.y[0][4][k] * t29[k] + a.y[0][3][k] * t31[k]))) * t36
+        });
+        let t69: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t14[k]
+                + (a.psi[0][4][k] * t12[k] + a.psi[0][3][k] * t13[k])) * t38
+        });
+        let t70: crate::poly::lanes::L = crate::poly::lanes::l(|k| t66[k] - t67[k]);
+        let t71: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][4][k] * t13[k] + a.d[0][3][k] * t14[k])
+        });
+        let t72: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][4][k] * t31[k] + a.x[0][3][k] * t32[k])
+                + (a.x[2][4][k] * t6[k] + a.x[2][3][k] * t7[k]
+                    - (2.0f64 * (a.x[1][4][k] * t18[k] + a.x[1][3][k] * t19[k])
+                        + (a.x[0][4][k] * t23[k] + a.x[0][3][k] * t24[k])))) * t34
+        });
+        let t73: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][4][k] * t18[k] + a.y[1][3][k] * t19[k])
+                + (a.y[0][4][k] * t23[k] + a.y[0][3][k] * t24[k])
+                - (a.y[2][4][k] * t6[k] + a.y[2][3][k] * t7[k])
+                - 2.0f64 * (a.y[0][4][k] * t31[k] + a.y[0][3][k] * t32[k])) * t36
+        });
+        let t74: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][4][k] * t13[k] + a.psi[0][3][k] * t14[k]) * t38
+        });
+        let t75: crate::poly::lanes::L = crate::poly::lanes::l(|k| t71[k] - t72[k]);
+        let t76: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][4][k] * t14[k])
+        });
+        let t77: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][4][k] * t32[k])
+                + (a.x[2][4][k] * t7[k]
+                    - (2.0f64 * (a.x[1][4][k] * t19[k]) + a.x[0][4][k] * t24[k]))) * t34
+        });
+        let t78: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][4][k] * t19[k]) + a.y[0][4][k] * t24[k]
+                - a.y[2][4][k] * t7[k] - 2.0f64 * (a.y[0][4][k] * t32[k])) * t36
+        });
+        let t79: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.psi[0][4][k] * t14[k] * t38
+        });
+        let t80: crate::poly::lanes::L = crate::poly::lanes::l(|k| t76[k] - t77[k]);
+        let t81: crate::poly::lanes::L = crate::poly::lanes::l(|k| t33[k] + t35[k]);
+        let t82: crate::poly::lanes::L = crate::poly::lanes::l(|k| t41[k] + t42[k]);
+        let t83: crate::poly::lanes::L = crate::poly::lanes::l(|k| t46[k] + t47[k]);
+        let t84: crate::poly::lanes::L = crate::poly::lanes::l(|k| t51[k] + t52[k]);
+        let t85: crate::poly::lanes::L = crate::poly::lanes::l(|k| t56[k] + t57[k]);
+        let t86: crate::poly::lanes::L = crate::poly::lanes::l(|k| t61[k] + t62[k]);
+        let t87: crate::poly::lanes::L = crate::poly::lanes::l(|k| t66[k] + t67[k]);
+        let t88: crate::poly::lanes::L = crate::poly::lanes::l(|k| t71[k] + t72[k]);
+        let t89: crate::poly::lanes::L = crate::poly::lanes::l(|k| t76[k] + t77[k]);
+        (
+            [
+                [
+                    crate::poly::lanes::l(|k| t39[k] + (t40[k] - t37[k])),
+                    crate::poly::lanes::l(|k| t44[k] + (t45[k] - t43[k])),
+                    crate::poly::lanes::l(|k| t49[k] + (t50[k] - t48[k])),
+                    crate::poly::lanes::l(|k| t54[k] + (t55[k] - t53[k])),
+                    crate::poly::lanes::l(|k| t59[k] + (t60[k] - t58[k])),
+                    crate::poly::lanes::l(|k| t64[k] + (t65[k] - t63[k])),
+                    crate::poly::lanes::l(|k| t69[k] + (t70[k] - t68[k])),
+                    crate::poly::lanes::l(|k| t74[k] + (t75[k] - t73[k])),
+                    crate::poly::lanes::l(|k| t79[k] + (t80[k] - t78[k])),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t37[k] + t40[k] - t39[k]),
+                    crate::poly::lanes::l(|k| t43[k] + t45[k] - t44[k]),
+                    crate::poly::lanes::l(|k| t48[k] + t50[k] - t49[k]),
+                    crate::poly::lanes::l(|k| t53[k] + t55[k] - t54[k]),
+                    crate::poly::lanes::l(|k| t58[k] + t60[k] - t59[k]),
+                    crate::poly::lanes::l(|k| t63[k] + t65[k] - t64[k]),
+                    crate::poly::lanes::l(|k| t68[k] + t70[k] - t69[k]),
+                    crate::poly::lanes::l(|k| t73[k] + t75[k] - t74[k]),
+                    crate::poly::lanes::l(|k| t78[k] + t80[k] - t79[k]),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t39[k] + (t37[k] + t81[k])),
+                    crate::poly::lanes::l(|k| t44[k] + (t43[k] + t82[k])),
+                    crate::poly::lanes::l(|k| t49[k] + (t48[k] + t83[k])),
+                    crate::poly::lanes::l(|k| t54[k] + (t53[k] + t84[k])),
+                    crate::poly::lanes::l(|k| t59[k] + (t58[k] + t85[k])),
+                    crate::poly::lanes::l(|k| t64[k] + (t63[k] + t86[k])),
+                    crate::poly::lanes::l(|k| t69[k] + (t68[k] + t87[k])),
+                    crate::poly::lanes::l(|k| t74[k] + (t73[k] + t88[k])),
+                    crate::poly::lanes::l(|k| t79[k] + (t78[k] + t89[k])),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t81[k] - t37[k] - t39[k]),
+                    crate::poly::lanes::l(|k| t82[k] - t43[k] - t44[k]),
+                    crate::poly::lanes::l(|k| t83[k] - t48[k] - t49[k]),
+                    crate::poly::lanes::l(|k| t84[k] - t53[k] - t54[k]),
+                    crate::poly::lanes::l(|k| t85[k] - t58[k] - t59[k]),
+                    crate::poly::lanes::l(|k| t86[k] - t63[k] - t64[k]),
+                    crate::poly::lanes::l(|k| t87[k] - t68[k] - t69[k]),
+                    crate::poly::lanes::l(|k| t88[k] - t73[k] - t74[k]),
+                    crate::poly::lanes::l(|k| t89[k] - t78[k] - t79[k]),
+                ],
+            ],
+            [
+                crate::poly::lanes::l(|k| t8[k]),
+                crate::poly::lanes::l(|k| t9[k]),
+                crate::poly::lanes::l(|k| t10[k]),
+                crate::poly::lanes::l(|k| t11[k]),
+                crate::poly::lanes::l(|k| t12[k]),
+                crate::poly::lanes::l(|k| t13[k]),
+                crate::poly::lanes::l(|k| t14[k]),
+            ],
+            [
+                crate::poly::lanes::l(|k| a.d[0][2][k]),
+                crate::poly::lanes::l(|k| a.d[0][3][k]),
+                crate::poly::lanes::l(|k| a.d[0][4][k]),
+            ],
         )
     }
     /// `P(x) / D(x)^3`.
@@ -4398,6 +5033,274 @@ pub mod sa59 {
                         + c.psi[0][3],
                     (((c.psi[3][4]) * tau + c.psi[2][4]) * tau + c.psi[1][4]) * tau
                         + c.psi[0][4],
+                ],
+            ],
+        }
+    }
+    /// [`SaAtoms`] at four `tau` at once, one per lane.
+    #[derive(Clone, Copy, Debug)]
+    pub struct SaAtoms4 {
+        /// `D^(r)`, r = 0..=2.
+        pub d: [[crate::poly::lanes::L; 5]; 3],
+        /// `X^(r)`, r = 0..=2.
+        pub x: [[crate::poly::lanes::L; 5]; 3],
+        /// `Y^(r)`, r = 0..=2.
+        pub y: [[crate::poly::lanes::L; 5]; 3],
+        /// `Psi`.
+        pub psi: [[crate::poly::lanes::L; 5]; 1],
+    }
+    /// [`sa_atoms`] at four `tau` at once: lane by lane its bits.
+    pub fn sa_atoms4(c: &SaCoeffs, tau: crate::poly::lanes::L) -> SaAtoms4 {
+        SaAtoms4 {
+            d: [
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| {
+                        (((c.d[3][2]) * tau[k] + c.d[2][2]) * tau[k] + c.d[1][2])
+                            * tau[k] + c.d[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((c.d[3][3]) * tau[k] + c.d[2][3]) * tau[k] + c.d[1][3])
+                            * tau[k] + c.d[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((c.d[3][4]) * tau[k] + c.d[2][4]) * tau[k] + c.d[1][4])
+                            * tau[k] + c.d[0][4]
+                    }),
+                ],
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| {
+                        ((3.0f64 * c.d[3][2]) * tau[k] + 2.0f64 * c.d[2][2]) * tau[k]
+                            + c.d[1][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((3.0f64 * c.d[3][3]) * tau[k] + 2.0f64 * c.d[2][3]) * tau[k]
+                            + c.d[1][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((3.0f64 * c.d[3][4]) * tau[k] + 2.0f64 * c.d[2][4]) * tau[k]
+                            + c.d[1][4]
+                    }),
+                ],
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| {
+                        (6.0f64 * c.d[3][2]) * tau[k] + 2.0f64 * c.d[2][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (6.0f64 * c.d[3][3]) * tau[k] + 2.0f64 * c.d[2][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (6.0f64 * c.d[3][4]) * tau[k] + 2.0f64 * c.d[2][4]
+                    }),
+                ],
+            ],
+            x: [
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.x[7][0]) * tau[k] + c.x[6][0]) * tau[k] + c.x[5][0])
+                            * tau[k] + c.x[4][0]) * tau[k] + c.x[3][0]) * tau[k]
+                            + c.x[2][0]) * tau[k] + c.x[1][0]) * tau[k] + c.x[0][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.x[7][1]) * tau[k] + c.x[6][1]) * tau[k] + c.x[5][1])
+                            * tau[k] + c.x[4][1]) * tau[k] + c.x[3][1]) * tau[k]
+                            + c.x[2][1]) * tau[k] + c.x[1][1]) * tau[k] + c.x[0][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.x[7][2]) * tau[k] + c.x[6][2]) * tau[k] + c.x[5][2])
+                            * tau[k] + c.x[4][2]) * tau[k] + c.x[3][2]) * tau[k]
+                            + c.x[2][2]) * tau[k] + c.x[1][2]) * tau[k] + c.x[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.x[7][3]) * tau[k] + c.x[6][3]) * tau[k] + c.x[5][3])
+                            * tau[k] + c.x[4][3]) * tau[k] + c.x[3][3]) * tau[k]
+                            + c.x[2][3]) * tau[k] + c.x[1][3]) * tau[k] + c.x[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.x[7][4]) * tau[k] + c.x[6][4]) * tau[k] + c.x[5][4])
+                            * tau[k] + c.x[4][4]) * tau[k] + c.x[3][4]) * tau[k]
+                            + c.x[2][4]) * tau[k] + c.x[1][4]) * tau[k] + c.x[0][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.x[7][0]) * tau[k] + 6.0f64 * c.x[6][0]) * tau[k]
+                            + 5.0f64 * c.x[5][0]) * tau[k] + 4.0f64 * c.x[4][0]) * tau[k]
+                            + 3.0f64 * c.x[3][0]) * tau[k] + 2.0f64 * c.x[2][0]) * tau[k]
+                            + c.x[1][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.x[7][1]) * tau[k] + 6.0f64 * c.x[6][1]) * tau[k]
+                            + 5.0f64 * c.x[5][1]) * tau[k] + 4.0f64 * c.x[4][1]) * tau[k]
+                            + 3.0f64 * c.x[3][1]) * tau[k] + 2.0f64 * c.x[2][1]) * tau[k]
+                            + c.x[1][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.x[7][2]) * tau[k] + 6.0f64 * c.x[6][2]) * tau[k]
+                            + 5.0f64 * c.x[5][2]) * tau[k] + 4.0f64 * c.x[4][2]) * tau[k]
+                            + 3.0f64 * c.x[3][2]) * tau[k] + 2.0f64 * c.x[2][2]) * tau[k]
+                            + c.x[1][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.x[7][3]) * tau[k] + 6.0f64 * c.x[6][3]) * tau[k]
+                            + 5.0f64 * c.x[5][3]) * tau[k] + 4.0f64 * c.x[4][3]) * tau[k]
+                            + 3.0f64 * c.x[3][3]) * tau[k] + 2.0f64 * c.x[2][3]) * tau[k]
+                            + c.x[1][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.x[7][4]) * tau[k] + 6.0f64 * c.x[6][4]) * tau[k]
+                            + 5.0f64 * c.x[5][4]) * tau[k] + 4.0f64 * c.x[4][4]) * tau[k]
+                            + 3.0f64 * c.x[3][4]) * tau[k] + 2.0f64 * c.x[2][4]) * tau[k]
+                            + c.x[1][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.x[7][0]) * tau[k] + 30.0f64 * c.x[6][0])
+                            * tau[k] + 20.0f64 * c.x[5][0]) * tau[k]
+                            + 12.0f64 * c.x[4][0]) * tau[k] + 6.0f64 * c.x[3][0])
+                            * tau[k] + 2.0f64 * c.x[2][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.x[7][1]) * tau[k] + 30.0f64 * c.x[6][1])
+                            * tau[k] + 20.0f64 * c.x[5][1]) * tau[k]
+                            + 12.0f64 * c.x[4][1]) * tau[k] + 6.0f64 * c.x[3][1])
+                            * tau[k] + 2.0f64 * c.x[2][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.x[7][2]) * tau[k] + 30.0f64 * c.x[6][2])
+                            * tau[k] + 20.0f64 * c.x[5][2]) * tau[k]
+                            + 12.0f64 * c.x[4][2]) * tau[k] + 6.0f64 * c.x[3][2])
+                            * tau[k] + 2.0f64 * c.x[2][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.x[7][3]) * tau[k] + 30.0f64 * c.x[6][3])
+                            * tau[k] + 20.0f64 * c.x[5][3]) * tau[k]
+                            + 12.0f64 * c.x[4][3]) * tau[k] + 6.0f64 * c.x[3][3])
+                            * tau[k] + 2.0f64 * c.x[2][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.x[7][4]) * tau[k] + 30.0f64 * c.x[6][4])
+                            * tau[k] + 20.0f64 * c.x[5][4]) * tau[k]
+                            + 12.0f64 * c.x[4][4]) * tau[k] + 6.0f64 * c.x[3][4])
+                            * tau[k] + 2.0f64 * c.x[2][4]
+                    }),
+                ],
+            ],
+            y: [
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.y[7][0]) * tau[k] + c.y[6][0]) * tau[k] + c.y[5][0])
+                            * tau[k] + c.y[4][0]) * tau[k] + c.y[3][0]) * tau[k]
+                            + c.y[2][0]) * tau[k] + c.y[1][0]) * tau[k] + c.y[0][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.y[7][1]) * tau[k] + c.y[6][1]) * tau[k] + c.y[5][1])
+                            * tau[k] + c.y[4][1]) * tau[k] + c.y[3][1]) * tau[k]
+                            + c.y[2][1]) * tau[k] + c.y[1][1]) * tau[k] + c.y[0][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.y[7][2]) * tau[k] + c.y[6][2]) * tau[k] + c.y[5][2])
+                            * tau[k] + c.y[4][2]) * tau[k] + c.y[3][2]) * tau[k]
+                            + c.y[2][2]) * tau[k] + c.y[1][2]) * tau[k] + c.y[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.y[7][3]) * tau[k] + c.y[6][3]) * tau[k] + c.y[5][3])
+                            * tau[k] + c.y[4][3]) * tau[k] + c.y[3][3]) * tau[k]
+                            + c.y[2][3]) * tau[k] + c.y[1][3]) * tau[k] + c.y[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((((c.y[7][4]) * tau[k] + c.y[6][4]) * tau[k] + c.y[5][4])
+                            * tau[k] + c.y[4][4]) * tau[k] + c.y[3][4]) * tau[k]
+                            + c.y[2][4]) * tau[k] + c.y[1][4]) * tau[k] + c.y[0][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.y[7][0]) * tau[k] + 6.0f64 * c.y[6][0]) * tau[k]
+                            + 5.0f64 * c.y[5][0]) * tau[k] + 4.0f64 * c.y[4][0]) * tau[k]
+                            + 3.0f64 * c.y[3][0]) * tau[k] + 2.0f64 * c.y[2][0]) * tau[k]
+                            + c.y[1][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.y[7][1]) * tau[k] + 6.0f64 * c.y[6][1]) * tau[k]
+                            + 5.0f64 * c.y[5][1]) * tau[k] + 4.0f64 * c.y[4][1]) * tau[k]
+                            + 3.0f64 * c.y[3][1]) * tau[k] + 2.0f64 * c.y[2][1]) * tau[k]
+                            + c.y[1][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.y[7][2]) * tau[k] + 6.0f64 * c.y[6][2]) * tau[k]
+                            + 5.0f64 * c.y[5][2]) * tau[k] + 4.0f64 * c.y[4][2]) * tau[k]
+                            + 3.0f64 * c.y[3][2]) * tau[k] + 2.0f64 * c.y[2][2]) * tau[k]
+                            + c.y[1][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.y[7][3]) * tau[k] + 6.0f64 * c.y[6][3]) * tau[k]
+                            + 5.0f64 * c.y[5][3]) * tau[k] + 4.0f64 * c.y[4][3]) * tau[k]
+                            + 3.0f64 * c.y[3][3]) * tau[k] + 2.0f64 * c.y[2][3]) * tau[k]
+                            + c.y[1][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        ((((((7.0f64 * c.y[7][4]) * tau[k] + 6.0f64 * c.y[6][4]) * tau[k]
+                            + 5.0f64 * c.y[5][4]) * tau[k] + 4.0f64 * c.y[4][4]) * tau[k]
+                            + 3.0f64 * c.y[3][4]) * tau[k] + 2.0f64 * c.y[2][4]) * tau[k]
+                            + c.y[1][4]
+                    }),
+                ],
+                [
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.y[7][0]) * tau[k] + 30.0f64 * c.y[6][0])
+                            * tau[k] + 20.0f64 * c.y[5][0]) * tau[k]
+                            + 12.0f64 * c.y[4][0]) * tau[k] + 6.0f64 * c.y[3][0])
+                            * tau[k] + 2.0f64 * c.y[2][0]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.y[7][1]) * tau[k] + 30.0f64 * c.y[6][1])
+                            * tau[k] + 20.0f64 * c.y[5][1]) * tau[k]
+                            + 12.0f64 * c.y[4][1]) * tau[k] + 6.0f64 * c.y[3][1])
+                            * tau[k] + 2.0f64 * c.y[2][1]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.y[7][2]) * tau[k] + 30.0f64 * c.y[6][2])
+                            * tau[k] + 20.0f64 * c.y[5][2]) * tau[k]
+                            + 12.0f64 * c.y[4][2]) * tau[k] + 6.0f64 * c.y[3][2])
+                            * tau[k] + 2.0f64 * c.y[2][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.y[7][3]) * tau[k] + 30.0f64 * c.y[6][3])
+                            * tau[k] + 20.0f64 * c.y[5][3]) * tau[k]
+                            + 12.0f64 * c.y[4][3]) * tau[k] + 6.0f64 * c.y[3][3])
+                            * tau[k] + 2.0f64 * c.y[2][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((((42.0f64 * c.y[7][4]) * tau[k] + 30.0f64 * c.y[6][4])
+                            * tau[k] + 20.0f64 * c.y[5][4]) * tau[k]
+                            + 12.0f64 * c.y[4][4]) * tau[k] + 6.0f64 * c.y[3][4])
+                            * tau[k] + 2.0f64 * c.y[2][4]
+                    }),
+                ],
+            ],
+            psi: [
+                [
+                    [0.0; 4],
+                    [0.0; 4],
+                    crate::poly::lanes::l(|k| {
+                        (((c.psi[3][2]) * tau[k] + c.psi[2][2]) * tau[k] + c.psi[1][2])
+                            * tau[k] + c.psi[0][2]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((c.psi[3][3]) * tau[k] + c.psi[2][3]) * tau[k] + c.psi[1][3])
+                            * tau[k] + c.psi[0][3]
+                    }),
+                    crate::poly::lanes::l(|k| {
+                        (((c.psi[3][4]) * tau[k] + c.psi[2][4]) * tau[k] + c.psi[1][4])
+                            * tau[k] + c.psi[0][4]
+                    }),
                 ],
             ],
         }
@@ -5039,6 +5942,448 @@ pub mod sa59 {
             [a.d[0][2], a.d[0][3], a.d[0][4]],
         )
     }
+    /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
+    #[allow(clippy::type_complexity)]
+    pub fn sa_witness4(
+        a: &SaAtoms4,
+        w: &[f64; 6],
+    ) -> (
+        [[crate::poly::lanes::L; 9]; 4],
+        [crate::poly::lanes::L; 7],
+        [crate::poly::lanes::L; 3],
+    ) {
+        let t0: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][2][k]
+        });
+        let t1: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][3][k]
+        });
+        let t2: crate::poly::lanes::L = crate::poly::lanes::l(|k| t1[k] + t1[k]);
+        let t3: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[0][4][k]
+        });
+        let t4: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            t3[k] + (t3[k] + a.d[0][3][k] * a.d[0][3][k])
+        });
+        let t5: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[0][4][k]
+        });
+        let t6: crate::poly::lanes::L = crate::poly::lanes::l(|k| t5[k] + t5[k]);
+        let t7: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[0][4][k]
+        });
+        let t8: crate::poly::lanes::L = crate::poly::lanes::l(|k| a.d[0][2][k] * t0[k]);
+        let t9: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * t0[k] + a.d[0][2][k] * t2[k]
+        });
+        let t10: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t4[k] + (a.d[0][4][k] * t0[k] + a.d[0][3][k] * t2[k])
+        });
+        let t11: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t6[k] + (a.d[0][4][k] * t2[k] + a.d[0][3][k] * t4[k])
+        });
+        let t12: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * t7[k] + (a.d[0][4][k] * t4[k] + a.d[0][3][k] * t6[k])
+        });
+        let t13: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * t6[k] + a.d[0][3][k] * t7[k]
+        });
+        let t14: crate::poly::lanes::L = crate::poly::lanes::l(|k| a.d[0][4][k] * t7[k]);
+        let t15: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[1][2][k]
+        });
+        let t16: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[1][3][k] + a.d[0][3][k] * a.d[1][2][k]
+        });
+        let t17: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[1][2][k]
+                + (a.d[0][2][k] * a.d[1][4][k] + a.d[0][3][k] * a.d[1][3][k])
+        });
+        let t18: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[1][4][k] + a.d[0][4][k] * a.d[1][3][k]
+        });
+        let t19: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[1][4][k]
+        });
+        let t20: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[2][2][k]
+        });
+        let t21: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][2][k] * a.d[2][3][k] + a.d[0][3][k] * a.d[2][2][k]
+        });
+        let t22: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[2][2][k]
+                + (a.d[0][2][k] * a.d[2][4][k] + a.d[0][3][k] * a.d[2][3][k])
+        });
+        let t23: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][3][k] * a.d[2][4][k] + a.d[0][4][k] * a.d[2][3][k]
+        });
+        let t24: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[0][4][k] * a.d[2][4][k]
+        });
+        let t25: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][2][k]
+        });
+        let t26: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][3][k]
+        });
+        let t27: crate::poly::lanes::L = crate::poly::lanes::l(|k| t26[k] + t26[k]);
+        let t28: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][2][k] * a.d[1][4][k]
+        });
+        let t29: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            t28[k] + (t28[k] + a.d[1][3][k] * a.d[1][3][k])
+        });
+        let t30: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][3][k] * a.d[1][4][k]
+        });
+        let t31: crate::poly::lanes::L = crate::poly::lanes::l(|k| t30[k] + t30[k]);
+        let t32: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.d[1][4][k] * a.d[1][4][k]
+        });
+        let t33: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][2][k] * t8[k])
+        });
+        let t34: f64 = 0.5f64 * w[1];
+        let t35: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][0][k] * t25[k])
+                + (a.x[2][0][k] * t0[k]
+                    - (2.0f64 * (a.x[1][0][k] * t15[k]) + a.x[0][0][k] * t20[k]))) * t34
+        });
+        let t36: f64 = 0.5f64 * w[2];
+        let t37: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][0][k] * t15[k]) + a.y[0][0][k] * t20[k]
+                - a.y[2][0][k] * t0[k] - 2.0f64 * (a.y[0][0][k] * t25[k])) * t36
+        });
+        let t38: f64 = 0.5f64 * w[3];
+        let t39: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.psi[0][2][k] * t8[k] * t38
+        });
+        let t40: crate::poly::lanes::L = crate::poly::lanes::l(|k| t33[k] - t35[k]);
+        let t41: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][3][k] * t8[k] + a.d[0][2][k] * t9[k])
+        });
+        let t42: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][1][k] * t25[k] + a.x[0][0][k] * t27[k])
+                + (a.x[2][1][k] * t0[k] + a.x[2][0][k] * t2[k]
+                    - (2.0f64 * (a.x[1][1][k] * t15[k] + a.x[1][0][k] * t16[k])
+                        + (a.x[0][1][k] * t20[k] + a.x[0][0][k] * t21[k])))) * t34
+        });
+        let t43: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][1][k] * t15[k] + a.y[1][0][k] * t16[k])
+                + (a.y[0][1][k] * t20[k] + a.y[0][0][k] * t21[k])
+                - (a.y[2][1][k] * t0[k] + a.y[2][0][k] * t2[k])
+                - 2.0f64 * (a.y[0][1][k] * t25[k] + a.y[0][0][k] * t27[k])) * t36
+        });
+        let t44: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][3][k] * t8[k] + a.psi[0][2][k] * t9[k]) * t38
+        });
+        let t45: crate::poly::lanes::L = crate::poly::lanes::l(|k| t41[k] - t42[k]);
+        let t46: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t10[k] + (a.d[0][4][k] * t8[k] + a.d[0][3][k] * t9[k]))
+        });
+        let t47: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t29[k]
+                    + (a.x[0][2][k] * t25[k] + a.x[0][1][k] * t27[k]))
+                + (a.x[2][0][k] * t4[k] + (a.x[2][2][k] * t0[k] + a.x[2][1][k] * t2[k])
+                    - (2.0f64
+                        * (a.x[1][0][k] * t17[k]
+                            + (a.x[1][2][k] * t15[k] + a.x[1][1][k] * t16[k]))
+                        + (a.x[0][0][k] * t22[k]
+                            + (a.x[0][2][k] * t20[k] + a.x[0][1][k] * t21[k]))))) * t34
+        });
+        let t48: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t17[k]
+                    + (a.y[1][2][k] * t15[k] + a.y[1][1][k] * t16[k]))
+                + (a.y[0][0][k] * t22[k]
+                    + (a.y[0][2][k] * t20[k] + a.y[0][1][k] * t21[k]))
+                - (a.y[2][0][k] * t4[k] + (a.y[2][2][k] * t0[k] + a.y[2][1][k] * t2[k]))
+                - 2.0f64
+                    * (a.y[0][0][k] * t29[k]
+                        + (a.y[0][2][k] * t25[k] + a.y[0][1][k] * t27[k]))) * t36
+        });
+        let t49: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t10[k] + (a.psi[0][4][k] * t8[k] + a.psi[0][3][k] * t9[k]))
+                * t38
+        });
+        let t50: crate::poly::lanes::L = crate::poly::lanes::l(|k| t46[k] - t47[k]);
+        let t51: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t11[k]
+                    + (a.d[0][4][k] * t9[k] + a.d[0][3][k] * t10[k]))
+        });
+        let t52: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t31[k]
+                    + (a.x[0][1][k] * t29[k]
+                        + (a.x[0][3][k] * t25[k] + a.x[0][2][k] * t27[k])))
+                + (a.x[2][0][k] * t6[k]
+                    + (a.x[2][1][k] * t4[k]
+                        + (a.x[2][3][k] * t0[k] + a.x[2][2][k] * t2[k]))
+                    - (2.0f64
+                        * (a.x[1][0][k] * t18[k]
+                            + (a.x[1][1][k] * t17[k]
+                                + (a.x[1][3][k] * t15[k] + a.x[1][2][k] * t16[k])))
+                        + (a.x[0][0][k] * t23[k]
+                            + (a.x[0][1][k] * t22[k]
+                                + (a.x[0][3][k] * t20[k] + a.x[0][2][k] * t21[k])))))) * t34
+        });
+        let t53: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t18[k]
+                    + (a.y[1][1][k] * t17[k]
+                        + (a.y[1][3][k] * t15[k] + a.y[1][2][k] * t16[k])))
+                + (a.y[0][0][k] * t23[k]
+                    + (a.y[0][1][k] * t22[k]
+                        + (a.y[0][3][k] * t20[k] + a.y[0][2][k] * t21[k])))
+                - (a.y[2][0][k] * t6[k]
+                    + (a.y[2][1][k] * t4[k]
+                        + (a.y[2][3][k] * t0[k] + a.y[2][2][k] * t2[k])))
+                - 2.0f64
+                    * (a.y[0][0][k] * t31[k]
+                        + (a.y[0][1][k] * t29[k]
+                            + (a.y[0][3][k] * t25[k] + a.y[0][2][k] * t27[k])))) * t36
+        });
+        let t54: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t11[k]
+                + (a.psi[0][4][k] * t9[k] + a.psi[0][3][k] * t10[k])) * t38
+        });
+        let t55: crate::poly::lanes::L = crate::poly::lanes::l(|k| t51[k] - t52[k]);
+        let t56: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t12[k]
+                    + (a.d[0][4][k] * t10[k] + a.d[0][3][k] * t11[k]))
+        });
+        let t57: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][0][k] * t32[k]
+                    + (a.x[0][1][k] * t31[k]
+                        + (a.x[0][2][k] * t29[k]
+                            + (a.x[0][4][k] * t25[k] + a.x[0][3][k] * t27[k]))))
+                + (a.x[2][0][k] * t7[k]
+                    + (a.x[2][1][k] * t6[k]
+                        + (a.x[2][2][k] * t4[k]
+                            + (a.x[2][4][k] * t0[k] + a.x[2][3][k] * t2[k])))
+                    - (2.0f64
+                        * (a.x[1][0][k] * t19[k]
+                            + (a.x[1][1][k] * t18[k]
+                                + (a.x[1][2][k] * t17[k]
+                                    + (a.x[1][4][k] * t15[k] + a.x[1][3][k] * t16[k]))))
+                        + (a.x[0][0][k] * t24[k]
+                            + (a.x[0][1][k] * t23[k]
+                                + (a.x[0][2][k] * t22[k]
+                                    + (a.x[0][4][k] * t20[k] + a.x[0][3][k] * t21[k])))))))
+                * t34
+        });
+        let t58: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][0][k] * t19[k]
+                    + (a.y[1][1][k] * t18[k]
+                        + (a.y[1][2][k] * t17[k]
+                            + (a.y[1][4][k] * t15[k] + a.y[1][3][k] * t16[k]))))
+                + (a.y[0][0][k] * t24[k]
+                    + (a.y[0][1][k] * t23[k]
+                        + (a.y[0][2][k] * t22[k]
+                            + (a.y[0][4][k] * t20[k] + a.y[0][3][k] * t21[k]))))
+                - (a.y[2][0][k] * t7[k]
+                    + (a.y[2][1][k] * t6[k]
+                        + (a.y[2][2][k] * t4[k]
+                            + (a.y[2][4][k] * t0[k] + a.y[2][3][k] * t2[k]))))
+                - 2.0f64
+                    * (a.y[0][0][k] * t32[k]
+                        + (a.y[0][1][k] * t31[k]
+                            + (a.y[0][2][k] * t29[k]
+                                + (a.y[0][4][k] * t25[k] + a.y[0][3][k] * t27[k]))))) * t36
+        });
+        let t59: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t12[k]
+                + (a.psi[0][4][k] * t10[k] + a.psi[0][3][k] * t11[k])) * t38
+        });
+        let t60: crate::poly::lanes::L = crate::poly::lanes::l(|k| t56[k] - t57[k]);
+        let t61: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t13[k]
+                    + (a.d[0][4][k] * t11[k] + a.d[0][3][k] * t12[k]))
+        });
+        let t62: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][1][k] * t32[k]
+                    + (a.x[0][2][k] * t31[k]
+                        + (a.x[0][4][k] * t27[k] + a.x[0][3][k] * t29[k])))
+                + (a.x[2][1][k] * t7[k]
+                    + (a.x[2][2][k] * t6[k]
+                        + (a.x[2][4][k] * t2[k] + a.x[2][3][k] * t4[k]))
+                    - (2.0f64
+                        * (a.x[1][1][k] * t19[k]
+                            + (a.x[1][2][k] * t18[k]
+                                + (a.x[1][4][k] * t16[k] + a.x[1][3][k] * t17[k])))
+                        + (a.x[0][1][k] * t24[k]
+                            + (a.x[0][2][k] * t23[k]
+                                + (a.x[0][4][k] * t21[k] + a.x[0][3][k] * t22[k])))))) * t34
+        });
+        let t63: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][1][k] * t19[k]
+                    + (a.y[1][2][k] * t18[k]
+                        + (a.y[1][4][k] * t16[k] + a.y[1][3][k] * t17[k])))
+                + (a.y[0][1][k] * t24[k]
+                    + (a.y[0][2][k] * t23[k]
+                        + (a.y[0][4][k] * t21[k] + a.y[0][3][k] * t22[k])))
+                - (a.y[2][1][k] * t7[k]
+                    + (a.y[2][2][k] * t6[k]
+                        + (a.y[2][4][k] * t2[k] + a.y[2][3][k] * t4[k])))
+                - 2.0f64
+                    * (a.y[0][1][k] * t32[k]
+                        + (a.y[0][2][k] * t31[k]
+                            + (a.y[0][4][k] * t27[k] + a.y[0][3][k] * t29[k])))) * t36
+        });
+        let t64: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t13[k]
+                + (a.psi[0][4][k] * t11[k] + a.psi[0][3][k] * t12[k])) * t38
+        });
+        let t65: crate::poly::lanes::L = crate::poly::lanes::l(|k| t61[k] - t62[k]);
+        let t66: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0]
+                * (a.d[0][2][k] * t14[k]
+                    + (a.d[0][4][k] * t12[k] + a.d[0][3][k] * t13[k]))
+        });
+        let t67: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.x[0][2][k] * t32[k]
+                    + (a.x[0][4][k] * t29[k] + a.x[0][3][k] * t31[k]))
+                + (a.x[2][2][k] * t7[k] + (a.x[2][4][k] * t4[k] + a.x[2][3][k] * t6[k])
+                    - (2.0f64
+                        * (a.x[1][2][k] * t19[k]
+                            + (a.x[1][4][k] * t17[k] + a.x[1][3][k] * t18[k]))
+                        + (a.x[0][2][k] * t24[k]
+                            + (a.x[0][4][k] * t22[k] + a.x[0][3][k] * t23[k]))))) * t34
+        });
+        let t68: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64
+                * (a.y[1][2][k] * t19[k]
+                    + (a.y[1][4][k] * t17[k] + a.y[1][3][k] * t18[k]))
+                + (a.y[0][2][k] * t24[k]
+                    + (a.y[0][4][k] * t22[k] + a.y[0][3][k] * t23[k]))
+                - (a.y[2][2][k] * t7[k] + (a.y[2][4][k] * t4[k] + a.y[2][3][k] * t6[k]))
+                - 2.0f64
+                    * (a.y[0][2][k] * t32[k]
+                        + (a.y[0][4][k] * t29[k] + a.y[0][3][k] * t31[k]))) * t36
+        });
+        let t69: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][2][k] * t14[k]
+                + (a.psi[0][4][k] * t12[k] + a.psi[0][3][k] * t13[k])) * t38
+        });
+        let t70: crate::poly::lanes::L = crate::poly::lanes::l(|k| t66[k] - t67[k]);
+        let t71: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][4][k] * t13[k] + a.d[0][3][k] * t14[k])
+        });
+        let t72: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][4][k] * t31[k] + a.x[0][3][k] * t32[k])
+                + (a.x[2][4][k] * t6[k] + a.x[2][3][k] * t7[k]
+                    - (2.0f64 * (a.x[1][4][k] * t18[k] + a.x[1][3][k] * t19[k])
+                        + (a.x[0][4][k] * t23[k] + a.x[0][3][k] * t24[k])))) * t34
+        });
+        let t73: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][4][k] * t18[k] + a.y[1][3][k] * t19[k])
+                + (a.y[0][4][k] * t23[k] + a.y[0][3][k] * t24[k])
+                - (a.y[2][4][k] * t6[k] + a.y[2][3][k] * t7[k])
+                - 2.0f64 * (a.y[0][4][k] * t31[k] + a.y[0][3][k] * t32[k])) * t36
+        });
+        let t74: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (a.psi[0][4][k] * t13[k] + a.psi[0][3][k] * t14[k]) * t38
+        });
+        let t75: crate::poly::lanes::L = crate::poly::lanes::l(|k| t71[k] - t72[k]);
+        let t76: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            w[0] * (a.d[0][4][k] * t14[k])
+        });
+        let t77: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.x[0][4][k] * t32[k])
+                + (a.x[2][4][k] * t7[k]
+                    - (2.0f64 * (a.x[1][4][k] * t19[k]) + a.x[0][4][k] * t24[k]))) * t34
+        });
+        let t78: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            (2.0f64 * (a.y[1][4][k] * t19[k]) + a.y[0][4][k] * t24[k]
+                - a.y[2][4][k] * t7[k] - 2.0f64 * (a.y[0][4][k] * t32[k])) * t36
+        });
+        let t79: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
+            a.psi[0][4][k] * t14[k] * t38
+        });
+        let t80: crate::poly::lanes::L = crate::poly::lanes::l(|k| t76[k] - t77[k]);
+        let t81: crate::poly::lanes::L = crate::poly::lanes::l(|k| t33[k] + t35[k]);
+        let t82: crate::poly::lanes::L = crate::poly::lanes::l(|k| t41[k] + t42[k]);
+        let t83: crate::poly::lanes::L = crate::poly::lanes::l(|k| t46[k] + t47[k]);
+        let t84: crate::poly::lanes::L = crate::poly::lanes::l(|k| t51[k] + t52[k]);
+        let t85: crate::poly::lanes::L = crate::poly::lanes::l(|k| t56[k] + t57[k]);
+        let t86: crate::poly::lanes::L = crate::poly::lanes::l(|k| t61[k] + t62[k]);
+        let t87: crate::poly::lanes::L = crate::poly::lanes::l(|k| t66[k] + t67[k]);
+        let t88: crate::poly::lanes::L = crate::poly::lanes::l(|k| t71[k] + t72[k]);
+        let t89: crate::poly::lanes::L = crate::poly::lanes::l(|k| t76[k] + t77[k]);
+        (
+            [
+                [
+                    crate::poly::lanes::l(|k| t39[k] + (t40[k] - t37[k])),
+                    crate::poly::lanes::l(|k| t44[k] + (t45[k] - t43[k])),
+                    crate::poly::lanes::l(|k| t49[k] + (t50[k] - t48[k])),
+                    crate::poly::lanes::l(|k| t54[k] + (t55[k] - t53[k])),
+                    crate::poly::lanes::l(|k| t59[k] + (t60[k] - t58[k])),
+                    crate::poly::lanes::l(|k| t64[k] + (t65[k] - t63[k])),
+                    crate::poly::lanes::l(|k| t69[k] + (t70[k] - t68[k])),
+                    crate::poly::lanes::l(|k| t74[k] + (t75[k] - t73[k])),
+                    crate::poly::lanes::l(|k| t79[k] + (t80[k] - t78[k])),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t37[k] + t40[k] - t39[k]),
+                    crate::poly::lanes::l(|k| t43[k] + t45[k] - t44[k]),
+                    crate::poly::lanes::l(|k| t48[k] + t50[k] - t49[k]),
+                    crate::poly::lanes::l(|k| t53[k] + t55[k] - t54[k]),
+                    crate::poly::lanes::l(|k| t58[k] + t60[k] - t59[k]),
+                    crate::poly::lanes::l(|k| t63[k] + t65[k] - t64[k]),
+                    crate::poly::lanes::l(|k| t68[k] + t70[k] - t69[k]),
+                    crate::poly::lanes::l(|k| t73[k] + t75[k] - t74[k]),
+                    crate::poly::lanes::l(|k| t78[k] + t80[k] - t79[k]),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t39[k] + (t37[k] + t81[k])),
+                    crate::poly::lanes::l(|k| t44[k] + (t43[k] + t82[k])),
+                    crate::poly::lanes::l(|k| t49[k] + (t48[k] + t83[k])),
+                    crate::poly::lanes::l(|k| t54[k] + (t53[k] + t84[k])),
+                    crate::poly::lanes::l(|k| t59[k] + (t58[k] + t85[k])),
+                    crate::poly::lanes::l(|k| t64[k] + (t63[k] + t86[k])),
+                    crate::poly::lanes::l(|k| t69[k] + (t68[k] + t87[k])),
+                    crate::poly::lanes::l(|k| t74[k] + (t73[k] + t88[k])),
+                    crate::poly::lanes::l(|k| t79[k] + (t78[k] + t89[k])),
+                ],
+                [
+                    crate::poly::lanes::l(|k| t81[k] - t37[k] - t39[k]),
+                    crate::poly::lanes::l(|k| t82[k] - t43[k] - t44[k]),
+                    crate::poly::lanes::l(|k| t83[k] - t48[k] - t49[k]),
+                    crate::poly::lanes::l(|k| t84[k] - t53[k] - t54[k]),
+                    crate::poly::lanes::l(|k| t85[k] - t58[k] - t59[k]),
+                    crate::poly::lanes::l(|k| t86[k] - t63[k] - t64[k]),
+                    crate::poly::lanes::l(|k| t87[k] - t68[k] - t69[k]),
+                    crate::poly::lanes::l(|k| t88[k] - t73[k] - t74[k]),
+                    crate::poly::lanes::l(|k| t89[k] - t78[k] - t79[k]),
+                ],
+            ],
+            [
+                crate::poly::lanes::l(|k| t8[k]),
+                crate::poly::lanes::l(|k| t9[k]),
+                crate::poly::lanes::l(|k| t10[k]),
+                crate::poly::lanes::l(|k| t11[k]),
+                crate::poly::lanes::l(|k| t12[k]),
+                crate::poly::lanes::l(|k| t13[k]),
+                crate::poly::lanes::l(|k| t14[k]),
+            ],
+            [
+                crate::poly::lanes::l(|k| a.d[0][2][k]),
+                crate::poly::lanes::l(|k| a.d[0][3][k]),
+                crate::poly::lanes::l(|k| a.d[0][4][k]),
+            ],
+        )
+    }
     /// `P(x) / D(x)^3`.
     #[inline(always)]
     pub fn t_at(p: &[f64; 13], d: &[f64; 4], x: f64) -> f64 {
@@ -5465,6 +6810,14 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
         sa37::sa_witness(&sa37::sa_atoms(c, tau), w)
     }
     #[inline]
+    fn sa_witness4(
+        c: &sa37::SaCoeffs,
+        tau: crate::poly::lanes::L,
+        w: &[f64; 6],
+    ) -> crate::kernel::WitnessPolys4 {
+        sa37::sa_witness4(&sa37::sa_atoms4(c, tau), w)
+    }
+    #[inline]
     fn sa_thrust(p: &[f64; 6], d: &[f64; 2], x: f64) -> f64 {
         sa37::t_at(p, d, x)
     }
@@ -5572,6 +6925,14 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
         w: &[f64; 6],
     ) -> ([[f64; 9]; 4], [f64; 7], [f64; 3]) {
         sa59::sa_witness(&sa59::sa_atoms(c, tau), w)
+    }
+    #[inline]
+    fn sa_witness4(
+        c: &sa59::SaCoeffs,
+        tau: crate::poly::lanes::L,
+        w: &[f64; 6],
+    ) -> crate::kernel::WitnessPolys4 {
+        sa59::sa_witness4(&sa59::sa_atoms4(c, tau), w)
     }
     #[inline]
     fn sa_thrust(p: &[f64; 13], d: &[f64; 4], x: f64) -> f64 {

@@ -128,6 +128,14 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
                 #sa::sa_witness(&#sa::sa_atoms(c, tau), w)
             }
             #[inline]
+            fn sa_witness4(
+                c: &#sa::SaCoeffs,
+                tau: crate::poly::lanes::L,
+                w: &[f64; 6],
+            ) -> crate::kernel::WitnessPolys4 {
+                #sa::sa_witness4(&#sa::sa_atoms4(c, tau), w)
+            }
+            #[inline]
             fn sa_thrust(p: &[f64; #np], d: &[f64; #nd], x: f64) -> f64 {
                 #sa::t_at(p, d, x)
             }

@@ -25,6 +25,13 @@ pub const NW: usize = 9;
 pub const ND3: usize = 7;
 /// Coefficients in `s` of `D(tau, s)` under (5) (degree 2).
 pub const ND1: usize = 3;
+/// `P_i`, `D^3` and `D` in `s` at four `tau` at once, one per lane
+/// ([`DegreePair::sa_witness4`]).
+pub(crate) type WitnessPolys4 = (
+    [[crate::poly::lanes::L; NW]; 4],
+    [crate::poly::lanes::L; ND3],
+    [crate::poly::lanes::L; ND1],
+);
 
 /// A rotor's thrust coefficients `c[i][j][p]` of `tau^j s^p` (23) under (28).
 pub type ThrustCoeffs<K> = [<K as DegreePair>::ThrustS; 4];
@@ -154,6 +161,8 @@ pub trait DegreePair {
         tau: f64,
         w: &[f64; 6],
     ) -> ([[f64; NW]; 4], [f64; ND3], [f64; ND1]);
+    /// [`DegreePair::sa_witness`] at four `tau` at once, one per lane: lane by lane its bits.
+    fn sa_witness4(c: &Self::SaCoeffs, tau: crate::poly::lanes::L, w: &[f64; 6]) -> WitnessPolys4;
     /// `T_i = P_i(x) / D(x)^3`.
     fn sa_thrust(p: &Self::SaP, d: &Self::SaD, x: f64) -> f64;
     /// Extrema over `tau` in `[0, 1]` of `P_i / D^3` (requires `D > 0` there).

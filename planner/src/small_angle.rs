@@ -688,6 +688,34 @@ fn witness_polys<K: DegreePair>(p: &Prepared<K>, tau: f64) -> WitnessPolys {
     K::sa_witness(&p.c, tau, &p.w)
 }
 
+/// The start's witness polynomials at its grid points ([`start_tau`]): the first four in
+/// lanes where the target has them ([`DegreePair::sa_witness4`], lane by lane the bits of
+/// [`witness_polys`]). Inlined: where there are no lanes, the start's frame is as before.
+#[inline(always)]
+fn start_grid<K: DegreePair>(p: &Prepared<K>, grid: &mut [WitnessPolys; START_GRID]) {
+    let mut from = 0;
+    if crate::poly::lanes::SIMD {
+        let (pw, d3, d1) = K::sa_witness4(&p.c, crate::poly::lanes::l(start_tau), &p.w);
+        for (g, (gp, gd3, gd1)) in grid.iter_mut().take(4).enumerate() {
+            for (q, lanes) in gp.iter_mut().zip(pw.iter()) {
+                for (v, l) in q.iter_mut().zip(lanes.iter()) {
+                    *v = l[g];
+                }
+            }
+            for (v, l) in gd3.iter_mut().zip(d3.iter()) {
+                *v = l[g];
+            }
+            for (v, l) in gd1.iter_mut().zip(d1.iter()) {
+                *v = l[g];
+            }
+        }
+        from = 4;
+    }
+    for (g, polys) in grid.iter_mut().enumerate().skip(from) {
+        *polys = witness_polys(p, start_tau(g));
+    }
+}
+
 /// Start of the sweep: `(s_0, inf)` certified infeasible, the first step taken by
 /// the start's witnesses, and the thrust witnesses that still fail there.
 ///
@@ -707,9 +735,7 @@ fn witness_polys<K: DegreePair>(p: &Prepared<K>, tau: f64) -> WitnessPolys {
 fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     let bounds = (p.d_min, p.lower, &p.upper);
     let mut grid = [([[0.0; NW]; 4], [0.0; ND3], [0.0; ND1]); START_GRID];
-    for (g, polys) in grid.iter_mut().enumerate() {
-        *polys = witness_polys(p, start_tau(g));
-    }
+    start_grid(p, &mut grid);
     // Per candidate the grid point with the smallest root bound.
     let mut best = [(f64::INFINITY, 0usize); 9];
     for (g, polys) in grid.iter().enumerate() {
@@ -1295,6 +1321,43 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The witness polynomials in lanes (`sa_witness4`) are, lane by lane, the bits of
+    /// `sa_witness` at each lane's `tau`, for both degree pairs and varied missions.
+    #[test]
+    fn witness_polys_in_lanes_are_the_scalar_ones_bit_for_bit() {
+        fn check<K: DegreePair>(d: Degrees) {
+            let mut rng = crate::poly::test_util::Lcg(7);
+            for _ in 0..200 {
+                let mut m = Mission::table_i(d);
+                m.model = Model::SmallAngle;
+                m.goal.x[0] = 60.0 * rng.next() - 30.0;
+                m.goal.y[0] = 60.0 * rng.next() - 30.0;
+                m.goal.z[0] = 10.0 * rng.next() - 5.0;
+                m.goal.yaw[0] = 2.0 * rng.next() - 1.0;
+                m.start.x[1] = 4.0 * rng.next() - 2.0;
+                m.start.z[1] = rng.next() - 0.5;
+                let p = prepare_checked::<K>(&m);
+                let tau = crate::poly::lanes::l(|_| rng.next());
+                let (pw, d3, d1) = K::sa_witness4(&p.c, tau, &p.w);
+                for (g, &t) in tau.iter().enumerate() {
+                    let (qw, q3, q1) = K::sa_witness(&p.c, t, &p.w);
+                    let bits =
+                        |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<std::vec::Vec<_>>();
+                    for i in 0..4 {
+                        let lane: std::vec::Vec<f64> = pw[i].iter().map(|l| l[g]).collect();
+                        assert_eq!(bits(&lane), bits(&qw[i]), "rotor {i} at tau {t}");
+                    }
+                    let lane3: std::vec::Vec<f64> = d3.iter().map(|l| l[g]).collect();
+                    let lane1: std::vec::Vec<f64> = d1.iter().map(|l| l[g]).collect();
+                    assert_eq!(bits(&lane3), bits(&q3));
+                    assert_eq!(bits(&lane1), bits(&q1));
+                }
+            }
+        }
+        check::<D59>(Degrees::D5_9);
+        check::<crate::kernel::D37>(Degrees::D3_7);
     }
 
     /// The expansion about the goal (reversed move) agrees with the one about the start.

@@ -2,7 +2,7 @@
 //! `sa_pieces`, `sa_atoms`), `P_i` and `N_i` in tau at one `s` (`sa_at`), the witness
 //! polynomials in `s` at one tau (`sa_witness`) and the extrema (`t_at`, `sa_extrema`).
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use codegen::{q, Graph, NodeId, Poly, Var};
 use proc_macro2::TokenStream;
@@ -77,16 +77,21 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
     // sa_atoms: at one tau, the r-th tau-derivative of every Laurent slot, as far as P_i
     // needs them (D, X, Y up to r = 2, Psi r = 0). D and Psi carry s^0..s^2 only.
     let mut atom_vals = Vec::new();
+    // The same in lanes, at four tau at once (`sa_atoms4`).
+    let mut atom_vals4 = Vec::new();
     for (k, name) in names.iter().enumerate() {
         let field = format_ident!("{}", name);
         let rmax = if k == 3 { 1 } else { 3 };
         let mut rs = Vec::new();
+        let mut rs4 = Vec::new();
         for r in 0..rmax {
             let mut slots = Vec::new();
+            let mut slots4 = Vec::new();
             for slot in 0..NSP {
                 let sl = lit(slot);
                 if (k == 0 || k == 3) && slot < 2 {
                     slots.push(quote! { 0.0 });
+                    slots4.push(quote! { [0.0; 4] });
                     continue;
                 }
                 // sum_j j!/(j-r)! c[j][slot] tau^(j-r), Horner.
@@ -105,11 +110,15 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
                         Some(a) => quote! { (#a) * tau + #coef },
                     });
                 }
-                slots.push(acc.unwrap_or_else(|| quote! { 0.0 }));
+                let acc = acc.unwrap_or_else(|| quote! { 0.0 });
+                slots4.push(crate::emit::lanes_of(&acc, &["tau"], &[], &HashSet::new()));
+                slots.push(acc);
             }
             rs.push(quote! { [#(#slots),*] });
+            rs4.push(quote! { [#(#slots4),*] });
         }
         atom_vals.push(quote! { #field: [#(#rs),*] });
+        atom_vals4.push(quote! { #field: [#(#rs4),*] });
     }
     quote! {
         /// The prepared pieces of (5): `c.<piece>[j][p + 2]` multiplies `tau^j s^p` in
@@ -153,6 +162,22 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
         /// The pieces' tau-derivatives at one `tau`, per power of `s`.
         pub fn sa_atoms(c: &SaCoeffs, tau: f64) -> SaAtoms {
             SaAtoms { #(#atom_vals),* }
+        }
+        /// [`SaAtoms`] at four `tau` at once, one per lane.
+        #[derive(Clone, Copy, Debug)]
+        pub struct SaAtoms4 {
+            /// `D^(r)`, r = 0..=2.
+            pub d: [[crate::poly::lanes::L; 5]; 3],
+            /// `X^(r)`, r = 0..=2.
+            pub x: [[crate::poly::lanes::L; 5]; 3],
+            /// `Y^(r)`, r = 0..=2.
+            pub y: [[crate::poly::lanes::L; 5]; 3],
+            /// `Psi`.
+            pub psi: [[crate::poly::lanes::L; 5]; 1],
+        }
+        /// [`sa_atoms`] at four `tau` at once: lane by lane its bits.
+        pub fn sa_atoms4(c: &SaCoeffs, tau: crate::poly::lanes::L) -> SaAtoms4 {
+            SaAtoms4 { #(#atom_vals4),* }
         }
     }
 }
@@ -366,12 +391,34 @@ pub(crate) fn emit_sa_witness(t2: &Atoms) -> TokenStream {
     let d3e = &exprs[4 * nw..4 * nw + 7];
     let d1e = &exprs[4 * nw + 7..];
     let nwl = lit(nw);
+    // The same in lanes (`sa_witness4`).
+    let (stmts4, scalars) = crate::emit::lanes_of_lets(&stmts, &[], &["a"]);
+    let exprs4: Vec<TokenStream> = exprs
+        .iter()
+        .map(|e| crate::emit::lanes_of(e, &[], &["a"], &scalars))
+        .collect();
+    let pe4 = array_literal(&exprs4[..4 * nw], &[4, nw]);
+    let d3e4 = &exprs4[4 * nw..4 * nw + 7];
+    let d1e4 = &exprs4[4 * nw + 7..];
     quote! {
         /// At one `tau`: `P_i(tau, s)` (9 coefficients in `s`, lowest first), `D(tau, s)^3`
         /// (7) and `D(tau, s)` (3), from the pieces' tau-derivatives there (`sa_atoms`).
         pub fn sa_witness(a: &SaAtoms, w: &[f64; 6]) -> ([[f64; #nwl]; 4], [f64; 7], [f64; 3]) {
             #(#stmts)*
             (#pe, [#(#d3e),*], [#(#d1e),*])
+        }
+        /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
+        #[allow(clippy::type_complexity)]
+        pub fn sa_witness4(
+            a: &SaAtoms4,
+            w: &[f64; 6],
+        ) -> (
+            [[crate::poly::lanes::L; #nwl]; 4],
+            [crate::poly::lanes::L; 7],
+            [crate::poly::lanes::L; 3],
+        ) {
+            #(#stmts4)*
+            (#pe4, [#(#d3e4),*], [#(#d1e4),*])
         }
     }
 }
