@@ -407,6 +407,7 @@ pub mod d37 {
         ]
     }
     /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
+    #[inline]
     pub fn thrust_at(c: &[[[f64; 5]; 4]; 4], s: f64) -> [[f64; 4]; 4] {
         [
             thrust_at_rotor(&c[0], 0, s),
@@ -1376,6 +1377,7 @@ pub mod d59 {
         ]
     }
     /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
+    #[inline]
     pub fn thrust_at(c: &[[[f64; 5]; 6]; 4], s: f64) -> [[f64; 6]; 4] {
         [
             thrust_at_rotor(&c[0], 0, s),

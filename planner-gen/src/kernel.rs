@@ -117,6 +117,7 @@ fn emit_thrust_at(pair: Pair, c: &[Vec<[Poly; 5]>]) -> TokenStream {
             #body
         }
         /// The four rotors' thrust coefficients in `tau` at `s` ([`thrust_at_rotor`] of each).
+        #[inline]
         pub fn thrust_at(c: &[[[f64; 5]; #nt]; 4], s: f64) -> [[f64; #nt]; 4] {
             [
                 thrust_at_rotor(&c[0], 0, s),
