@@ -78,7 +78,7 @@ fn quadratic_real_parts(b2: L, b1: L, b0: L) -> [L; 2] {
 }
 
 /// `cubic_largest_root` of `roots` in lanes: the largest real root of the monic cubic
-/// `m^3 + a m^2 + b m + c`, trigonometric or Cardano form, two Newton steps.
+/// `m^3 + a m^2 + b m + c`, trigonometric or Cardano form, one Newton step.
 #[inline(always)]
 fn cubic_largest_root(a: L, b: L, c: L) -> L {
     let a3 = l(|k| a[k] / 3.0);
@@ -129,7 +129,7 @@ fn cubic_largest_root(a: L, b: L, c: L) -> L {
         }
     });
     let m = l(|k| w[k] - a3[k]);
-    newton_cubic(a, b, c, newton_cubic(a, b, c, m))
+    newton_cubic(a, b, c, m)
 }
 
 /// `newton_cubic` of `roots` in lanes: one guarded Newton step on `m^3 + a m^2 + b m + c`.

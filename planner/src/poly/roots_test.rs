@@ -171,3 +171,39 @@ fn extrema_of_a_quintic_against_a_dense_scan() {
         assert!((eval(&p, e.at_max) - e.max).abs() < 1e-15);
     }
 }
+
+#[test]
+fn roots_with_close_neighbours_to_the_rounding_of_their_conditioning() {
+    // A root `gap` from its nearest neighbour is found to about eps / gap: the candidate's
+    // distance times that gap, over 60 000 quartics with a pair 1e-6 to 0.1 apart.
+    let mut r = Lcg(99);
+    let mut errs: Vec<f64> = Vec::new();
+    for case in 0..60_000 {
+        let gap = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6][case % 6];
+        let x0 = r.next();
+        let rs = [
+            x0,
+            x0 + gap * (0.5 + r.next()),
+            r.next() * 1.4 - 0.2,
+            r.next() * 1.4 - 0.2,
+        ];
+        let c = from_roots((r.next() - 0.5) * 1e3, &rs);
+        let cand = unit_roots_quartic(&[c[0], c[1], c[2], c[3], c[4]]);
+        for &x in rs.iter().filter(|x| (0.0..=1.0).contains(*x)) {
+            let near = rs
+                .iter()
+                .filter(|&&y| y != x)
+                .map(|y| (y - x).abs())
+                .fold(f64::INFINITY, f64::min);
+            errs.push(nearest(&cand, x) * near);
+        }
+    }
+    errs.sort_by(f64::total_cmp);
+    let n = errs.len();
+    let (p999, max) = (errs[n * 999 / 1000], errs[n - 1]);
+    eprintln!(
+        "{n} roots: median {:e}, 99.9th percentile {p999:e}, max {max:e}",
+        errs[n / 2]
+    );
+    assert!(p999 < 2e-12 && max < 1e-9, "{p999:e} {max:e}");
+}
