@@ -137,18 +137,20 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
         /// The pieces' coefficients in tau at one `s` (the runtime's type).
         pub type SaPieces = crate::kernel::SaPieces<crate::kernel::#ty>;
         /// The pieces' tau-derivatives `r` at one tau, per Laurent slot of `s`:
-        /// `a.<piece>[r][p + 2]`.
+        /// `a.<piece>[r][p + 2]` (`T`: `f64`, or four tau at once in lanes, [`SaAtoms4`]).
         #[derive(Clone, Copy, Debug)]
-        pub struct SaAtoms {
+        pub struct SaAtoms<T = f64> {
             /// `D^(r)`, r = 0..=2.
-            pub d: [[f64; 5]; 3],
+            pub d: [[T; 5]; 3],
             /// `X^(r)`, r = 0..=2.
-            pub x: [[f64; 5]; 3],
+            pub x: [[T; 5]; 3],
             /// `Y^(r)`, r = 0..=2.
-            pub y: [[f64; 5]; 3],
+            pub y: [[T; 5]; 3],
             /// `Psi`.
-            pub psi: [[f64; 5]; 1],
+            pub psi: [[T; 5]; 1],
         }
+        /// [`SaAtoms`] at four `tau` at once, one per lane.
+        pub type SaAtoms4 = SaAtoms<crate::poly::lanes::L>;
         /// The prepared pieces from the boundary values and `w = [.., g, 1/g]`.
         pub fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> SaCoeffs {
             #(#stmts)*
@@ -163,21 +165,9 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
         pub fn sa_atoms(c: &SaCoeffs, tau: f64) -> SaAtoms {
             SaAtoms { #(#atom_vals),* }
         }
-        /// [`SaAtoms`] at four `tau` at once, one per lane.
-        #[derive(Clone, Copy, Debug)]
-        pub struct SaAtoms4 {
-            /// `D^(r)`, r = 0..=2.
-            pub d: [[crate::poly::lanes::L; 5]; 3],
-            /// `X^(r)`, r = 0..=2.
-            pub x: [[crate::poly::lanes::L; 5]; 3],
-            /// `Y^(r)`, r = 0..=2.
-            pub y: [[crate::poly::lanes::L; 5]; 3],
-            /// `Psi`.
-            pub psi: [[crate::poly::lanes::L; 5]; 1],
-        }
         /// [`sa_atoms`] at four `tau` at once: lane by lane its bits.
         pub fn sa_atoms4(c: &SaCoeffs, tau: crate::poly::lanes::L) -> SaAtoms4 {
-            SaAtoms4 { #(#atom_vals4),* }
+            SaAtoms { #(#atom_vals4),* }
         }
     }
 }
