@@ -774,17 +774,23 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     // Each carried witness's candidate and grid point.
     let mut at = [(0usize, 0usize); 8];
     let mut n = 0;
-    // `D^3` at s0 per grid point.
-    let mut d3s = [0.0; START_GRID];
-    for (d3, polys) in d3s.iter_mut().zip(grid.iter()) {
+    // `P_i` and `D^3` at s0 per grid point: a candidate's witness there is
+    // `sign (P_i - b D^3)` of them ([`thrust_witness`], evaluated once per rotor, not per
+    // candidate).
+    let mut at_s0 = [([0.0; 4], 0.0); START_GRID];
+    for ((pi, d3), polys) in at_s0.iter_mut().zip(grid.iter()) {
+        *pi = core::array::from_fn(|i| horner_s(&polys.0[i], s0));
         *d3 = horner_s7(&polys.1, s0);
     }
     for k in 1..9 {
         let mut top = (0.0, 0usize);
-        for (g, (polys, &d3)) in grid.iter().zip(d3s.iter()).enumerate() {
-            let q = horner_s(&start_candidate(bounds, polys, k), s0);
-            if d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
-                top = (q / d3, g);
+        // (No upper bound: no witness, as `start_candidate`'s zeros.)
+        if let Some((i, sign, bound)) = thrust_candidate(bounds, k) {
+            for (g, (pi, d3)) in at_s0.iter().enumerate() {
+                let q = sign * (pi[i] - bound * d3);
+                if *d3 > 0.0 && q > 0.0 && q > top.0 * d3 {
+                    top = (q / d3, g);
+                }
             }
         }
         // (`get_mut`: n < 8 holds, as n <= k - 1; no panic path.)
@@ -873,16 +879,31 @@ fn refine<K: DegreePair>(a: &At<K>, w: &Witness) -> (f64, f64) {
 /// bound, `2 + 2 i` its upper bound (zero where it is left out).
 #[inline(always)]
 fn start_candidate(
-    (d_min, lower, upper): (f64, f64, &[f64; 4]),
+    bounds: (f64, f64, &[f64; 4]),
     (pw, d3, d1): &WitnessPolys,
     k: usize,
 ) -> [f64; NW] {
-    let i = (k.saturating_sub(1) / 2) & 3;
-    match k {
-        0 => d_witness(d1, d_min),
-        k if k % 2 == 1 => thrust_witness(&pw[i], d3, lower + TIGHTEN, -1.0),
-        _ if upper[i].is_finite() => thrust_witness(&pw[i], d3, upper[i] - TIGHTEN, 1.0),
+    match (k, thrust_candidate(bounds, k)) {
+        (0, _) => d_witness(d1, bounds.0),
+        (_, Some((i, sign, bound))) => thrust_witness(&pw[i], d3, bound, sign),
         _ => [0.0; NW],
+    }
+}
+
+/// Thrust candidate `k` (1..=8, as in [`start_candidate`]): its rotor, the witness's sign and
+/// the tightened bound; `None` for an upper bound that is left out (not finite).
+#[inline(always)]
+fn thrust_candidate(
+    (_, lower, upper): (f64, f64, &[f64; 4]),
+    k: usize,
+) -> Option<(usize, f64, f64)> {
+    let i = (k.saturating_sub(1) / 2) & 3;
+    if k % 2 == 1 {
+        Some((i, -1.0, lower + TIGHTEN))
+    } else if upper[i].is_finite() {
+        Some((i, 1.0, upper[i] - TIGHTEN))
+    } else {
+        None
     }
 }
 
