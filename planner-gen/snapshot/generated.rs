@@ -4053,15 +4053,7 @@ pub mod sa37 {
         )
     }
     /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
-    #[allow(clippy::type_complexity)]
-    pub fn sa_witness4(
-        a: &SaAtoms4,
-        w: &[f64; 6],
-    ) -> (
-        [[crate::poly::lanes::L; 9]; 4],
-        [crate::poly::lanes::L; 7],
-        [crate::poly::lanes::L; 3],
-    ) {
+    pub fn sa_witness4(a: &SaAtoms4, w: &[f64; 6]) -> crate::kernel::WitnessPolys4 {
         let t0: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
             a.d[0][2][k] * a.d[0][2][k]
         });
@@ -5925,15 +5917,7 @@ pub mod sa59 {
         )
     }
     /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
-    #[allow(clippy::type_complexity)]
-    pub fn sa_witness4(
-        a: &SaAtoms4,
-        w: &[f64; 6],
-    ) -> (
-        [[crate::poly::lanes::L; 9]; 4],
-        [crate::poly::lanes::L; 7],
-        [crate::poly::lanes::L; 3],
-    ) {
+    pub fn sa_witness4(a: &SaAtoms4, w: &[f64; 6]) -> crate::kernel::WitnessPolys4 {
         let t0: crate::poly::lanes::L = crate::poly::lanes::l(|k| {
             a.d[0][2][k] * a.d[0][2][k]
         });

@@ -198,3 +198,47 @@ fn lanes_of_expr(
     }
     lanes.then(|| out.into_iter().collect())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(t: &TokenStream) -> String {
+        t.to_string().replace(' ', "")
+    }
+
+    /// Lane values are indexed by `k` (bound names, listed names, whole places of a listed
+    /// base), scalars are not, and a `let` of scalars stays scalar for the lets after it.
+    #[test]
+    fn lanes_index_lane_values_only() {
+        let stmts = [
+            quote! { let t0: f64 = a.d[0][2] * a.d[0][3]; },
+            quote! { let t1: f64 = 0.5f64 * w[1]; },
+            quote! { let t2: f64 = (t0 + c.x[1]) * t1 - tau; },
+        ];
+        let (lanes, scalars) = lanes_of_lets(&stmts, &["tau"], &["a"]);
+        assert_eq!(
+            text(&lanes[0]),
+            "lett0:crate::poly::lanes::L=crate::poly::lanes::l(|k|a.d[0][2][k]*a.d[0][3][k]);"
+        );
+        assert_eq!(text(&lanes[1]), text(&stmts[1]));
+        assert_eq!(
+            text(&lanes[2]),
+            "lett2:crate::poly::lanes::L=crate::poly::lanes::l(|k|(t0[k]+c.x[1])*t1-tau[k]);"
+        );
+        assert!(scalars.contains("t1") && !scalars.contains("t0"));
+        assert_eq!(
+            text(&lanes_of(
+                &quote! { t1 + 1.0f64 },
+                &["tau"],
+                &["a"],
+                &scalars
+            )),
+            "[t1+1.0f64;4]"
+        );
+        assert_eq!(
+            text(&lanes_of(&quote! { t2 }, &["tau"], &["a"], &scalars)),
+            "crate::poly::lanes::l(|k|t2[k])"
+        );
+    }
+}

@@ -90,8 +90,9 @@ pub(crate) fn emit_pieces(sy: &Syms, pair: Pair, shape: Shape) -> TokenStream {
             for slot in 0..NSP {
                 let sl = lit(slot);
                 if (k == 0 || k == 3) && slot < 2 {
-                    slots.push(quote! { 0.0 });
-                    slots4.push(quote! { [0.0; 4] });
+                    let zero = quote! { 0.0 };
+                    slots4.push(crate::emit::lanes_of(&zero, &["tau"], &[], &HashSet::new()));
+                    slots.push(zero);
                     continue;
                 }
                 // sum_j j!/(j-r)! c[j][slot] tau^(j-r), Horner.
@@ -398,15 +399,7 @@ pub(crate) fn emit_sa_witness(t2: &Atoms) -> TokenStream {
             (#pe, [#(#d3e),*], [#(#d1e),*])
         }
         /// [`sa_witness`] at four `tau` at once (from [`sa_atoms4`]): lane by lane its bits.
-        #[allow(clippy::type_complexity)]
-        pub fn sa_witness4(
-            a: &SaAtoms4,
-            w: &[f64; 6],
-        ) -> (
-            [[crate::poly::lanes::L; #nwl]; 4],
-            [crate::poly::lanes::L; 7],
-            [crate::poly::lanes::L; 3],
-        ) {
+        pub fn sa_witness4(a: &SaAtoms4, w: &[f64; 6]) -> crate::kernel::WitnessPolys4 {
             #(#stmts4)*
             (#pe4, [#(#d3e4),*], [#(#d1e4),*])
         }
