@@ -65,16 +65,32 @@ pub fn to_bernstein<const N1: usize>(a: &[f64; N1], table: &[[f64; N1]; N1]) -> 
     b
 }
 
-/// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive.
+/// Bit `k` set where `b[k] > 0`, and whether some `b[k] == 0` (the generated degrees have at
+/// most 32 coefficients).
 #[inline(always)]
-fn variations<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
-    // No zero (the usual case): neighbours compared, without branches.
-    if !b.iter().any(|&x| x == 0.0) {
-        let mut v = 0u32;
-        for w in b.windows(2) {
-            v += u32::from((w[1] > 0.0) != (w[0] > 0.0));
-        }
-        return (v, b.first().is_some_and(|&x| x > 0.0));
+fn sign_masks<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
+    const { assert!(N1 >= 1 && N1 <= 32) };
+    let mut pos = 0u32;
+    for (k, &x) in b.iter().enumerate() {
+        pos |= u32::from(x > 0.0) << k;
+    }
+    (pos, b.iter().any(|&x| x == 0.0))
+}
+
+/// Bit `k` set where `b[k]` and `b[k + 1]` differ in sign, from [`sign_masks`]'s `pos` of a
+/// `b` without zeros.
+#[inline(always)]
+fn changes<const N1: usize>(pos: u32) -> u32 {
+    (pos ^ (pos >> 1)) & ((1u32 << (N1 - 1)) - 1)
+}
+
+/// Sign variations of `b` (zeros skipped) and whether the first nonzero is positive, given
+/// its [`sign_masks`].
+#[inline(always)]
+fn variations<const N1: usize>(b: &[f64; N1], (pos, zero): (u32, bool)) -> (u32, bool) {
+    // No zero (the usual case): neighbours compared in the mask.
+    if !zero {
+        return (changes::<N1>(pos).count_ones(), pos & 1 != 0);
     }
     let mut v = 0u32;
     let mut last = 0.0f64;
@@ -108,21 +124,19 @@ fn fd<const N1: usize>(a: &[f64; N1], x: f64) -> (f64, f64) {
 
 /// Where the control polygon of `b` crosses zero (its last sign change, zeros skipped), in
 /// units of the coefficients' index (`n / 2` if it does not): Newton's start in [`solve`],
-/// usually close to the root.
+/// usually close to the root. `masks` are `b`'s [`sign_masks`].
 #[inline(always)]
-fn crossing<const N1: usize>(b: &[f64; N1]) -> f64 {
+fn crossing<const N1: usize>(b: &[f64; N1], (pos, zero): (u32, bool)) -> f64 {
     let mut t = 0.5 * N1.saturating_sub(1) as f64;
-    if !b.iter().any(|&x| x == 0.0) {
-        // No zero (the usual case): the last neighbours of opposite signs, without branches
+    if !zero {
+        // No zero (the usual case): the last neighbours of opposite signs, from the masks
         // (`t` as below, with `k - last_i = 1`).
-        let mut last = None;
-        for k in 1..N1 {
-            if (b[k] > 0.0) != (b[k - 1] > 0.0) {
-                last = Some((k - 1, b[k - 1], b[k]));
+        let c = changes::<N1>(pos);
+        if c != 0 {
+            let k = (31 - c.leading_zeros()) as usize;
+            if let (Some(&lb), Some(&c)) = (b.get(k), b.get(k + 1)) {
+                t = k as f64 + lb / (lb - c);
             }
-        }
-        if let Some((k, lb, c)) = last {
-            t = k as f64 + lb / (lb - c);
         }
         return t;
     }
@@ -224,12 +238,13 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
         };
         let (lo, hi, at_depth) = (c.lo, c.hi, c.level);
         len -= 1;
-        let (v, pos) = variations(&c.b);
+        let masks = sign_masks(&c.b);
+        let (v, pos) = variations(&c.b, masks);
         if v == 0 {
             continue;
         }
         if v == 1 || at_depth == DEPTH {
-            out.push(solve(a, crossing(&c.b), lo, hi, pos));
+            out.push(solve(a, crossing(&c.b, masks), lo, hi, pos));
             if v > 1 && hi > out.unresolved_hi {
                 out.unresolved_hi = hi;
             }
@@ -269,6 +284,33 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
 mod tests {
     use crate::generated::bern8;
     use crate::poly::test_util::{from_roots, ref_roots, Lcg};
+
+    /// The sign masks' variations and crossing are those of the general loops (which skip
+    /// zeros, and hold for any coefficients), on coefficients of random signs and sizes.
+    #[test]
+    fn masks_count_as_the_general_loops() {
+        use super::{crossing, sign_masks, variations};
+        let mut rng = Lcg(7);
+        for _ in 0..20_000 {
+            let mut b = [0.0f64; 15];
+            for x in b.iter_mut() {
+                *x = (rng.next() - 0.5) * 10f64.powi((8.0 * rng.next()) as i32 - 4);
+            }
+            let (pos, zero) = sign_masks(&b);
+            assert!(!zero);
+            let general = (pos, true);
+            assert_eq!(
+                variations(&b, (pos, zero)),
+                variations(&b, general),
+                "{b:?}"
+            );
+            assert_eq!(
+                crossing(&b, (pos, zero)).to_bits(),
+                crossing(&b, general).to_bits(),
+                "{b:?}"
+            );
+        }
+    }
 
     /// Every root in [0, 1] of random octics with separated simple roots is found, each as
     /// close to the bisection reference (to the last ulp, on the same Horner evaluation) as
