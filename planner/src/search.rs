@@ -9,9 +9,11 @@
 //!    the current `s`; each that still fails certifies the stretch from `s` to the nearest
 //!    root of its witness polynomial infeasible, and the walk moves to the farthest such root
 //!    of all (the nearest when none is certified beyond).
-//! 2. Only a step that no carried witness refutes pays for the family's exact check (the
-//!    closed-form extrema of every constraint): no violation is the only way to declare `s`
-//!    feasible; otherwise the violated extrema are the next witnesses.
+//! 2. Where none does, the family's probes (cheap witnesses at `s`: under (5), the most
+//!    violated points of a grid) are refined and stepped the same way.
+//! 3. Only a step that neither refutes pays for the family's exact check (the closed-form
+//!    extrema of every constraint): no violation is the only way to declare `s` feasible;
+//!    otherwise the violated extrema are the next witnesses.
 //!
 //! A witness polynomial touches the envelope of its constraint at `s` (envelope theorem), so
 //! the steps converge quadratically once close. The families aim at bounds tightened by
@@ -106,6 +108,14 @@ pub(crate) trait Constraints {
     /// already goes to `reach` (another witness's step, or `s`): a step that would stop
     /// short of it may be answered [`Step::Short`] without locating it.
     fn step(&self, at: &mut Self::At, w: &Self::Witness, s: f64, end: f64, reach: f64) -> Step;
+    /// Cheap witnesses at `s` for a walk step that no carried witness refutes (under (5): the
+    /// most violated points of a grid), pushed to `out` (empty on entry); `true` if any. They
+    /// refute `s` as carried ones do (refined, then stepped); only a step none of them
+    /// certifies pays for the exact check.
+    #[inline]
+    fn probe(&self, _at: &mut Self::At, _s: f64, _out: &mut Carry<Self::Witness>) -> bool {
+        false
+    }
     /// The exact check at `s`: `true` if every constraint holds (against the true bounds);
     /// otherwise the violated constraints' witnesses are pushed to `out` (empty on entry).
     fn check(&self, at: &mut Self::At, s: f64, out: &mut Carry<Self::Witness>) -> bool;
@@ -200,47 +210,24 @@ pub(crate) fn walk<C: Constraints>(
             return Walk::Empty;
         }
         let mut next = s;
-        // What a step certifies: `None` nothing feasible to the end; else whether its
-        // witness is carried, `next` moved to its root if that goes further.
-        let certified = |next: &mut f64, step: Step| match step {
-            Step::To(r) => {
-                if (down && r < *next) || (!down && r > *next) {
-                    *next = r;
-                }
-                Some(true)
-            }
-            Step::Short => Some(true),
-            Step::Stay => Some(false),
-            Step::Never => None,
-        };
+        let certified = |next: &mut f64, step: Step| certified(down, next, step);
         c.at_in(at, s);
         if let Some(step) = c.singular(at, s, end) {
             if certified(&mut next, step).is_none() {
                 return Walk::Empty;
             }
         } else {
-            // The carried witnesses that still refute s, compacted in place.
-            // (Bounds LLVM can prove: k < MAX_W, kept <= k; no panic path.)
-            let mut kept = 0;
-            for k in 0..MAX_W {
-                if k >= carry.n {
-                    break;
-                }
-                if let Some(w) = c.refine(at, &carry.w[k]) {
-                    let step = c.step(at, &w, s, end, next);
-                    match certified(&mut next, step) {
-                        None => return Walk::Empty,
-                        Some(true) => {
-                            if let Some(slot) = carry.w.get_mut(kept) {
-                                *slot = w;
-                            }
-                            kept += 1;
-                        }
-                        Some(false) => {}
-                    }
-                }
+            // The carried witnesses that still refute s, compacted in place; where none does,
+            // the family's probes, likewise.
+            let Some(mut kept) = refute(c, at, &mut carry, (s, end, down), &mut next) else {
+                return Walk::Empty;
+            };
+            if kept == 0 && c.probe(at, s, &mut carry) {
+                let Some(k) = refute(c, at, &mut carry, (s, end, down), &mut next) else {
+                    return Walk::Empty;
+                };
+                kept = k;
             }
-            carry.n = kept;
             #[cfg(feature = "trace")]
             if kept > 0 {
                 extern crate std;
@@ -296,6 +283,54 @@ pub(crate) fn walk<C: Constraints>(
         s = next;
     }
     Walk::Budget(s)
+}
+
+/// What a step certifies: `None` nothing feasible to the end; else whether its witness is
+/// carried, `next` moved to its root if that goes further (`down`: the walk's direction).
+#[inline(always)]
+fn certified(down: bool, next: &mut f64, step: Step) -> Option<bool> {
+    match step {
+        Step::To(r) => {
+            if (down && r < *next) || (!down && r > *next) {
+                *next = r;
+            }
+            Some(true)
+        }
+        Step::Short => Some(true),
+        Step::Stay => Some(false),
+        Step::Never => None,
+    }
+}
+
+/// The witnesses of `carry` that still refute `s` (refined there), compacted in place, each
+/// step certified moving `next` ([`certified`]; the walk at `s` towards `end`, `down` its
+/// direction); `None` if one certifies that nothing is feasible to `end`.
+#[inline(always)]
+fn refute<C: Constraints>(
+    c: &C,
+    at: &mut C::At,
+    carry: &mut Carry<C::Witness>,
+    (s, end, down): (f64, f64, bool),
+    next: &mut f64,
+) -> Option<usize> {
+    // (Bounds LLVM can prove: k < MAX_W, kept <= k; no panic path.)
+    let mut kept = 0;
+    for k in 0..MAX_W {
+        if k >= carry.n {
+            break;
+        }
+        if let Some(w) = c.refine(at, &carry.w[k]) {
+            let step = c.step(at, &w, s, end, *next);
+            if certified(down, next, step)? {
+                if let Some(slot) = carry.w.get_mut(kept) {
+                    *slot = w;
+                }
+                kept += 1;
+            }
+        }
+    }
+    carry.n = kept;
+    Some(kept)
 }
 
 /// The first uncertified step (relative) where no witness certifies one; it grows by 4 per
@@ -801,6 +836,69 @@ mod walk_tests {
             c.push(0);
             c.push(1);
             Start::At(1.0, c)
+        }
+    }
+
+    /// Infeasible above `s_star`. Its probe offers a witness (`true`) wherever `s > s_star`,
+    /// halving `s` down to `s_star` (or certifying nothing: `stays`); the exact check's
+    /// witness (`false`) steps to `s_star`.
+    struct ProbeToy {
+        s_star: f64,
+        stays: bool,
+        checks: core::cell::Cell<usize>,
+    }
+
+    impl Constraints for ProbeToy {
+        type Witness = bool;
+        type At = f64;
+        fn at(&self, s: f64) -> f64 {
+            s
+        }
+        fn refine(&self, at: &mut f64, w: &bool) -> Option<bool> {
+            (*at > self.s_star).then_some(*w)
+        }
+        fn step(&self, _at: &mut f64, w: &bool, s: f64, _end: f64, _reach: f64) -> Step {
+            match (*w, self.stays) {
+                (true, true) => Step::Stay,
+                (true, false) => Step::To(self.s_star.max(0.5 * s)),
+                (false, _) => Step::To(self.s_star),
+            }
+        }
+        fn probe(&self, _at: &mut f64, s: f64, out: &mut Carry<bool>) -> bool {
+            if s > self.s_star {
+                out.push(true);
+            }
+            s > self.s_star
+        }
+        fn check(&self, _at: &mut f64, s: f64, out: &mut Carry<bool>) -> bool {
+            self.checks.set(self.checks.get() + 1);
+            if s <= self.s_star {
+                return true;
+            }
+            out.push(false);
+            false
+        }
+        fn start(&self) -> Start<bool> {
+            Start::At(1.0, Carry::empty(false))
+        }
+    }
+
+    /// Probes that certify steps spare the exact check until the answer; probes that certify
+    /// nothing leave the step to the exact check (no uncertified stall step).
+    #[test]
+    fn probes_refute_as_carried_witnesses_and_the_exact_check_decides_the_rest() {
+        for (stays, checks) in [(false, 1), (true, 2)] {
+            let toy = ProbeToy {
+                s_star: 0.25,
+                stays,
+                checks: core::cell::Cell::new(0),
+            };
+            let found = largest(&toy, 0.01, &mut 0.0);
+            assert!(
+                matches!(found, Largest::Found(s) if s == 0.25),
+                "stays {stays}"
+            );
+            assert_eq!(toy.checks.get(), checks, "stays {stays}");
         }
     }
 

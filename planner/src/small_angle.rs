@@ -32,10 +32,13 @@
 //!
 //! As in [`crate::search`], the witnesses of one step are carried: refined at the next
 //! `s` by two guarded Newton steps on `N_i` and, while they still fail (by more than
-//! `1e-13`), they certify that step by themselves. Only a step they cannot refute pays for
-//! the exact extrema of every rotor, the only place feasibility is declared; the plan
-//! reuses them. The Table I missions take 4 (5/9) and 2 (3/7) steps and one exact-extrema
-//! evaluation.
+//! `1e-13`), they certify that step by themselves. Where they cannot, a probe does what it
+//! can first: per rotor and side the most violated point of a 4-point grid of `P_i / D^3`,
+//! refined and stepped as a carried witness (exact checks that fail, often by far: by up to
+//! 1e4 after the start, seen; on random missions the probe spares 85 % of them). Only a step
+//! neither refutes pays for the exact extrema of every rotor, the only place feasibility is
+//! declared; the plan reuses them. The Table I missions take 4 (5/9) and 2 (3/7) steps and
+//! one exact-extrema evaluation.
 //!
 //! Residual risk, as under (6): a feasible interval of `s` narrower than the rounding of one
 //! root (relative ~1e-13) could be stepped over, and, where no witness certifies a step,
@@ -407,6 +410,9 @@ fn asymptotic_root(q: &[f64; NW]) -> Option<f64> {
     let scale = asymptotic_bound(q)?;
     Some(largest_root_below(q, scale))
 }
+
+/// Points of the walk's probe grid in tau (ends included): [`Family`]'s `probe`.
+const PROBE_GRID: usize = 4;
 
 /// Points of the start's uniform grid in tau (ends included).
 const START_GRID: usize = 5;
@@ -1046,6 +1052,42 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         } else {
             Step::Stay
         }
+    }
+
+    /// Per rotor and side, the point of a uniform grid ([`PROBE_GRID`]) where `T_i = P_i /
+    /// D^3` (as the carried witnesses are refined) fails its tightened bound most: a step
+    /// that no carried witness refutes, far from the answer, is refuted so without the exact
+    /// extrema.
+    fn probe(&self, at: &mut AtS<K>, _s: f64, out: &mut Carry<Witness>) -> bool {
+        let (p, a) = (self.0, &at.a);
+        // (Violation, tau) per rotor, upper then lower.
+        let mut most = [[(0.0f64, 0.0f64); 2]; 4];
+        for g in 0..PROBE_GRID {
+            let tau = g as f64 / (PROBE_GRID - 1) as f64;
+            for (i, (m, pi)) in most.iter_mut().zip(a.p.iter()).enumerate() {
+                let t = K::sa_thrust(pi, &a.pc.d, tau);
+                let v = [t - (p.upper[i] - TIGHTEN), p.lower + TIGHTEN - t];
+                for (mk, vk) in m.iter_mut().zip(v) {
+                    if vk > mk.0 {
+                        *mk = (vk, tau);
+                    }
+                }
+            }
+        }
+        let mut any = false;
+        for (i, m) in most.iter().enumerate() {
+            for (upper, &(v, tau)) in [true, false].into_iter().zip(m.iter()) {
+                if v > REFUTE {
+                    out.push(Witness {
+                        rotor: i,
+                        upper,
+                        tau,
+                    });
+                    any = true;
+                }
+            }
+        }
+        any
     }
 
     fn check(&self, at: &mut AtS<K>, s: f64, out: &mut Carry<Witness>) -> bool {
