@@ -778,7 +778,7 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     };
     let mut carry = [none; 8];
     // Each carried witness's candidate and grid point.
-    let mut at = [(0usize, 0usize); 8];
+    let mut at = [(0usize, 0usize, 0.0f64); 8];
     let mut n = 0;
     // `P_i` and `D^3` at s0 per grid point: a candidate's witness there is
     // `sign (P_i - b D^3)` of them ([`thrust_witness`], evaluated once per rotor, not per
@@ -806,7 +806,7 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
                 upper: k % 2 == 0,
                 tau: start_tau(top.1),
             };
-            *kg = (k, top.1);
+            *kg = (k, top.1, top.0);
             n += 1;
         }
     }
@@ -815,7 +815,21 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
     // (One not positive at the step so far has its largest root at or above it: not
     // isolated. A NaN there decides nothing: isolated.)
     let mut s1 = s0;
-    for &(k, g) in at.iter().take(n) {
+    // The most violated first: its step is likely the longest, and the others' then need
+    // no isolation.
+    let mut order = [0usize; 8];
+    for (j, o) in order.iter_mut().enumerate().take(n) {
+        *o = j;
+    }
+    for a in 1..n.min(8) {
+        let mut b = a;
+        while b > 0 && at[order[b - 1] & 7].2 < at[order[b] & 7].2 {
+            order.swap(b - 1, b);
+            b -= 1;
+        }
+    }
+    for &o in order.iter().take(n) {
+        let (k, g, _) = at[o & 7];
         if let Some(polys) = grid.get(g) {
             let q = start_candidate(bounds, polys, k);
             if s1 == s0 || !(horner_s(&q, s1) <= 0.0) {
