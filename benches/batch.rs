@@ -1,11 +1,11 @@
 //! Speed beyond one mission: `random/{5-9,3-7}` plans 1 000 random missions of each degree
 //! pair (moving starts, rotor faults, random goals; hover model, minimal time) and reports the
-//! time per mission; `batch/jsonl` runs 200 000 mixed random missions (`quadplan validate`'s
+//! time per mission, `random/small-angle-{5-9,3-7}` the same missions under model (5); `batch/jsonl` runs 200 000 mixed random missions (`quadplan validate`'s
 //! generator: both degrees and models, every objective, angle bounds, faults, moving starts)
 //! through the CLI's `--jsonl` path, parsing and output included, on every core.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
-use planner::{Degrees, Mission};
+use planner::{Degrees, Mission, Model};
 use quadplan::cli::batch::batch;
 use quadplan::cli::validate::random_mission;
 use quadplan::mission_file::to_file;
@@ -37,8 +37,16 @@ fn random_missions(degrees: Degrees, seed: u64) -> Vec<Mission> {
 
 fn random(c: &mut Criterion) {
     let mut g = c.benchmark_group("random");
-    for (id, d) in [("5-9", Degrees::D5_9), ("3-7", Degrees::D3_7)] {
-        let missions = random_missions(d, 7);
+    for (id, d, model) in [
+        ("5-9", Degrees::D5_9, Model::Hover),
+        ("3-7", Degrees::D3_7, Model::Hover),
+        ("small-angle-5-9", Degrees::D5_9, Model::SmallAngle),
+        ("small-angle-3-7", Degrees::D3_7, Model::SmallAngle),
+    ] {
+        let missions: Vec<Mission> = random_missions(d, 7)
+            .into_iter()
+            .map(|m| Mission { model, ..m })
+            .collect();
         // Per mission: criterion divides by the element count.
         g.throughput(Throughput::Elements(missions.len() as u64));
         g.bench_function(id, |b| {
