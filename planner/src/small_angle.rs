@@ -811,9 +811,11 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
         }
     }
     // The carried witnesses come with their grid polynomials, positive at s0: they
-    // certify the first step as they are (refined from the next step on).
-    // (One not positive at the step so far has its largest root at or above it: not
-    // isolated. A NaN there decides nothing: isolated.)
+    // certify the first step as they are (refined from the next step on). Each is
+    // isolated below the step so far, `s1`: positive there, it certifies down to its largest
+    // root below `s1`, and with the steps before (s1, s0) the union.
+    // (One not positive at `s1` has its largest root at or above it: not isolated. A NaN
+    // there decides nothing: isolated.)
     let mut s1 = s0;
     // The most violated first: its step is likely the longest, and the others' then need
     // no isolation.
@@ -833,7 +835,7 @@ fn start<K: DegreePair>(p: &Prepared<K>) -> Option<(f64, Carry<Witness>)> {
         if let Some(polys) = grid.get(g) {
             let q = start_candidate(bounds, polys, k);
             if s1 == s0 || !(horner_s(&q, s1) <= 0.0) {
-                s1 = s1.min(largest_root_below(&q, s0));
+                s1 = largest_root_below(&q, s1);
             }
         }
     }
