@@ -1075,30 +1075,26 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     /// that no carried witness refutes, far from the answer, is refuted so without the exact
     /// extrema.
     fn probe(&self, at: &mut AtS<K>, _s: f64, out: &mut Carry<Witness>) -> bool {
-        let (p, a) = (self.0, &at.a);
+        let a = &at.a;
         // (Violation, tau) per rotor, upper then lower.
         let mut most = [[(0.0f64, 0.0f64); 2]; 4];
         for g in 0..PROBE_GRID {
             let tau = g as f64 / (PROBE_GRID - 1) as f64;
-            for (i, (m, pi)) in most.iter_mut().zip(a.p.iter()).enumerate() {
+            for (rotor, (m, pi)) in most.iter_mut().zip(a.p.iter()).enumerate() {
                 let t = K::sa_thrust(pi, &a.pc.d, tau);
-                let v = [t - (p.upper[i] - TIGHTEN), p.lower + TIGHTEN - t];
-                for (mk, vk) in m.iter_mut().zip(v) {
-                    if vk > mk.0 {
-                        *mk = (vk, tau);
+                for (mk, upper) in m.iter_mut().zip([true, false]) {
+                    let (b, sign) = self.bound(&Witness { rotor, upper, tau });
+                    if sign * (t - b) > mk.0 {
+                        *mk = (sign * (t - b), tau);
                     }
                 }
             }
         }
         let mut any = false;
-        for (i, m) in most.iter().enumerate() {
-            for (upper, &(v, tau)) in [true, false].into_iter().zip(m.iter()) {
+        for (rotor, m) in most.iter().enumerate() {
+            for (&(v, tau), upper) in m.iter().zip([true, false]) {
                 if v > REFUTE {
-                    out.push(Witness {
-                        rotor: i,
-                        upper,
-                        tau,
-                    });
+                    out.push(Witness { rotor, upper, tau });
                     any = true;
                 }
             }
