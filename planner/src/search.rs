@@ -210,10 +210,9 @@ pub(crate) fn walk<C: Constraints>(
             return Walk::Empty;
         }
         let mut next = s;
-        let certified = |next: &mut f64, step: Step| certified(down, next, step);
         c.at_in(at, s);
         if let Some(step) = c.singular(at, s, end) {
-            if certified(&mut next, step).is_none() {
+            if certified(down, &mut next, step).is_none() {
                 return Walk::Empty;
             }
         } else {
@@ -259,7 +258,7 @@ pub(crate) fn walk<C: Constraints>(
                     }
                     let w = found.w[k];
                     let step = c.step(at, &w, s, end, next);
-                    match certified(&mut next, step) {
+                    match certified(down, &mut next, step) {
                         None => return Walk::Empty,
                         Some(true) => carry.push(w),
                         Some(false) => {}
