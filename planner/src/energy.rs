@@ -164,7 +164,10 @@ fn stationary_points(e: &[f64; NE], alpha: f64, lo: f64, hi: f64) -> ([f64; 8], 
     for dp in d.iter_mut() {
         *dp *= f;
         f *= h;
-        mag = mag.max(dp.abs());
+        // (Not `f64::max`: its NaN rule costs a compare and a blend; NaN is skipped alike.)
+        if dp.abs() > mag {
+            mag = dp.abs();
+        }
     }
     let mut out = [0.0; 8];
     let mut n = 0;

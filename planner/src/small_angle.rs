@@ -224,7 +224,10 @@ fn largest_root_scaled(q: &[f64; NW], scale: f64) -> f64 {
     let mut mag: f64 = 0.0;
     for p in 0..NW {
         a[p] = q[p] * f;
-        mag = mag.max(a[p].abs());
+        // (As in `asymptotic_log_bound`: not `f64::max`.)
+        if a[p].abs() > mag {
+            mag = a[p].abs();
+        }
         f *= scale;
     }
     if !(mag > 0.0 && mag.is_finite()) {
@@ -330,7 +333,10 @@ fn asymptotic_bound(q: &[f64; NW]) -> Option<f64> {
 fn asymptotic_log_bound(q: &[f64; NW], below: f64) -> Option<f64> {
     let mut mag: f64 = 0.0;
     for v in q {
-        mag = mag.max(v.abs());
+        // (Not `f64::max`: its NaN rule costs a compare and a blend; NaN is skipped alike.)
+        if v.abs() > mag {
+            mag = v.abs();
+        }
     }
     if !(mag > 0.0 && mag.is_finite()) {
         return None;
@@ -357,7 +363,10 @@ fn asymptotic_log_bound(q: &[f64; NW], below: f64) -> Option<f64> {
     }
     for (k, &v) in q.iter().enumerate().take(top) {
         if v != 0.0 {
-            l = l.max(log2_upper((v * inv).abs()) / (top - k) as f64);
+            let lk = log2_upper((v * inv).abs()) / (top - k) as f64;
+            if lk > l {
+                l = lk;
+            }
         }
     }
     if l < below {
