@@ -426,9 +426,14 @@ const PROBE_GRID: usize = 4;
 /// Points of the start's uniform grid in tau (ends included).
 const START_GRID: usize = 5;
 
+/// The `g`-th of `points` uniform grid points in tau (ends included).
+fn grid_tau(g: usize, points: usize) -> f64 {
+    g as f64 / (points - 1) as f64
+}
+
 /// The start grid's `g`-th point.
 fn start_tau(g: usize) -> f64 {
-    g as f64 / (START_GRID - 1) as f64
+    grid_tau(g, START_GRID)
 }
 
 /// A bound found violated at a known `tau`, carried to the next step of the sweep.
@@ -1088,7 +1093,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         // (Violation, tau) per rotor, upper then lower.
         let mut most = [[(0.0f64, 0.0f64); 2]; 4];
         for g in 0..PROBE_GRID {
-            let tau = g as f64 / (PROBE_GRID - 1) as f64;
+            let tau = grid_tau(g, PROBE_GRID);
             for (rotor, (m, pi)) in most.iter_mut().zip(a.p.iter()).enumerate() {
                 let t = K::sa_thrust(pi, &a.pc.d, tau);
                 for (mk, upper) in m.iter_mut().zip([true, false]) {
