@@ -231,7 +231,7 @@ pub(crate) fn walk<C: Constraints>(
             if kept > 0 {
                 extern crate std;
                 std::eprintln!(
-                    "s = {s:.15e} tf = {:.12} refuted by {kept} carried witness(es)",
+                    "s = {s:.15e} tf = {:.12} refuted by {kept} carried or probe witness(es)",
                     1.0 / s
                 );
             }

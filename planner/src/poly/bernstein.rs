@@ -286,30 +286,36 @@ mod tests {
     use crate::poly::test_util::{from_roots, ref_roots, Lcg};
 
     /// The sign masks' variations and crossing are those of the general loops (which skip
-    /// zeros, and hold for any coefficients), on coefficients of random signs and sizes.
+    /// zeros, and hold for any coefficients), on coefficients of random signs and sizes, for
+    /// every generated degree (5, 8 and 14: the mask's width is the degree's).
     #[test]
     fn masks_count_as_the_general_loops() {
-        use super::{crossing, sign_masks, variations};
-        let mut rng = Lcg(7);
-        for _ in 0..20_000 {
-            let mut b = [0.0f64; 15];
-            for x in b.iter_mut() {
-                *x = (rng.next() - 0.5) * 10f64.powi((8.0 * rng.next()) as i32 - 4);
+        fn check<const N1: usize>(rng: &mut Lcg) {
+            use super::{crossing, sign_masks, variations};
+            for _ in 0..20_000 {
+                let mut b = [0.0f64; N1];
+                for x in b.iter_mut() {
+                    *x = (rng.next() - 0.5) * 10f64.powi((8.0 * rng.next()) as i32 - 4);
+                }
+                let (pos, zero) = sign_masks(&b);
+                assert!(!zero);
+                let general = (pos, true);
+                assert_eq!(
+                    variations(&b, (pos, zero)),
+                    variations(&b, general),
+                    "{b:?}"
+                );
+                assert_eq!(
+                    crossing(&b, (pos, zero)).to_bits(),
+                    crossing(&b, general).to_bits(),
+                    "{b:?}"
+                );
             }
-            let (pos, zero) = sign_masks(&b);
-            assert!(!zero);
-            let general = (pos, true);
-            assert_eq!(
-                variations(&b, (pos, zero)),
-                variations(&b, general),
-                "{b:?}"
-            );
-            assert_eq!(
-                crossing(&b, (pos, zero)).to_bits(),
-                crossing(&b, general).to_bits(),
-                "{b:?}"
-            );
         }
+        let mut rng = Lcg(7);
+        check::<6>(&mut rng);
+        check::<9>(&mut rng);
+        check::<15>(&mut rng);
     }
 
     /// Every root in [0, 1] of random octics with separated simple roots is found, each as
