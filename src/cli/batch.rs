@@ -22,7 +22,7 @@ use serde::Serialize;
 use super::plan::route_error;
 use super::summary::{write_json, PlanSummary};
 use super::EXIT_BAD_INPUT;
-use crate::mission_file;
+use crate::mission_file::{self, FastJson};
 use crate::trajectory::Trajectory;
 
 /// Lines answered together (split across the cores).
@@ -264,13 +264,14 @@ fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) 
 
 fn answer_lines(lines: &[Line<'_>], out: &mut Vec<u8>) {
     let mut message = String::new();
+    let mut json = mission_file::FastJson::default();
     for line in lines {
-        answer(line, out, &mut message);
+        answer(line, out, &mut message, &mut json);
     }
 }
 
 /// The answer to one line (nothing for an empty line).
-fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String) {
+fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String, json: &mut FastJson) {
     message.clear();
     let bytes = match line.text {
         Ok(b) => b,
@@ -283,7 +284,7 @@ fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String) {
         }
     };
     // The commonest missions straight from their bytes, the rest as text (the same answers).
-    let route = match mission_file::parse_route_json_fast(bytes) {
+    let route = match json.parse_route(bytes) {
         Some(route) => route,
         None => {
             let text = match std::str::from_utf8(bytes) {

@@ -449,6 +449,15 @@ mod tests {
             "\t{\r\n\"goal\"\n:\n{\"x\":[1.0]}}",
         ];
         texts.extend(variants.iter().map(|v| v.to_string()));
+        // One `Spare` for all texts in turn, as a batch decodes them: a list kept from one
+        // mission never shows in the next.
+        let mut spare = super::super::fast_json::Spare::default();
+        for t in &texts {
+            if let Some(direct) = super::super::fast_json::decode_with(t.as_bytes(), &mut spare) {
+                assert_eq!(Ok(&direct), decode_json_checked(t).as_ref(), "{t}");
+                spare.recycle(direct);
+            }
+        }
         for t in &texts {
             let fast = decode_json(t);
             let checked = decode_json_checked(t);

@@ -15,15 +15,81 @@ use super::schema::{
 /// ASCII (every byte outside a string is JSON's, every string a key or a name of the schema),
 /// so `text` need not be known as UTF-8 first.
 pub(super) fn decode(text: &[u8]) -> Option<MissionFile> {
-    let mut p = Parser { b: text, i: 0 };
+    decode_with(text, &mut Spare::default())
+}
+
+/// [`decode`] with its lists of numbers taken from `spare` (where [`Spare::recycle`] put
+/// those of the missions before): a batch's missions then decode without allocating.
+pub(super) fn decode_with(text: &[u8], spare: &mut Spare) -> Option<MissionFile> {
+    let mut p = Parser {
+        b: text,
+        i: 0,
+        spare,
+    };
     let file = p.mission()?;
     p.ws();
     (p.i == p.b.len()).then_some(file)
 }
 
-struct Parser<'a> {
+/// Emptied lists of numbers kept for the next mission: at most [`Spare::LISTS`], each of a
+/// capacity of at most [`Spare::CAPACITY`] (what a mission's lists hold), so that the
+/// memory kept stays small whatever a line held.
+#[derive(Default)]
+pub(super) struct Spare {
+    lists: Vec<Vec<f64>>,
+}
+
+impl Spare {
+    /// Lists kept at most: a mission without waypoints has 12 lists of numbers.
+    const LISTS: usize = 16;
+    /// The largest capacity kept (a state's list holds up to 5 numbers, `drag` 6).
+    const CAPACITY: usize = 8;
+
+    /// An empty list, kept or new.
+    fn take(&mut self) -> Vec<f64> {
+        self.lists
+            .pop()
+            .unwrap_or_else(|| Vec::with_capacity(Self::CAPACITY))
+    }
+
+    fn keep(&mut self, list: Option<Vec<f64>>) {
+        if let Some(mut l) = list {
+            if l.capacity() <= Self::CAPACITY && self.lists.len() < Self::LISTS {
+                l.clear();
+                self.lists.push(l);
+            }
+        }
+    }
+
+    fn keep_state(&mut self, s: StateFile) {
+        for l in [s.x, s.y, s.z, s.yaw] {
+            self.keep(l);
+        }
+    }
+
+    /// Keeps the lists of numbers of `file` (decoded or not) for the next mission.
+    pub(super) fn recycle(&mut self, file: MissionFile) {
+        if let Some(v) = file.vehicle {
+            self.keep(v.inertia);
+            self.keep(v.drag);
+        }
+        if let Some(s) = file.start {
+            self.keep_state(s);
+        }
+        for w in file.waypoints.into_iter().flatten() {
+            self.keep_state(w);
+        }
+        self.keep_state(file.goal);
+        if let Some(l) = file.limits {
+            self.keep(l.loss);
+        }
+    }
+}
+
+struct Parser<'a, 's> {
     b: &'a [u8],
     i: usize,
+    spare: &'s mut Spare,
 }
 
 /// A JSON number token: its bytes, and whether it is an integer (no fraction, no exponent).
@@ -32,7 +98,7 @@ struct Number<'a> {
     integer: bool,
 }
 
-impl<'a> Parser<'a> {
+impl<'a> Parser<'a, '_> {
     #[inline]
     fn ws(&mut self) {
         while let Some(&c) = self.b.get(self.i) {
@@ -207,11 +273,13 @@ impl<'a> Parser<'a> {
         }
     }
 
-    /// A list of `item`s.
-    fn list<T>(&mut self, mut item: impl FnMut(&mut Self) -> Option<T>) -> Option<Vec<T>> {
+    /// A list of `item`s, into `out` (empty).
+    fn list<T>(
+        &mut self,
+        mut out: Vec<T>,
+        mut item: impl FnMut(&mut Self) -> Option<T>,
+    ) -> Option<Vec<T>> {
         self.eat(b'[')?;
-        // A state's list holds up to 5 numbers: one allocation.
-        let mut out = Vec::with_capacity(5);
         if self.peek()? == b']' {
             self.i += 1;
             return Some(out);
@@ -230,7 +298,8 @@ impl<'a> Parser<'a> {
     }
 
     fn floats(&mut self) -> Option<Vec<f64>> {
-        self.list(Self::f64)
+        let out = self.spare.take();
+        self.list(out, Self::f64)
     }
 
     fn vehicle(&mut self) -> Option<VehicleFile> {
@@ -322,7 +391,7 @@ impl<'a> Parser<'a> {
                     8
                 }
                 b"ignore_upper" => {
-                    l.ignore_upper = Some(p.list(Self::i64)?);
+                    l.ignore_upper = Some(p.list(Vec::new(), Self::i64)?);
                     16
                 }
                 _ => return None,
@@ -449,6 +518,7 @@ mod tests {
             let mut p = Parser {
                 b: token.as_bytes(),
                 i: 0,
+                spare: &mut Spare::default(),
             };
             let v = p.f64().unwrap_or_else(|| panic!("{token}: not answered"));
             assert_eq!(v.to_bits(), want.to_bits(), "{token}");

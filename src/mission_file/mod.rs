@@ -95,11 +95,23 @@ pub fn parse_route_json(text: &str) -> Result<MissionRoute, MissionFileError> {
 }
 
 /// [`parse_route_json`] of the commonest missions straight from their bytes (no UTF-8 check
-/// first: what it decodes is ASCII); `None` where [`parse_route_json`] must decide (its answer
-/// is then the same as if this had not been tried).
-pub fn parse_route_json_fast(text: &[u8]) -> Option<Result<MissionRoute, MissionFileError>> {
-    if text.len() > MAX_MISSION_BYTES {
-        return None;
+/// first: what it decodes is ASCII), for many missions in turn: the lists of numbers of one
+/// are kept for the next, so that a batch's missions decode without allocating.
+#[derive(Default)]
+pub struct FastJson {
+    spare: fast_json::Spare,
+}
+
+impl FastJson {
+    /// The mission's route, or `None` where [`parse_route_json`] must decide (its answer is
+    /// then the same as if this had not been tried).
+    pub fn parse_route(&mut self, text: &[u8]) -> Option<Result<MissionRoute, MissionFileError>> {
+        if text.len() > MAX_MISSION_BYTES {
+            return None;
+        }
+        let file = fast_json::decode_with(text, &mut self.spare)?;
+        let route = file.to_route();
+        self.spare.recycle(file);
+        Some(route)
     }
-    fast_json::decode(text).map(|file| file.to_route())
 }
