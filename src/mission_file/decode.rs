@@ -452,11 +452,14 @@ mod tests {
         // One `Spare` for all texts in turn, as a batch decodes them: a list kept from one
         // mission never shows in the next.
         let mut spare = super::super::fast_json::Spare::default();
+        let mut file = super::super::fast_json::empty();
         for t in &texts {
-            if let Some(direct) = super::super::fast_json::decode_with(t.as_bytes(), &mut spare) {
-                assert_eq!(Ok(&direct), decode_json_checked(t).as_ref(), "{t}");
-                spare.recycle(direct);
+            if super::super::fast_json::decode_into(t.as_bytes(), &mut spare, &mut file).is_some() {
+                assert_eq!(Ok(&file), decode_json_checked(t).as_ref(), "{t}");
             }
+            // Decoded or not (then partly filled), the next mission starts from nothing.
+            spare.recycle(&mut file);
+            assert_eq!(file, super::super::fast_json::empty());
         }
         for t in &texts {
             let fast = decode_json(t);

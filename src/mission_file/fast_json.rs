@@ -15,20 +15,38 @@ use super::schema::{
 /// ASCII (every byte outside a string is JSON's, every string a key or a name of the schema),
 /// so `text` need not be known as UTF-8 first.
 pub(super) fn decode(text: &[u8]) -> Option<MissionFile> {
-    decode_with(text, &mut Spare::default())
+    let mut file = empty();
+    decode_into(text, &mut Spare::default(), &mut file)?;
+    Some(file)
 }
 
-/// [`decode`] with its lists of numbers taken from `spare` (where [`Spare::recycle`] put
-/// those of the missions before): a batch's missions then decode without allocating.
-pub(super) fn decode_with(text: &[u8], spare: &mut Spare) -> Option<MissionFile> {
+/// A mission file with nothing in it (`goal` empty): where [`decode_into`] decodes.
+pub(super) fn empty() -> MissionFile {
+    MissionFile {
+        degrees: None,
+        model: None,
+        objective: None,
+        horizon: None,
+        vehicle: None,
+        start: None,
+        waypoints: None,
+        goal: StateFile::default(),
+        limits: None,
+    }
+}
+
+/// [`decode`] into `file` (as [`empty`] or [`Spare::recycle`] left it; after `None`, partly
+/// filled), its lists of numbers taken from `spare` (where [`Spare::recycle`] put those of
+/// the missions before): a batch's missions then decode without allocating or moving.
+pub(super) fn decode_into(text: &[u8], spare: &mut Spare, file: &mut MissionFile) -> Option<()> {
     let mut p = Parser {
         b: text,
         i: 0,
         spare,
     };
-    let file = p.mission()?;
+    p.mission(file)?;
     p.ws();
-    (p.i == p.b.len()).then_some(file)
+    (p.i == p.b.len()).then_some(())
 }
 
 /// Emptied lists of numbers kept for the next mission: at most [`Spare::LISTS`], each of a
@@ -61,28 +79,35 @@ impl Spare {
         }
     }
 
-    fn keep_state(&mut self, s: StateFile) {
-        for l in [s.x, s.y, s.z, s.yaw] {
-            self.keep(l);
+    fn keep_state(&mut self, s: &mut StateFile) {
+        for l in [&mut s.x, &mut s.y, &mut s.z, &mut s.yaw] {
+            self.keep(l.take());
         }
+        s.duration = None;
     }
 
-    /// Keeps the lists of numbers of `file` (decoded or not) for the next mission.
-    pub(super) fn recycle(&mut self, file: MissionFile) {
-        if let Some(v) = file.vehicle {
-            self.keep(v.inertia);
-            self.keep(v.drag);
+    /// Keeps the lists of numbers of `file` (decoded or not) for the next mission and leaves
+    /// `file` as [`empty`].
+    pub(super) fn recycle(&mut self, file: &mut MissionFile) {
+        if let Some(mut v) = file.vehicle.take() {
+            self.keep(v.inertia.take());
+            self.keep(v.drag.take());
         }
-        if let Some(s) = file.start {
-            self.keep_state(s);
+        if let Some(mut s) = file.start.take() {
+            self.keep_state(&mut s);
         }
-        for w in file.waypoints.into_iter().flatten() {
-            self.keep_state(w);
+        for mut w in file.waypoints.take().into_iter().flatten() {
+            self.keep_state(&mut w);
         }
-        self.keep_state(file.goal);
-        if let Some(l) = file.limits {
-            self.keep(l.loss);
+        self.keep_state(&mut file.goal);
+        if let Some(mut l) = file.limits.take() {
+            self.keep(l.loss.take());
         }
+        // The lists were taken above; the rest holds no allocation.
+        file.degrees = None;
+        file.model = None;
+        file.objective = None;
+        file.horizon = None;
     }
 }
 
@@ -340,8 +365,7 @@ impl<'a> Parser<'a, '_> {
         Some(v)
     }
 
-    fn state(&mut self) -> Option<StateFile> {
-        let mut s = StateFile::default();
+    fn state(&mut self, s: &mut StateFile) -> Option<()> {
         self.object(|p, key| {
             Some(match key {
                 b"x" => {
@@ -366,8 +390,7 @@ impl<'a> Parser<'a, '_> {
                 }
                 _ => return None,
             })
-        })?;
-        Some(s)
+        })
     }
 
     fn limits(&mut self) -> Option<LimitsFile> {
@@ -420,18 +443,7 @@ impl<'a> Parser<'a, '_> {
         alpha.map(ObjectiveSpec::Weighted)
     }
 
-    fn mission(&mut self) -> Option<MissionFile> {
-        let mut m = MissionFile {
-            degrees: None,
-            model: None,
-            objective: None,
-            horizon: None,
-            vehicle: None,
-            start: None,
-            waypoints: None,
-            goal: StateFile::default(),
-            limits: None,
-        };
+    fn mission(&mut self, m: &mut MissionFile) -> Option<()> {
         let mut goal = false;
         self.object(|p, key| {
             Some(match key {
@@ -464,11 +476,11 @@ impl<'a> Parser<'a, '_> {
                     16
                 }
                 b"start" => {
-                    m.start = Some(p.state()?);
+                    p.state(m.start.insert(StateFile::default()))?;
                     32
                 }
                 b"goal" => {
-                    m.goal = p.state()?;
+                    p.state(&mut m.goal)?;
                     goal = true;
                     64
                 }
@@ -479,7 +491,7 @@ impl<'a> Parser<'a, '_> {
                 _ => return None,
             })
         })?;
-        goal.then_some(m)
+        goal.then_some(())
     }
 }
 

@@ -97,9 +97,19 @@ pub fn parse_route_json(text: &str) -> Result<MissionRoute, MissionFileError> {
 /// [`parse_route_json`] of the commonest missions straight from their bytes (no UTF-8 check
 /// first: what it decodes is ASCII), for many missions in turn: the lists of numbers of one
 /// are kept for the next, so that a batch's missions decode without allocating.
-#[derive(Default)]
 pub struct FastJson {
     spare: fast_json::Spare,
+    /// Where each mission is decoded ([`fast_json::empty`] between missions).
+    file: MissionFile,
+}
+
+impl Default for FastJson {
+    fn default() -> Self {
+        FastJson {
+            spare: fast_json::Spare::default(),
+            file: fast_json::empty(),
+        }
+    }
 }
 
 impl FastJson {
@@ -109,9 +119,9 @@ impl FastJson {
         if text.len() > MAX_MISSION_BYTES {
             return None;
         }
-        let file = fast_json::decode_with(text, &mut self.spare)?;
-        let route = file.to_route();
-        self.spare.recycle(file);
-        Some(route)
+        let route = fast_json::decode_into(text, &mut self.spare, &mut self.file)
+            .map(|()| self.file.to_route());
+        self.spare.recycle(&mut self.file);
+        route
     }
 }
