@@ -19,7 +19,7 @@ use std::sync::Mutex;
 
 use serde::Serialize;
 
-use super::plan::route_error;
+use super::plan::route_error_parts;
 use super::summary::{write_json, PlanSummary};
 use super::EXIT_BAD_INPUT;
 use crate::mission_file::{self, FastJson};
@@ -311,13 +311,14 @@ fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String, json: &mut F
                 out.push(b'\n');
             }
             Err(e) => {
-                let (text, code) = route_error(&e);
+                let (text, code) = route_error_parts(&e);
                 let kind = if code == EXIT_BAD_INPUT {
                     "input"
                 } else {
                     "plan"
                 };
-                write_error(out, &text, kind, line.number);
+                let _ = write!(message, "{text}");
+                write_error(out, message, kind, line.number);
             }
         },
     }

@@ -174,18 +174,24 @@ fn mission_title(path: &Path) -> String {
 /// The message and exit code of a route without plan. A one-leg mission keeps the
 /// planner's own message; with waypoints the message names the leg.
 pub fn route_error(e: &RouteError) -> (String, i32) {
+    let (message, code) = route_error_parts(e);
+    (message.to_string(), code)
+}
+
+/// [`route_error`]'s message (to be written) and exit code.
+pub fn route_error_parts(e: &RouteError) -> (&dyn std::fmt::Display, i32) {
     match e {
         RouteError::Leg {
             leg: 1,
             from: Stop::Start,
             to: Stop::Goal,
             failure: LegFailure::Plan(p),
-        } => (p.to_string(), plan_error_exit_code(p)),
+        } => (p, plan_error_exit_code(p)),
         RouteError::Leg {
             failure: LegFailure::Plan(p),
             ..
-        } => (e.to_string(), plan_error_exit_code(p)),
-        _ => (e.to_string(), super::EXIT_NO_PLAN),
+        } => (e, plan_error_exit_code(p)),
+        _ => (e, super::EXIT_NO_PLAN),
     }
 }
 
