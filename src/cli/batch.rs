@@ -263,15 +263,28 @@ fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) 
 }
 
 fn answer_lines(lines: &[Line<'_>], out: &mut Vec<u8>) {
-    let mut message = String::new();
-    let mut json = mission_file::FastJson::default();
+    let mut scratch = Scratch::default();
     for line in lines {
-        answer(line, out, &mut message, &mut json);
+        answer(line, out, &mut scratch);
     }
 }
 
+/// What one line's answer leaves for the next: its message, its decoder's lists, its
+/// summary's (no allocation per line).
+#[derive(Default)]
+struct Scratch {
+    message: String,
+    json: FastJson,
+    summary: Option<PlanSummary>,
+}
+
 /// The answer to one line (nothing for an empty line).
-fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String, json: &mut FastJson) {
+fn answer(line: &Line<'_>, out: &mut Vec<u8>, scratch: &mut Scratch) {
+    let Scratch {
+        message,
+        json,
+        summary,
+    } = scratch;
     message.clear();
     let bytes = match line.text {
         Ok(b) => b,
@@ -307,7 +320,14 @@ fn answer(line: &Line<'_>, out: &mut Vec<u8>, message: &mut String, json: &mut F
         }
         Ok(route) => match Trajectory::plan(route) {
             Ok(t) => {
-                write_json(out, &PlanSummary::from_trajectory(&t));
+                let summary = match summary {
+                    Some(s) => {
+                        s.set_trajectory(&t);
+                        s
+                    }
+                    None => summary.insert(PlanSummary::from_trajectory(&t)),
+                };
+                write_json(out, summary);
                 out.push(b'\n');
             }
             Err(e) => {

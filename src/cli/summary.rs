@@ -64,7 +64,19 @@ impl PlanSummary {
         Self::of_legs(&t.legs)
     }
 
+    /// `*self = PlanSummary::from_trajectory(t)`, with the lists of `self` reused (a batch's
+    /// answers without allocating).
+    pub fn set_trajectory(&mut self, t: &Trajectory) {
+        let segments = std::mem::take(&mut self.segments);
+        *self = Self::of_legs_reusing(&t.legs, segments);
+    }
+
     fn of_legs(legs: &[Leg]) -> Self {
+        Self::of_legs_reusing(legs, Vec::new())
+    }
+
+    /// [`PlanSummary::of_legs`] with its segments written over those of `segments`.
+    fn of_legs_reusing(legs: &[Leg], mut segments: Vec<Segment>) -> Self {
         let m = &legs[0].plan.mission;
         let bounds = |i: usize| m.limits.thrust_bounds(i);
         let mut thrust_min = [f64::INFINITY; 4];
@@ -108,7 +120,16 @@ impl PlanSummary {
             objective: m.objective.into(),
             degrees: m.degrees.into(),
             model: m.model.into(),
-            segments: legs.iter().map(Segment::new).collect(),
+            segments: {
+                segments.truncate(legs.len());
+                for (i, leg) in legs.iter().enumerate() {
+                    match segments.get_mut(i) {
+                        Some(g) => g.set_leg(leg),
+                        None => segments.push(Segment::new(leg)),
+                    }
+                }
+                segments
+            },
         }
     }
 
@@ -411,5 +432,55 @@ mod tests {
             }
         }
         assert!(planned > 1000, "{planned}");
+    }
+
+    /// A summary set from one trajectory after another (`set_trajectory`, as the batch
+    /// reuses its lists) is the one made afresh, to its bytes: routes of one to three legs
+    /// (waypoints on the way to the goal), both degrees, in turn.
+    #[test]
+    fn a_reused_summary_is_made_afresh() {
+        let mut reused: Option<PlanSummary> = None;
+        let mut seen = [0; 4];
+        for i in 0..600 {
+            let mission = random_mission(11, i);
+            let n = (i % 3) as usize;
+            let waypoints = (1..=n)
+                .map(|k| {
+                    let f = k as f64 / (n + 1) as f64;
+                    let on = |a: f64, b: f64| a + f * (b - a);
+                    let mut state = planner::FlatState::default();
+                    state.x[0] = on(mission.start.x[0], mission.goal.x[0]);
+                    state.y[0] = on(mission.start.y[0], mission.goal.y[0]);
+                    state.z[0] = on(mission.start.z[0], mission.goal.z[0]);
+                    planner::Waypoint {
+                        state,
+                        duration: None,
+                    }
+                })
+                .collect();
+            let route = MissionRoute {
+                mission,
+                waypoints,
+                goal_duration: None,
+            };
+            let Ok(t) = Trajectory::plan(route) else {
+                continue;
+            };
+            let fresh = PlanSummary::from_trajectory(&t);
+            let s = match &mut reused {
+                Some(s) => {
+                    s.set_trajectory(&t);
+                    s
+                }
+                None => reused.insert(fresh.clone()),
+            };
+            assert_eq!(*s, fresh);
+            assert_eq!(
+                serde_json::to_vec(s).unwrap(),
+                serde_json::to_vec(&fresh).unwrap()
+            );
+            seen[t.legs.len()] += 1;
+        }
+        assert!(seen[1] > 50 && seen[2] > 20 && seen[3] > 20, "{seen:?}");
     }
 }

@@ -71,24 +71,37 @@ pub struct Segment {
     pub fixed: bool,
 }
 
-/// The coefficients, -0 written as 0.
-fn coefficients(p: &planner::TimePoly) -> Vec<f64> {
-    p.coefficients().iter().map(|c| c + 0.0).collect()
+/// The coefficients into `out` (emptied first), -0 written as 0.
+fn coefficients(p: &planner::TimePoly, mut out: Vec<f64>) -> Vec<f64> {
+    out.clear();
+    out.extend(p.coefficients().iter().map(|c| c + 0.0));
+    out
 }
 
 impl Segment {
     /// The segment of `leg`.
     pub fn new(leg: &Leg) -> Self {
+        Self::with_lists(leg, Default::default())
+    }
+
+    /// `*self = Segment::new(leg)`, with the coefficient lists of `self` reused.
+    pub fn set_leg(&mut self, leg: &Leg) {
+        let lists = [&mut self.x, &mut self.y, &mut self.z, &mut self.yaw].map(std::mem::take);
+        *self = Self::with_lists(leg, lists);
+    }
+
+    /// The segment of `leg`, its coefficients written into `[x, y, z, yaw]`.
+    fn with_lists(leg: &Leg, [x, y, z, yaw]: [Vec<f64>; 4]) -> Self {
         let p = &leg.plan;
         let polys = p.time_polys();
         let b = &p.binding;
         Segment {
             t0: leg.t0,
             duration: p.tf,
-            x: coefficients(&polys.x),
-            y: coefficients(&polys.y),
-            z: coefficients(&polys.z),
-            yaw: coefficients(&polys.yaw),
+            x: coefficients(&polys.x, x),
+            y: coefficients(&polys.y, y),
+            z: coefficients(&polys.z, z),
+            yaw: coefficients(&polys.yaw, yaw),
             binding: BindingSummary::from_constraint(
                 b.constraint,
                 leg.t0 + b.time,
