@@ -249,9 +249,10 @@ impl<'a> Parser<'a, '_> {
         Some((negative, v))
     }
 
-    /// A number as serde_json gives an `f64`: an integer token through `u64` or `i64` (`-0`
-    /// as `-0.0`; more than 18 digits left to serde), any other correctly rounded (by
-    /// `fast_float2`); out of range (infinite) is serde's error.
+    /// A number as serde_json gives an `f64`: a short one ([`Parser::short`]) by Clinger's
+    /// fast path, an integer token through `u64` or `i64` (`-0` as `-0.0`; more than 18
+    /// digits left to serde), any other correctly rounded (by `fast_float2`); out of range
+    /// (infinite) is serde's error.
     ///
     /// The crate reads the longest number of its own grammar, `[+-]? [0-9]* (. [0-9]*)?
     /// ([eE] [+-]? [0-9]+)?` with at least one digit (or `inf`, `nan`), and converts it in
@@ -261,6 +262,50 @@ impl<'a> Parser<'a, '_> {
     /// object takes.)
     fn f64(&mut self) -> Option<f64> {
         self.ws();
+        match self.short() {
+            Some(v) => Some(v),
+            None => self.long_f64(),
+        }
+    }
+
+    /// Most of a mission's numbers, `[-]D.D`, `[-]D.DD` and `[-]DD.D` (`2.0`, `0.25`, `9.8`),
+    /// consumed, by Clinger's fast path: their digits as an integer `m` and `10^k` (`k`
+    /// digits after the point) are exact, so `m / 10^k` is correctly rounded, the value
+    /// [`Parser::long_f64`] gives. A few byte tests tell the shape, so that a longer token
+    /// (`None`, nothing consumed) loses little.
+    #[inline(always)]
+    fn short(&mut self) -> Option<f64> {
+        let b = self.b.get(self.i..)?;
+        let (negative, t) = match b.split_first() {
+            Some((b'-', t)) => (true, t),
+            _ => (false, b),
+        };
+        let digit = |k: usize| t.get(k).map(|c| c.wrapping_sub(b'0')).filter(|d| *d <= 9);
+        let d0 = u32::from(digit(0)?);
+        let (m, k, len) = if t.get(1) == Some(&b'.') {
+            let d2 = u32::from(digit(2)?);
+            match digit(3) {
+                None => (d0 * 10 + d2, 1, 3),
+                Some(d3) => (d0 * 100 + d2 * 10 + u32::from(d3), 2, 4),
+            }
+        } else if d0 != 0 && t.get(2) == Some(&b'.') {
+            let (d1, d3) = (u32::from(digit(1)?), u32::from(digit(3)?));
+            (d0 * 100 + d1 * 10 + d3, 1, 4)
+        } else {
+            return None;
+        };
+        // The token ends there (a byte that would continue it: the general way).
+        if matches!(t.get(len), Some(b'0'..=b'9' | b'.' | b'e' | b'E')) {
+            return None;
+        }
+        self.i += usize::from(negative) + len;
+        let v = f64::from(m) / if k == 1 { 10.0 } else { 100.0 };
+        Some(if negative { -v } else { v })
+    }
+
+    /// [`Parser::f64`] of a token that is not short: converted by `fast_float2`.
+    #[inline(never)]
+    fn long_f64(&mut self) -> Option<f64> {
         let rest = self.b.get(self.i..)?;
         let (v, len) = fast_float2::parse_partial::<f64, _>(rest).ok()?;
         let token = rest.get(..len)?;
@@ -634,6 +679,26 @@ mod tests {
         .iter()
         .map(|s| s.to_string())
         .collect();
+        // Every short shape (`D.D`, `D.DD`, `DD.D`, signed or not) and its neighbours: one
+        // digit more, a leading zero, an exponent, a second point.
+        for a in 0..100 {
+            for c in 0..10 {
+                for t in [
+                    format!("{}.{c}", a / 10),
+                    format!("{}.{}{c}", a / 10, a % 10),
+                    format!("{a}.{c}"),
+                    format!("{a:02}.{c}"),
+                    format!("{}.{}{c}5", a / 10, a % 10),
+                    format!("{a}.{c}e1"),
+                    format!("{}.{c}E-2", a / 10),
+                    format!("{a}.{c}.5"),
+                    format!("{a}{c}.{c}"),
+                ] {
+                    tokens.push(format!("-{t}"));
+                    tokens.push(t);
+                }
+            }
+        }
         for _ in 0..20_000 {
             let v: f64 = match r.gen_range(0..4) {
                 0 => r.gen_range(-1e3..1e3),
