@@ -137,8 +137,15 @@ fn read_blocks<R: Read>(input: R, mut send: impl FnMut(io::Result<Block>) -> boo
         // Sent when full, or when the next line would wait for the input (an interactive
         // caller's line is answered before it writes the next).
         let full = block.lines.len() >= BLOCK_LINES || block.text.len() >= BLOCK_BYTES;
-        if (full || input.buffer().is_empty()) && !send(Ok(std::mem::take(&mut block))) {
-            return;
+        if full || input.buffer().is_empty() {
+            // The next block as large as this one: a batch's blocks grow once, not each.
+            let next = Block {
+                text: Vec::with_capacity(block.text.len()),
+                lines: Vec::with_capacity(block.lines.len()),
+            };
+            if !send(Ok(std::mem::replace(&mut block, next))) {
+                return;
+            }
         }
     }
 }
