@@ -153,6 +153,15 @@ impl<'a> Parser<'a, '_> {
     fn string(&mut self) -> Option<&'a [u8]> {
         self.eat(b'"')?;
         let start = self.i;
+        // Eight bytes at a time up to the first that ends the string or refuses it.
+        while let Some(&w) = self.b.get(self.i..).and_then(|r| r.first_chunk::<8>()) {
+            let stop = string_stops(u64::from_le_bytes(w));
+            if stop != 0 {
+                self.i += (stop.trailing_zeros() / 8) as usize;
+                break;
+            }
+            self.i += 8;
+        }
         loop {
             match *self.b.get(self.i)? {
                 b'"' => break,
@@ -540,6 +549,20 @@ impl<'a> Parser<'a, '_> {
     }
 }
 
+/// The high bit of the lowest byte of `w` (little-endian) that is `"`, `\\` or below
+/// `0x20` (a byte [`Parser::string`] stops at) is set, and no bit below it: each test
+/// `(x - 0x01..) & !x & 0x80..` marks its lowest match exactly (a borrow only runs upwards).
+#[inline(always)]
+fn string_stops(w: u64) -> u64 {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGH: u64 = 0x8080_8080_8080_8080;
+    let zero = |x: u64| x.wrapping_sub(ONES) & !x & HIGH;
+    let quote = zero(w ^ (ONES * u64::from(b'"')));
+    let backslash = zero(w ^ (ONES * u64::from(b'\\')));
+    let control = w.wrapping_sub(ONES * 0x20) & !w & HIGH;
+    quote | backslash | control
+}
+
 /// The end of the ASCII digits from `i` on.
 #[inline]
 fn digits(b: &[u8], mut i: usize) -> usize {
@@ -609,6 +632,33 @@ mod tests {
                 assert!(decode(&t).is_none(), "{at} {b:#x}");
             }
         }
+    }
+
+    /// A string's end is found wherever it falls among the eight bytes read at a time: each
+    /// byte inserted at every place of a mission's text, decoded as serde_json decodes it or
+    /// left to serde. (A backslash or a control byte the scan let through would only make a
+    /// key or name unknown: also left to serde.)
+    #[test]
+    fn strings_end_where_serde_json_s_end() {
+        let base = r#"{"degrees":"5/9","model":"small-angle","objective":"energy","goal":{"yaw":[1.5]},"limits":{"ignore_upper":[3]},"vehicle":{"yaw_moment":2.0}}"#;
+        let whole = decode(base.as_bytes()).expect("decoded");
+        assert_eq!(Some(whole), serde_json::from_str::<MissionFile>(base).ok());
+        let mut decoded = 0;
+        for at in 0..=base.len() {
+            for b in [0x00u8, 0x1f, b'"', b'\\', 0x20, 0x7f, b'a', b'/'] {
+                let mut t = base.as_bytes().to_vec();
+                t.insert(at, b);
+                if let Some(fast) = decode(&t) {
+                    let serde = std::str::from_utf8(&t)
+                        .ok()
+                        .and_then(|t| serde_json::from_str::<MissionFile>(t).ok());
+                    assert_eq!(Some(fast), serde, "{at} {b:#x}");
+                    decoded += 1;
+                }
+            }
+        }
+        // Whitespace between tokens is still decoded.
+        assert!(decoded > 20, "{decoded}");
     }
 
     /// Numbers of every form JSON allows (and some it does not): each decoded as serde_json
