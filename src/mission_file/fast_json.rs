@@ -127,7 +127,8 @@ impl<'a> Parser<'a, '_> {
     #[inline]
     fn ws(&mut self) {
         while let Some(&c) = self.b.get(self.i) {
-            if matches!(c, b' ' | b'\t' | b'\n' | b'\r') {
+            // (Every byte of JSON's whitespace is at most a space: one test for the others.)
+            if c <= b' ' && matches!(c, b' ' | b'\t' | b'\n' | b'\r') {
                 self.i += 1;
             } else {
                 break;
