@@ -20,7 +20,7 @@ use std::sync::Mutex;
 use serde::Serialize;
 
 use super::plan::route_error_parts;
-use super::summary::{write_json, PlanSummary};
+use super::summary::{string, write_json, PlanSummary};
 use super::EXIT_BAD_INPUT;
 use crate::mission_file::{self, FastJson};
 use crate::trajectory::Trajectory;
@@ -363,14 +363,13 @@ struct LineError<'a> {
     line: u64,
 }
 
-/// `serde_json::to_writer` of a [`LineError`], the message through serde_json (escapes), the
-/// rest directly (`tests::errors_are_written_as_serde_json_writes_them`).
+/// `serde_json::to_writer` of a [`LineError`], written directly, the strings as serde_json
+/// writes them ([`string`]; `tests::errors_are_written_as_serde_json_writes_them`).
 fn write_error(out: &mut Vec<u8>, error: &str, kind: &'static str, line: u64) {
     out.extend_from_slice(b"{\"error\":");
-    // Writing into a Vec cannot fail.
-    let _ = serde_json::to_writer(&mut *out, error);
+    string(out, error);
     out.extend_from_slice(b",\"kind\":");
-    let _ = serde_json::to_writer(&mut *out, kind);
+    string(out, kind);
     out.extend_from_slice(b",\"line\":");
     out.extend_from_slice(itoa::Buffer::new().format(line).as_bytes());
     out.extend_from_slice(b"}\n");

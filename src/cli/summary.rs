@@ -345,7 +345,7 @@ fn nums(out: &mut Vec<u8>, v: &[f64]) {
 }
 
 /// A string as serde_json writes it (the plain ones directly, any other through serde_json).
-fn string(out: &mut Vec<u8>, s: &str) {
+pub(super) fn string(out: &mut Vec<u8>, s: &str) {
     if s.bytes().all(|b| b >= 0x20 && b != b'"' && b != b'\\') {
         out.push(b'"');
         out.extend_from_slice(s.as_bytes());
