@@ -246,20 +246,23 @@ fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) 
         threads.min(shares)
     };
     if threads <= 1 {
-        answer_lines(chunk, &mut answers[0]);
+        answer_lines(chunk, &mut answers[0], &mut Scratch::default());
         return;
     }
     let next = AtomicUsize::new(0);
     let slots: Vec<Mutex<&mut Vec<u8>>> = answers.iter_mut().take(shares).map(Mutex::new).collect();
-    let work = || loop {
-        let b = next.fetch_add(1, Ordering::Relaxed);
-        let lines = chunk.get(b * SHARE..chunk.len().min((b + 1) * SHARE));
-        let (Some(lines), Some(slot)) = (lines, slots.get(b)) else {
-            return;
-        };
-        // Each share's slot is taken by one thread only: the lock never waits.
-        let mut out = slot.lock().unwrap_or_else(|e| e.into_inner());
-        answer_lines(lines, &mut out);
+    let work = || {
+        let mut scratch = Scratch::default();
+        loop {
+            let b = next.fetch_add(1, Ordering::Relaxed);
+            let lines = chunk.get(b * SHARE..chunk.len().min((b + 1) * SHARE));
+            let (Some(lines), Some(slot)) = (lines, slots.get(b)) else {
+                return;
+            };
+            // Each share's slot is taken by one thread only: the lock never waits.
+            let mut out = slot.lock().unwrap_or_else(|e| e.into_inner());
+            answer_lines(lines, &mut out, &mut scratch);
+        }
     };
     std::thread::scope(|scope| {
         for _ in 1..threads {
@@ -269,15 +272,14 @@ fn answer_chunk(chunk: &[Line<'_>], answers: &mut Vec<Vec<u8>>, threads: usize) 
     });
 }
 
-fn answer_lines(lines: &[Line<'_>], out: &mut Vec<u8>) {
-    let mut scratch = Scratch::default();
+fn answer_lines(lines: &[Line<'_>], out: &mut Vec<u8>, scratch: &mut Scratch) {
     for line in lines {
-        answer(line, out, &mut scratch);
+        answer(line, out, scratch);
     }
 }
 
-/// What one line's answer leaves for the next: its message, its decoder's lists, its
-/// summary's (no allocation per line).
+/// What one line's answer leaves for the next on the same thread: its message, its
+/// decoder's lists, its summary's (no allocation per line).
 #[derive(Default)]
 struct Scratch {
     message: String,
