@@ -1,7 +1,8 @@
 //! The common JSON mission decoded straight from its bytes, without serde: one pass over the
-//! text, numbers converted in place (`fast_float2`, correctly rounded like serde_json's
-//! `float_roundtrip`; JSON's grammar and serde's integers checked here), no intermediate
-//! value. It accepts only what it can prove serde_json
+//! text, numbers converted in place (the short ones such as `2.0` by Clinger's fast path, the
+//! rest by `fast_float2`, all correctly rounded like serde_json's `float_roundtrip`; JSON's
+//! grammar and serde's integers checked here), no intermediate value; in a batch, into one
+//! reused [`MissionFile`] whose lists are kept from mission to mission ([`Spare`]). It accepts only what it can prove serde_json
 //! decodes to the same [`MissionFile`] (and `plain_shapes` passes): plain keys of the schema
 //! without escapes, each once; strings without escapes; numbers in JSON's grammar; no
 //! `null`; no `waypoints`. Anything else gives `None`, and the caller takes serde's way,
@@ -58,7 +59,7 @@ pub(super) struct Spare {
 }
 
 impl Spare {
-    /// Lists kept at most: a mission without waypoints has 12 lists of numbers.
+    /// Lists kept at most: a mission without waypoints has at most 11 lists of numbers.
     const LISTS: usize = 16;
     /// The largest capacity kept (a state's list holds up to 5 numbers, `drag` 6).
     const CAPACITY: usize = 8;
@@ -550,7 +551,7 @@ impl<'a> Parser<'a, '_> {
     }
 }
 
-/// The high bit of the lowest byte of `w` (little-endian) that is `"`, `\\` or below
+/// The high bit of the lowest byte of `w` (little-endian) that is `"`, `\` or below
 /// `0x20` (a byte [`Parser::string`] stops at) is set, and no bit below it: each test
 /// `(x - 0x01..) & !x & 0x80..` marks its lowest match exactly (a borrow only runs upwards).
 #[inline(always)]

@@ -6,7 +6,8 @@
 //! [`planner::Plan`], a [`PlanSequence`] of waypoints, or the user's own), a
 //! [`FlatnessController`] with gains by pole placement ([`Poles`]), the rotors
 //! ([`Actuators`]), the [`Plant`] and an [`Integrator`], tied together by the [`Simulator`].
-//! [`Scenario`] reads the TOML files under `scenarios/`; [`cmd`] is `quadplan simulate`.
+//! [`Scenario`] reads the TOML files under `scenarios/`; [`crate::cli::simulate`] is
+//! `quadplan simulate`.
 //!
 //! ```
 //! use quadplan::sim::{DesignModel, FlatnessController, Poles, SimConfig, SimVehicle,
