@@ -1053,16 +1053,13 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     /// A witness whose sign at `s` is lost in rounding refutes nothing; one not positive at
     /// `reach < s` has its largest root at or above it: [`Step::Short`], not isolated.
     fn step(&self, at: &mut AtS<K>, w: &Witness, s: f64, _end: f64, reach: f64) -> Step {
+        // (By reference: the polynomials are not copied out of the cache.)
         let (pw, d3, d1) = match at.cached {
-            Some((t, polys)) if t == w.tau => polys,
-            _ => {
-                let polys = witness_polys(self.0, w.tau);
-                at.cached = Some((w.tau, polys));
-                polys
-            }
+            Some((t, ref polys)) if t == w.tau => polys,
+            _ => &at.cached.insert((w.tau, witness_polys(self.0, w.tau))).1,
         };
         let (b, sign) = self.bound(w);
-        let q = thrust_witness(&pw[w.rotor & 3], &d3, b, sign);
+        let q = thrust_witness(&pw[w.rotor & 3], d3, b, sign);
         if reach < s && horner_s(&q, reach) <= 0.0 {
             return Step::Short;
         }
@@ -1071,7 +1068,7 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
         // `P_i` has the factor `D^2`, `T_i ~ 1/D`) hides the root below: the
         // quotient by `D^2` has the same sign where `D > 0`.
         if !(r < s * (1.0 - UNRESOLVED)) {
-            if let Some(qd) = deflate_d2(&q, &d1, s) {
+            if let Some(qd) = deflate_d2(&q, d1, s) {
                 r = largest_root_below(&qd, s);
             }
         }
