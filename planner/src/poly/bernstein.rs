@@ -70,11 +70,25 @@ pub fn to_bernstein<const N1: usize>(a: &[f64; N1], table: &[[f64; N1]; N1]) -> 
 #[inline(always)]
 fn sign_masks<const N1: usize>(b: &[f64; N1]) -> (u32, bool) {
     const { assert!(N1 >= 1 && N1 <= 32) };
-    let mut pos = 0u32;
+    // `x > 0.0` is the complement of `x`'s sign bit for every `x` but zeros and NaN (a
+    // shift and an `or` a coefficient, no compare-and-set); where one occurs, the
+    // comparisons themselves.
+    let mut neg = 0u32;
+    let mut odd = false;
     for (k, &x) in b.iter().enumerate() {
-        pos |= u32::from(x > 0.0) << k;
+        neg |= ((x.to_bits() >> 63) as u32) << k;
+        odd |= x == 0.0 || x.is_nan();
     }
-    (pos, b.iter().any(|&x| x == 0.0))
+    let pos = !neg & (u32::MAX >> (32 - N1));
+    if odd {
+        // (A zero or a NaN: the comparisons themselves.)
+        let mut pos = 0u32;
+        for (k, &x) in b.iter().enumerate() {
+            pos |= u32::from(x > 0.0) << k;
+        }
+        return (pos, b.iter().any(|&x| x == 0.0));
+    }
+    (pos, false)
 }
 
 /// Bit `k` set where `b[k]` and `b[k + 1]` differ in sign, from [`sign_masks`]'s `pos` of a
@@ -284,6 +298,46 @@ pub fn unit_roots<const N1: usize, const CAP: usize>(
 mod tests {
     use crate::generated::bern8;
     use crate::poly::test_util::{from_roots, ref_roots, Lcg};
+
+    /// The sign masks are their definition, `x > 0.0` bit by bit and whether some `x == 0.0`,
+    /// from the sign bits or not: zeros of both signs, NaN of both signs, infinities,
+    /// subnormals and ordinary numbers mixed, for every generated degree.
+    #[test]
+    fn sign_masks_are_the_comparisons() {
+        fn check<const N1: usize>(rng: &mut Lcg) {
+            let special = [
+                0.0,
+                -0.0,
+                f64::NAN,
+                -f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::MIN_POSITIVE / 4.0,
+                -f64::MIN_POSITIVE / 4.0,
+            ];
+            for _ in 0..20_000 {
+                let mut b = [0.0f64; N1];
+                for x in b.iter_mut() {
+                    let u = rng.next();
+                    *x = if u < 0.1 {
+                        special[(80.0 * u) as usize & 7]
+                    } else {
+                        rng.next() - 0.5
+                    };
+                }
+                let mut pos = 0u32;
+                for (k, &x) in b.iter().enumerate() {
+                    pos |= u32::from(x > 0.0) << k;
+                }
+                let want = (pos, b.iter().any(|&x| x == 0.0));
+                assert_eq!(super::sign_masks(&b), want, "{b:?}");
+            }
+        }
+        let mut rng = Lcg(11);
+        check::<6>(&mut rng);
+        check::<9>(&mut rng);
+        check::<15>(&mut rng);
+    }
 
     /// The sign masks' variations and crossing are those of the general loops (which skip
     /// zeros, and hold for any coefficients), on coefficients of random signs and sizes, for
