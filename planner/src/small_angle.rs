@@ -309,13 +309,13 @@ fn d_witness(d1: &[f64; ND1], d_min: f64) -> [f64; NW] {
 }
 
 /// `sign (P(tau, s) - bound D(tau, s)^3)` in `s`.
+/// (Beyond `D^3`'s degree the terms are `sign p[k]`: `bound * 0` is `+0` for the positive
+/// bounds used here, and `p[k] - 0` is `p[k]`, zeros' signs included.)
 fn thrust_witness(p: &[f64; NW], d3: &[f64; ND3], bound: f64, sign: f64) -> [f64; NW] {
-    let mut q = [0.0; NW];
-    for k in 0..NW {
-        let b = if k < 7 { d3[k] } else { 0.0 };
-        q[k] = sign * (p[k] - bound * b);
-    }
-    q
+    core::array::from_fn(|k| match d3.get(k) {
+        Some(&b) => sign * (p[k] - bound * b),
+        None => sign * p[k],
+    })
 }
 
 /// Fujiwara's bound for a witness `q` with positive leading coefficient: `q > 0` for every
