@@ -278,16 +278,17 @@ fn grid_extremes<C: Coeffs<f64>>(c: &C) -> ((f64, f64), (f64, f64)) {
 /// [`eval2`] of four polynomials (one per lane, `c[j]` the coefficients of `tau^j`) at `x`.
 #[inline(always)]
 fn eval2_4<C: Coeffs<L>>(c: &C, x: L) -> (L, L, L) {
-    let (mut p, mut d, mut dd) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    // (`h = p'' / 2`, doubled at the end, as `eval2`.)
+    let (mut p, mut d, mut h) = ([0.0; 4], [0.0; 4], [0.0; 4]);
     let mut j = C::LEN;
     while j > 0 {
         j -= 1;
         let cj = c.as_ref().get(j).copied().unwrap_or([0.0; 4]);
-        dd = l(|k| dd[k] * x[k] + 2.0 * d[k]);
+        h = l(|k| h[k] * x[k] + d[k]);
         d = l(|k| d[k] * x[k] + p[k]);
         p = l(|k| p[k] * x[k] + cj[k]);
     }
-    (p, d, dd)
+    (p, d, l(|k| 2.0 * h[k]))
 }
 
 /// [`refine`] of four polynomials in lanes (bit-for-bit the scalar one per lane).
