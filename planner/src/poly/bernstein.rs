@@ -299,12 +299,17 @@ mod tests {
     use crate::generated::bern8;
     use crate::poly::test_util::{from_roots, ref_roots, Lcg};
 
-    /// The sign masks are their definition, `x > 0.0` bit by bit and whether some `x == 0.0`,
-    /// from the sign bits or not: zeros of both signs, NaN of both signs, infinities,
-    /// subnormals and ordinary numbers mixed, for every generated degree.
+    /// The sign masks are their definition (`x > 0.0` bit by bit, and whether some `x ==
+    /// 0.0`), whether they come from the sign bits or not: cells of ordinary coefficients of
+    /// random signs and sizes, and cells with zeros and NaN of both signs, infinities and
+    /// subnormals among them. Where a cell has no zero and no NaN, the masks' variations and
+    /// crossing are those of the general loops (which skip zeros, and hold for any
+    /// coefficients). For every generated degree (5, 8 and 14: the mask's width is the
+    /// degree's).
     #[test]
-    fn sign_masks_are_the_comparisons() {
+    fn masks_are_their_definition_and_count_as_the_general_loops() {
         fn check<const N1: usize>(rng: &mut Lcg) {
+            use super::{crossing, sign_masks, variations};
             let special = [
                 0.0,
                 -0.0,
@@ -315,44 +320,25 @@ mod tests {
                 f64::MIN_POSITIVE / 4.0,
                 -f64::MIN_POSITIVE / 4.0,
             ];
-            for _ in 0..20_000 {
+            for cell in 0..40_000 {
                 let mut b = [0.0f64; N1];
                 for x in b.iter_mut() {
                     let u = rng.next();
-                    *x = if u < 0.1 {
+                    *x = if cell % 2 == 1 && u < 0.1 {
                         special[(80.0 * u) as usize & 7]
                     } else {
-                        rng.next() - 0.5
+                        (rng.next() - 0.5) * 10f64.powi((8.0 * rng.next()) as i32 - 4)
                     };
                 }
                 let mut pos = 0u32;
                 for (k, &x) in b.iter().enumerate() {
                     pos |= u32::from(x > 0.0) << k;
                 }
-                let want = (pos, b.iter().any(|&x| x == 0.0));
-                assert_eq!(super::sign_masks(&b), want, "{b:?}");
-            }
-        }
-        let mut rng = Lcg(11);
-        check::<6>(&mut rng);
-        check::<9>(&mut rng);
-        check::<15>(&mut rng);
-    }
-
-    /// The sign masks' variations and crossing are those of the general loops (which skip
-    /// zeros, and hold for any coefficients), on coefficients of random signs and sizes, for
-    /// every generated degree (5, 8 and 14: the mask's width is the degree's).
-    #[test]
-    fn masks_count_as_the_general_loops() {
-        fn check<const N1: usize>(rng: &mut Lcg) {
-            use super::{crossing, sign_masks, variations};
-            for _ in 0..20_000 {
-                let mut b = [0.0f64; N1];
-                for x in b.iter_mut() {
-                    *x = (rng.next() - 0.5) * 10f64.powi((8.0 * rng.next()) as i32 - 4);
+                let zero = b.iter().any(|&x| x == 0.0);
+                assert_eq!(sign_masks(&b), (pos, zero), "{b:?}");
+                if zero || b.iter().any(|x| x.is_nan()) {
+                    continue;
                 }
-                let (pos, zero) = sign_masks(&b);
-                assert!(!zero);
                 let general = (pos, true);
                 assert_eq!(
                     variations(&b, (pos, zero)),
