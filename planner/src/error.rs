@@ -260,6 +260,16 @@ impl fmt::Display for PlanError {
                 horizon,
                 constraint,
                 violation,
+            } if violation <= 0.0 => write!(
+                f,
+                "no feasible t_f up to the horizon {} s: at the horizon the {constraint} is kept by only {:.3e}, inside the margin a plan keeps above the rounding of its extrema",
+                Num(horizon),
+                -violation
+            ),
+            PlanError::NoFeasibleTime {
+                horizon,
+                constraint,
+                violation,
             } => write!(
                 f,
                 "no feasible t_f up to the horizon {} s: at the horizon the {constraint} is still violated by {violation:.3e}",

@@ -23,8 +23,8 @@ use crate::poly::extrema::Extremum;
 use crate::poly::lanes::{four, l, L, SIMD};
 use crate::poly::{eval2, value};
 use crate::search::{
-    self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Start, Step, Walk,
-    MAX_W, REFUTE, TIGHTEN,
+    self, asymptotic_root, horner, nearest_root, Carry, Constraints, Largest, Slack, Start, Step,
+    Walk, MAX_W, REFUTE, TIGHTEN,
 };
 use crate::thrust_bounds::{self, Prepared};
 use crate::Mission;
@@ -452,8 +452,10 @@ impl<K: DegreePair> Family<'_, K> {
         at.a.get_or_insert_with(|| K::angle_at(&self.f.a, at.s))
     }
 
-    /// The exact extrema of every constraint at `at.s`.
-    #[inline]
+    /// The exact extrema of every constraint at `at.s`. (Out of line with software `f64`:
+    /// one copy for the walk's check and the push, in the flash of a Cortex-M4F.)
+    #[cfg_attr(not(soft_f64), inline)]
+    #[cfg_attr(soft_f64, inline(never))]
     fn evaluate(&self, at: &mut At<K>) -> Eval {
         let t = self.thrusts(at);
         let thrust = K::thrust_extrema4(t);
@@ -648,7 +650,7 @@ fn root_estimate(q: &[f64; NS], base: usize, top: usize, val: f64) -> f64 {
         match top - base {
             1 => r,
             2 => libm::sqrt(r),
-            3 => libm::cbrt(r),
+            3 => crate::poly::roots::cbrt(r),
             _ => libm::sqrt(libm::sqrt(r)),
         }
     } else {
@@ -709,15 +711,6 @@ pub(crate) fn search_up<K: DegreePair>(f: &Feasible<K>, lo: f64, hi: f64, at: &m
     search::walk(&family, lo, hi, Carry::empty(NO_WITNESS), at)
 }
 
-fn no_feasible<K: DegreePair>(m: &Mission, f: &Feasible<K>) -> PlanError {
-    let w = eval::<K>(f, 1.0 / m.horizon).worst;
-    PlanError::NoFeasibleTime {
-        horizon: m.horizon,
-        constraint: w.constraint,
-        violation: w.violation,
-    }
-}
-
 /// The largest feasible `s` (the minimal time) under every constraint, and the exact
 /// extrema there.
 #[inline]
@@ -730,20 +723,211 @@ pub(crate) fn largest_feasible<K: DegreePair>(
     Ok((s, at.take_eval(f)))
 }
 
-/// [`largest_feasible`] into `at` (the walk's last evaluation, the extrema there when the walk
-/// checked them).
+/// [`largest_feasible`] into `at` (at the answer, with its exact extrema), the walk's answer
+/// pushed past its margin ([`push`]). Where the walk certifies every `s` down to the
+/// horizon's infeasible against its tightened bounds, the horizon may still keep the true
+/// ones (a mission within [`TIGHTEN`] of hover): the push starts there.
 #[inline]
 fn largest_feasible_in<K: DegreePair>(
     m: &Mission,
     f: &Feasible<K>,
     at: &mut At<K>,
 ) -> Result<f64, PlanError> {
-    match search::largest(&Family::<K>::of(f), 1.0 / m.horizon, at) {
-        Largest::Found(s) => Ok(s),
-        Largest::NoMotion => Err(PlanError::NoMotion),
-        Largest::Infeasible => Err(no_feasible::<K>(m, f)),
-        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+    let family = Family::<K>::of(f);
+    let s_min = 1.0 / m.horizon;
+    let (s, horizon) = match search::largest(&family, s_min, at) {
+        Largest::Found(s) => (s, false),
+        Largest::NoMotion => return Err(PlanError::NoMotion),
+        Largest::Infeasible => (s_min, true),
+        Largest::Budget(s) => return Err(PlanError::NotConverged { tf: 1.0 / s }),
+    };
+    if at.s != s {
+        family.at_in(at, s);
     }
+    if at.eval.is_none() {
+        at.eval = Some(family.evaluate(at));
+    }
+    let (constraint, violation) = match &at.eval {
+        Some(e) => (e.worst.constraint, e.worst.violation),
+        None => (
+            Constraint::Thrust {
+                rotor: 0,
+                side: Side::Upper,
+            },
+            f64::NAN,
+        ),
+    };
+    push(f, s, at, horizon).ok_or(PlanError::NoFeasibleTime {
+        horizon: m.horizon,
+        constraint,
+        violation,
+    })
+}
+
+/// The push's margin over the rounding scale of the binding constraint's value (the sum of
+/// its terms' magnitudes): above the rounding of the extrema, and of the plan's coefficients
+/// that a verifier rebuilds the constraint from.
+const PUSH_ROUNDING: f64 = 256.0 * f64::EPSILON;
+/// The push past the walk's margin: towards every thrust bound kept by `2e-14`, or by
+/// [`PUSH_ROUNDING`] of the binding thrust's rounding scale where that is more, by up to 6
+/// exact checks, as far as twice the walk's `s`.
+const PUSH: search::Push = search::Push {
+    target: 2e-14,
+    gain: 1e-9,
+    max: 1.0,
+    steps: 6,
+};
+
+/// Past the walk's margin ([`search::push`]): the walk stops where its witnesses meet the
+/// bounds tightened by [`TIGHTEN`], `TIGHTEN` over the binding constraint's slope from the
+/// true bound in `s`: close to hover (slope `2 delta` for `delta` of headroom) or late in a
+/// long move, a large part of `t_f`. `e` is the exact check at `s`; `at` is left at the
+/// returned `s`, with its exact check. From the horizon (`horizon`: the walk found every `s`
+/// infeasible against its tightened bounds), [`search::climb`], if the horizon keeps the
+/// push's margins (else `None`: no plan).
+fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -> Option<f64> {
+    let family = Family::<K>::of(f);
+    let e = at.eval.as_ref()?;
+    let w = &e.worst;
+    let (idx, upper) = match w.constraint {
+        Constraint::Thrust { rotor, side } => (rotor, side == Side::Upper),
+        Constraint::Pitch { side } => (4, side == Side::Upper),
+        Constraint::Roll { side } => (5, side == Side::Upper),
+    };
+    let witness = Witness {
+        idx: idx & 7,
+        upper,
+        tau: w.tau,
+    };
+    let v = push_slack(f, e);
+    // Most answers gain too little to push: told here from the witness alone where `f64` is
+    // hardware (the test is in `push_with` as well; with software `f64` only there: one copy
+    // in flash).
+    if !cfg!(soft_f64) && !horizon {
+        let (q, _) = f.quartic(&witness);
+        if !search::worth_pushing(s, v, slope(&q, s), &PUSH) {
+            return Some(s);
+        }
+    }
+    let (q, mag) = f.quartic(&witness);
+    let pushed = push_with(
+        &mut |s1| {
+            family.at_in(at, s1);
+            let e = family.evaluate(at);
+            let v = push_slack(f, &e);
+            (e, v)
+        },
+        (&q, &mag),
+        (s, v),
+        horizon,
+    )?;
+    Some(match pushed {
+        Some((best, e)) => {
+            if at.s != best {
+                family.at_in(at, best);
+            }
+            at.eval = Some(e);
+            best
+        }
+        None => s,
+    })
+}
+
+/// The slack [`push`] drives: the thrusts' worst; the angles' with the walk's margin
+/// ([`TIGHTEN`]) kept, so that the push does not take them closer than the walk (their
+/// extrema's rounding, from a long move's coefficients, reached 5e-14 rad).
+fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval) -> f64 {
+    if !f.angles_bounded() {
+        // (The thrusts' worst is the worst.)
+        return e.worst.violation;
+    }
+    let mut v = thrust_bounds::worst(f.p.lower, &f.p.upper, &e.thrust).1;
+    for (k, x) in e.angle.iter().enumerate() {
+        if f.bounded(k) {
+            let b = f.amax[k & 1];
+            v = v.max(x.max - b + TIGHTEN).max(-b - x.min + TIGHTEN);
+        }
+    }
+    v
+}
+
+/// The slope in `s` of a witness polynomial `q` at `s`: its derivative (no constant term, which
+/// would cancel near hover).
+fn slope(q: &[f64; NS], s: f64) -> f64 {
+    let (mut rate, mut k) = (0.0, (NS - 1) as f64);
+    for &qk in q.iter().skip(1).rev() {
+        rate = rate * s + k * qk;
+        k -= 1.0;
+    }
+    rate
+}
+
+/// [`push`] with the exact check `eval` at any `s` (and its [`push_slack`]), the binding
+/// constraint's witness polynomial `q` and its terms' magnitudes `mag` (its value's rounding
+/// scale), and the push's slack `v` at `s`. The margin aimed at is [`PUSH`]'s, or
+/// `PUSH_ROUNDING` of the rounding scale where that is larger. `None`: the horizon does not
+/// keep it (no plan); `Some(None)`: nothing was evaluated, `s` stays; else the answer and its
+/// exact check. (Not generic over the degree pair: one copy in flash.)
+#[inline(never)]
+fn push_with(
+    eval: &mut dyn FnMut(f64) -> (Eval, f64),
+    (q, mag): (&[f64; NS], &[f64; NS]),
+    (s, v): (f64, f64),
+    horizon: bool,
+) -> Option<Option<(f64, Eval)>> {
+    let rate = slope(q, s);
+    // (The smallest margin first: where even that gains too little, nothing else is needed.)
+    if !horizon && !search::worth_pushing(s, v, rate, &PUSH) {
+        return Some(None);
+    }
+    let target = PUSH_ROUNDING * horner(mag, s);
+    let p = search::Push {
+        target: if target > PUSH.target {
+            target
+        } else {
+            PUSH.target
+        },
+        ..PUSH
+    };
+    if horizon {
+        // (A NaN keeps nothing.)
+        let kept = v <= -0.5 * p.target;
+        if !kept {
+            return None;
+        }
+    } else if !search::worth_pushing(s, v, rate, &p) {
+        return Some(None);
+    }
+    struct Check<'a> {
+        eval: &'a mut dyn FnMut(f64) -> (Eval, f64),
+        last: Option<Eval>,
+        best: Option<Eval>,
+    }
+    impl Slack for Check<'_> {
+        fn slack(&mut self, s: f64) -> Option<f64> {
+            let (e, v) = (self.eval)(s);
+            self.last = Some(e);
+            Some(v)
+        }
+        fn keep(&mut self) {
+            self.best = self.last.take();
+        }
+    }
+    let mut c = Check {
+        eval,
+        last: None,
+        best: None,
+    };
+    let best = if horizon {
+        search::climb(&mut c, s, v, &p)
+    } else {
+        search::push(&mut c, s, v, rate, &p)
+    };
+    Some(Some(match c.best {
+        Some(e) if best != s => (best, e),
+        // Nothing kept: the exact check at `s` again (the same values).
+        _ => (s, (c.eval)(s).0),
+    }))
 }
 
 /// Minimal time under thrust and angle bounds (32)/(47).
@@ -754,9 +938,6 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     let mut at = At::new();
     let s = largest_feasible_in::<K>(m, &f, &mut at)?;
     let family = Family::<K>::of(&f);
-    if at.s != s {
-        family.at_in(&mut at, s);
-    }
     let energy = build::energy_of_thrusts::<K>(family.thrusts(&mut at), s);
     let e = at.eval.get_or_insert_with(|| eval(&f, s));
     Ok(assemble_at::<K>(m, s, e, energy))

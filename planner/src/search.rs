@@ -180,6 +180,122 @@ pub(crate) fn largest_from<C: Constraints>(
     }
 }
 
+/// A family's exact check at one `s`, for [`push`].
+pub(crate) trait Slack {
+    /// The worst slack of every bound at `s` (negative: all kept; the largest violation
+    /// otherwise), `None` where the family does not push (its check loses accuracy there).
+    fn slack(&mut self, s: f64) -> Option<f64>;
+    /// The `s` last given to [`Slack::slack`] is the best so far: keep what was evaluated there.
+    fn keep(&mut self);
+}
+
+/// How far [`push`] goes past a walk's margin.
+#[derive(Clone, Copy)]
+pub(crate) struct Push {
+    /// The slack aimed at: every bound kept by `target` (the plan keeps `target / 2`).
+    pub target: f64,
+    /// The push is not tried where it would gain less than this (relative in `s`).
+    pub gain: f64,
+    /// The push goes at most this far beyond the walk's answer (relative in `s`).
+    pub max: f64,
+    /// Secant steps (exact checks) at most.
+    pub steps: usize,
+}
+
+/// Past a walk's margin. A walk stops where its witnesses meet their tightened bounds: a long
+/// way in `t_f` where the binding constraint barely depends on `s` (close to hover, or late in
+/// a long move: `t_f` off by the margin over the slope). Secant steps on the worst slack, from
+/// the walk's answer `s` (slack `v`, the binding constraint's slope `rate` in `s`) towards
+/// `-target`, the first where `rate` puts it (a probe near `s` would see the slope drown in
+/// the rounding of the slack close to hover); the largest `s'` whose exact check keeps every
+/// bound by `target / 2` is returned, `s` if none, or where the push would gain less than
+/// `gain` of `s`.
+pub(crate) fn push(c: &mut dyn Slack, s: f64, v: f64, rate: f64, p: &Push) -> f64 {
+    if !worth_pushing(s, v, rate, p) {
+        return s;
+    }
+    let hi = s * (1.0 + p.max);
+    let s1 = s + (-p.target - v) / rate;
+    secant(c, (s, v), if s1 < hi { s1 } else { hi }, (s, hi), p)
+}
+
+/// Whether [`push`] from `(s, v)` with slope `rate` would gain `p.gain` of `s` at least.
+pub(crate) fn worth_pushing(s: f64, v: f64, rate: f64, p: &Push) -> bool {
+    rate > 0.0 && (-p.target - v) / rate >= p.gain * s
+}
+
+/// Doublings of `s` a [`climb`] takes at most (`2^64`: every `s` from the horizon's up).
+const CLIMB: usize = 64;
+/// Secant steps of a [`climb`] inside its last doubling (from its ends, farther from the
+/// bound than a push's first point).
+const CLIMB_STEPS: usize = 16;
+
+/// Where a walk certifies every `s` down to `s_min` infeasible against its tightened bounds
+/// but `s_min` keeps the true ones (slack `v`, at most `-target / 2`): a mission within the
+/// walk's tightening of hover, whose binding constraint's slope is lost in the rounding of
+/// its slack near `s_min`. `s` doubles while its exact check keeps the bounds, then secant
+/// steps inside the last doubling go towards `-target`, as in [`push`]; the largest `s`
+/// that keeps every bound by `target / 2` is returned.
+pub(crate) fn climb(c: &mut dyn Slack, s_min: f64, v: f64, p: &Push) -> f64 {
+    let (mut s0, mut v0) = (s_min, v);
+    for _ in 0..CLIMB {
+        let s1 = 2.0 * s0;
+        let Some(v1) = c.slack(s1) else {
+            return s0;
+        };
+        if !(v1 <= -0.5 * p.target) {
+            // `(s0, s1)` holds the bound: its secant point first.
+            let next = s0 + (-p.target - v0) * (s1 - s0) / (v1 - v0);
+            if !(next > s0 && next < s1) {
+                return s0;
+            }
+            let p = Push {
+                steps: CLIMB_STEPS,
+                ..*p
+            };
+            return secant(c, (s0, v0), next, (s0, s1), &p);
+        }
+        c.keep();
+        (s0, v0) = (s1, v1);
+    }
+    s0
+}
+
+/// Secant steps on the worst slack towards `-p.target`, from `(s0, v0)` and the first
+/// candidate `s1`, inside `(lo, hi)`: `lo` keeps every bound by `p.target / 2`, `hi` is the
+/// range's end or does not. The bracket narrows with every check; a secant point outside it
+/// (or none, two equal slacks) gives way to the bracket's midpoint. Returns the largest
+/// candidate that keeps every bound by `p.target / 2` (`lo` if none does); it stops once a
+/// candidate's slack is within `p.target / 4` of `-p.target`.
+fn secant(c: &mut dyn Slack, (s0, v0): (f64, f64), s1: f64, (lo, hi): (f64, f64), p: &Push) -> f64 {
+    let (mut s0, mut v0, mut s1, mut lo, mut hi) = (s0, v0, s1, lo, hi);
+    for _ in 0..p.steps {
+        let Some(v1) = c.slack(s1) else {
+            break;
+        };
+        if v1 <= -0.5 * p.target {
+            if s1 > lo {
+                lo = s1;
+                c.keep();
+            }
+        } else if s1 < hi {
+            hi = s1;
+        }
+        if !(libm::fabs(v1 + p.target) > 0.25 * p.target) {
+            break;
+        }
+        let mut next = s1 + (-p.target - v1) * (s1 - s0) / (v1 - v0);
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+            if !(next > lo && next < hi) {
+                break;
+            }
+        }
+        (s0, v0, s1) = (s1, v1, next);
+    }
+    lo
+}
+
 /// Outcome of a walk.
 pub(crate) enum Walk {
     /// The first feasible `s` on the way (everything evaluated there is in the walk's `at`).
@@ -612,7 +728,7 @@ pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
             let r = match top - k {
                 1 => r,
                 2 => libm::sqrt(r),
-                3 => libm::cbrt(r),
+                3 => crate::poly::roots::cbrt(r),
                 _ => libm::sqrt(libm::sqrt(r)),
             };
             l = l.max(r);
@@ -759,6 +875,89 @@ mod tests {
         let r = nearest_root(&q, s, 0.0).unwrap();
         let rel = (s - r) / s;
         assert!((rel - 5.926e-12).abs() < 1e-14, "{rel:e}");
+    }
+}
+
+#[cfg(test)]
+mod push_tests {
+    use super::*;
+
+    /// The worst slack `a s^2 - delta` of a thrust `delta` above hover, as an exact check
+    /// would give it (counting the checks).
+    struct NearHover {
+        a: f64,
+        delta: f64,
+        checks: usize,
+        kept: f64,
+        last: f64,
+    }
+
+    impl Slack for NearHover {
+        fn slack(&mut self, s: f64) -> Option<f64> {
+            self.checks += 1;
+            self.last = s;
+            Some(self.a * s * s - self.delta)
+        }
+        fn keep(&mut self) {
+            self.kept = self.last;
+        }
+    }
+
+    const P: Push = Push {
+        target: 2e-14,
+        gain: 1e-9,
+        max: 1.0,
+        steps: 6,
+    };
+
+    fn near_hover(delta: f64) -> NearHover {
+        NearHover {
+            a: 1.0,
+            delta,
+            checks: 0,
+            kept: f64::NAN,
+            last: f64::NAN,
+        }
+    }
+
+    /// From a walk's answer `TIGHTEN` inside the bound, the push ends with the bound kept by
+    /// `target / 2` to `5 target / 4`, and what it kept is what it returns; from the horizon,
+    /// the climb does the same across many doublings.
+    #[test]
+    fn the_push_and_the_climb_end_at_the_final_margin() {
+        for delta in [1e-4, 1e-7, 1e-10, 1e-11] {
+            let mut c = near_hover(delta);
+            // The walk's answer: slack `-TIGHTEN`.
+            let s = ((delta - TIGHTEN) / c.a).sqrt();
+            let v = c.slack(s).unwrap();
+            let rate = 2.0 * c.a * s;
+            let s1 = push(&mut c, s, v, rate, &P);
+            let v1 = c.a * s1 * s1 - delta;
+            assert!(
+                (-1.25 * P.target..=-0.5 * P.target).contains(&v1),
+                "{delta:e}: {v1:e}"
+            );
+            assert_eq!(c.kept, s1);
+            assert!(c.checks <= 1 + P.steps);
+        }
+        // Within the walk's tightening of hover.
+        for delta in [1e-4, 1e-7, 1e-10, 1e-12, 1e-13] {
+            let mut c = near_hover(delta);
+            let s_min = 1e-6 * (delta / c.a).sqrt();
+            let v = c.slack(s_min).unwrap();
+            let s2 = climb(&mut c, s_min, v, &P);
+            let v2 = c.a * s2 * s2 - delta;
+            assert!(
+                (-1.25 * P.target..=-0.5 * P.target).contains(&v2),
+                "{delta:e}: {v2:e}"
+            );
+            assert_eq!(c.kept, s2);
+        }
+        // Nothing to gain: the answer stays, unchecked.
+        let mut c = near_hover(1e-2);
+        let s = ((1e-2 - 1e-18) / c.a).sqrt();
+        assert_eq!(push(&mut c, s, -1e-18, 2.0 * s, &P), s);
+        assert_eq!(c.checks, 0);
     }
 }
 

@@ -67,7 +67,7 @@ use crate::kernel::{weights, Coeffs, DegreePair, SaPieces, ND1, ND3, NW};
 use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
-use crate::search::{largest_from, Carry, Constraints, Largest, Start, Step, REFUTE};
+use crate::search::{self, largest_from, Carry, Constraints, Largest, Slack, Start, Step, REFUTE};
 use crate::thrust::nominal_thrusts;
 use crate::{FlatSample, FlatState, Model, Vehicle};
 
@@ -78,14 +78,18 @@ pub(crate) const GUARD: f64 = 1e-10;
 /// The margin a plan under (5) keeps after the push past the walk's ([`push`]): every
 /// bound by at least `FINAL_GUARD / 2` in its computed extrema.
 const FINAL_GUARD: f64 = 2e-12;
-/// The push's first probe beyond the walk's answer (relative in `s`).
-const PUSH_PROBE: f64 = 1e-8;
-/// The push is not tried where it would gain less than this (relative in `s`).
-const PUSH_GAIN: f64 = 1e-9;
-/// The push goes at most this far beyond the walk's answer (relative in `s`).
-const PUSH_MAX: f64 = 1e-4;
-/// Secant steps of the push.
-const PUSH_STEPS: usize = 4;
+/// The push past the walk's margin ([`push`]): towards `FINAL_GUARD`, by up to 6 exact checks,
+/// as far as twice the walk's `s` (the walk's margin costs `GUARD` over the binding thrust's
+/// slope: near hover a large part of `s`).
+const PUSH: search::Push = search::Push {
+    target: FINAL_GUARD,
+    gain: 1e-9,
+    max: 1.0,
+    steps: 6,
+};
+/// The step (relative in `s`) of the binding thrust's slope for the push: its change over the
+/// step stays above the thrust's rounding (`1e-16`) down to `1e-11` of headroom above hover.
+const RATE_PROBE: f64 = 1e-4;
 /// The walk's tightening under (5): [`GUARD`] and the search's own.
 const TIGHTEN: f64 = GUARD + crate::search::TIGHTEN;
 use crate::thrust_bounds::{self, worst};
@@ -1154,64 +1158,76 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
     }
 }
 
-/// Past the walk's margin: the walk stops [`GUARD`] inside the bounds, a long way
-/// in `t_f` where the binding thrust barely depends on it (5e-6 relative, seen).
-/// Secant steps on the worst slack towards `-FINAL_GUARD`, each `s` taken only if
-/// the exact check keeps every bound by `FINAL_GUARD / 2` there and `D` its
-/// minimum; not where `D` is small (the extrema's values are less accurate there).
-/// `a` and `ext` are those at `s` on entry, and at the returned `s` on return (in place: an
-/// `At` is 1.3 KB of stack).
+/// Past the walk's margin ([`crate::search::push`]): the walk stops [`GUARD`] inside the
+/// bounds, a long way in `t_f` where the binding thrust barely depends on it (5e-6 relative
+/// seen, 2.5e-3 close to hover). Towards `-FINAL_GUARD`, each `s` taken only if the exact check
+/// keeps every bound by `FINAL_GUARD / 2` there and `D` its minimum; not where `D` is small
+/// (the extrema's values are less accurate there). `a` and `ext` are those at `s` on entry,
+/// and at the returned `s` on return (in place: an `At` is 1.3 KB of stack). From the horizon
+/// (`horizon`: the walk found every `s` infeasible against its tightened bounds),
+/// [`search::climb`].
 #[inline(never)]
-fn push<K: DegreePair>(p: &Prepared<K>, s: f64, a: &mut At<K>, ext: &mut [Extremum; 4]) -> f64 {
-    let slack = |e: &[Extremum; 4]| worst(p.lower, &p.upper, e).1;
+fn push<K: DegreePair>(
+    p: &Prepared<K>,
+    s: f64,
+    a: &mut At<K>,
+    ext: &mut [Extremum; 4],
+    horizon: bool,
+) -> f64 {
     if d_is_small(p, a) {
         return s;
     }
     let (constraint, v, tau) = worst(p.lower, &p.upper, ext);
-    // The binding thrust's slope in `s` (from the pieces alone): nothing to gain
-    // where the margin costs less than `PUSH_GAIN` of `s`.
-    if let Constraint::Thrust { rotor, side } = constraint {
-        let i = usize::from(rotor & 3);
-        let sign = if side == Side::Upper { 1.0 } else { -1.0 };
-        let s1 = s * (1.0 + PUSH_PROBE);
-        let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
-        let t0 = thrusts_at(p, a, s, tau)[i];
-        let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
-        let rate = sign * (t1 - t0) / (s1 - s);
-        if !(rate > 0.0) || (-FINAL_GUARD - v) / rate < PUSH_GAIN * s {
-            return s;
-        }
-    }
+    // The binding thrust's slope in `s` (from the pieces alone).
+    let Constraint::Thrust { rotor, side } = constraint else {
+        return s;
+    };
+    let i = usize::from(rotor & 3);
+    let sign = if side == Side::Upper { 1.0 } else { -1.0 };
+    let s1 = s * (1.0 + RATE_PROBE);
+    let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
+    let t0 = thrusts_at(p, a, s, tau)[i];
+    let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
+    let rate = sign * (t1 - t0) / (s1 - s);
     // Each candidate is evaluated into `a` itself (no second `At` on the stack: a model-(5)
     // plan's deepest frame); `a` is evaluated again at the best `s` if the last candidate
     // was not it (the same values: the evaluation is a function of `s`).
-    let (mut s0, mut v0) = (s, v);
-    let mut best = s;
-    let mut held = s;
-    let mut s1 = s * (1.0 + PUSH_PROBE);
-    for _ in 0..PUSH_STEPS {
-        at_s_into(p, s1, a);
-        held = s1;
-        if d_is_small(p, a) {
-            break;
-        }
-        let e1 = extrema(p, a, s1);
-        let v1 = slack(&e1);
-        if v1 <= -0.5 * FINAL_GUARD && s1 > best {
-            best = s1;
-            *ext = e1;
-        }
-        if !(libm::fabs(v1 + FINAL_GUARD) > 0.25 * FINAL_GUARD && v1 != v0) {
-            break;
-        }
-        let next = s1 + (-FINAL_GUARD - v1) * (s1 - s0) / (v1 - v0);
-        if !(next > s && next < s * (1.0 + PUSH_MAX)) {
-            break;
-        }
-        (s0, v0, s1) = (s1, v1, next);
+    struct Check<'a, K: DegreePair> {
+        p: &'a Prepared<K>,
+        a: &'a mut At<K>,
+        ext: &'a mut [Extremum; 4],
+        held: f64,
+        last: [Extremum; 4],
     }
-    if held != best {
-        at_s_into(p, best, a);
+    impl<K: DegreePair> Slack for Check<'_, K> {
+        fn slack(&mut self, s: f64) -> Option<f64> {
+            at_s_into(self.p, s, self.a);
+            self.held = s;
+            if d_is_small(self.p, self.a) {
+                return None;
+            }
+            self.last = extrema(self.p, self.a, s);
+            Some(worst(self.p.lower, &self.p.upper, &self.last).1)
+        }
+        fn keep(&mut self) {
+            *self.ext = self.last;
+        }
+    }
+    let last = *ext;
+    let mut c = Check {
+        p,
+        a,
+        ext,
+        held: s,
+        last,
+    };
+    let best = if horizon {
+        search::climb(&mut c, s, v, &PUSH)
+    } else {
+        search::push(&mut c, s, v, rate, &PUSH)
+    };
+    if c.held != best {
+        at_s_into(p, best, c.a);
     }
     best
 }
@@ -1312,7 +1328,7 @@ fn walk_from<K: DegreePair>(
                 Some(ext) => ext,
                 None => extrema(p, last.completed(p, s), s),
             };
-            let s = push(p, s, &mut last.a, &mut ext);
+            let s = push(p, s, &mut last.a, &mut ext, false);
             plan_at(m, p, s, &last.a, &ext)
         }
         Largest::NoMotion => Err(PlanError::NoMotion),
@@ -1327,8 +1343,14 @@ fn walk_from<K: DegreePair>(
                     value: dm,
                 });
             }
-            let ext = extrema(p, a, s_min);
+            let mut ext = extrema(p, a, s_min);
             let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+            // Within the walk's tightening of hover, the horizon may keep the true bounds:
+            // the push starts there.
+            if violation <= -0.5 * FINAL_GUARD && !d_is_small(p, a) {
+                let s = push(p, s_min, &mut last.a, &mut ext, true);
+                return plan_at(m, p, s, &last.a, &ext);
+            }
             Err(PlanError::NoFeasibleTime {
                 horizon: m.horizon,
                 constraint,

@@ -6,7 +6,8 @@ mod common;
 mod missions;
 use common::dense_violation;
 use missions::dense_angle_violation;
-use planner::{evaluate_at, plan, FlatState, Mission, Model, Objective, Plan};
+use planner::verify::certify;
+use planner::{evaluate_at, plan, Degrees, FlatState, Mission, Model, Objective, Plan};
 
 /// Dense check of every bound of the plan's mission (thrusts and bounded angles).
 fn violation(p: &Plan) -> f64 {
@@ -194,4 +195,63 @@ fn energy_is_exact_away_from_the_origin() {
     let q = plan(&translated(&m, 1e5)).unwrap();
     assert!((p.tf - q.tf).abs() <= 1e-12 * p.tf, "{} vs {}", p.tf, q.tf);
     assert!((p.energy - q.energy).abs() <= 1e-12 * p.energy);
+}
+
+/// The Table I vehicle with `delta` of thrust headroom above hover (`margin = 1 - h -
+/// delta`), a 1 cm move, under `model`.
+fn close_to_hover(d: Degrees, model: Model, delta: f64) -> Mission {
+    let mut m = Mission::table_i(d);
+    m.model = model;
+    m.goal.x[0] = 0.01;
+    m.goal.y[0] = 0.0;
+    m.goal.z[0] = 0.0;
+    m.horizon = 1e4;
+    let h = m.vehicle.mass * m.vehicle.gravity / (4.0 * m.vehicle.thrust_max);
+    m.limits.margin = 1.0 - h - delta;
+    m
+}
+
+/// The smallest slack of the plan's own extrema against its bounds.
+fn slack(p: &Plan) -> f64 {
+    let l = &p.mission.limits;
+    let mut v = f64::NEG_INFINITY;
+    for (i, e) in p.extrema.iter().enumerate() {
+        v = v.max(l.margin - e.min);
+        if !l.skip_upper[i] {
+            v = v.max(e.max - (1.0 - l.loss[i] - l.margin));
+        }
+    }
+    v
+}
+
+/// Close to hover the binding thrust barely depends on t_f (its slope in `ln s` is `2
+/// delta`), so the walk's margin (its bounds tightened by 1e-12, under (5) by 1e-10) cost
+/// `t_f` up to 2.5e-3 (hover, `delta` = 1e-10) and 4.8e-3 (model (5), 1e-8); within the
+/// walk's tightening of hover (model (5), `delta` = 1e-10) the answer was "no plan". The plan
+/// keeps its binding bound by the final margin only (under (6) 256 ulp of the binding
+/// thrust's terms, 7e-14 here; under (5) 2e-12: each to within half of it), and is certified.
+#[test]
+fn close_to_hover_the_plan_reaches_its_bound() {
+    for (model, target, deltas) in [
+        (Model::Hover, 7e-14, [1e-4, 1e-7, 1e-10, 1e-12]),
+        (Model::SmallAngle, 2e-12, [1e-4, 1e-7, 1e-9, 1e-10]),
+    ] {
+        for d in [Degrees::D5_9, Degrees::D3_7] {
+            for delta in deltas {
+                let m = close_to_hover(d, model, delta);
+                let what = format!("{model:?} {d:?} delta {delta:e}");
+                let p = plan(&m).unwrap_or_else(|e| panic!("{what}: {e}"));
+                let v = slack(&p);
+                assert!(
+                    v <= -0.5 * target && v >= -1.5 * target,
+                    "{what}: slack {v:e}"
+                );
+                assert!(certify(&p).verified(), "{what}: not certified");
+            }
+        }
+    }
+    // Within the final margin of hover under (5): no plan, and the message says why.
+    let m = close_to_hover(Degrees::D5_9, Model::SmallAngle, 5e-13);
+    let e = plan(&m).unwrap_err().to_string();
+    assert!(e.contains("upper thrust bound is kept by only 4.99"), "{e}");
 }

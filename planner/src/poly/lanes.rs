@@ -92,7 +92,7 @@ fn cubic_largest_root(a: L, b: L, c: L) -> L {
         let sq = sqrt(h);
         let u = l(|k| {
             if h[k] > 0.0 {
-                libm::cbrt(-0.5 * q[k] - if q[k] >= 0.0 { sq[k] } else { -sq[k] })
+                super::roots::cbrt(-0.5 * q[k] - if q[k] >= 0.0 { sq[k] } else { -sq[k] })
             } else {
                 0.0
             }

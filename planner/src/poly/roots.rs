@@ -55,6 +55,46 @@ fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
     }
 }
 
+/// The cube root (its sign kept; NaN, infinities and zeros as they are): libm's, correctly
+/// rounded, where `f64` is hardware. With software `f64` (`cfg(soft_f64)`: a Cortex-M4F)
+/// libm's needs a software fused multiply-add as well, 3 KB of flash; there the high word of
+/// the bits divided by three (within 4 % of the root) and four Newton steps (`e -> e^2`)
+/// give it to an ulp or two, in a tenth of that (the firmware's answers are checked against
+/// the host's to 1e-12).
+#[cfg(not(soft_f64))]
+#[inline(always)]
+pub(crate) fn cbrt(x: f64) -> f64 {
+    libm::cbrt(x)
+}
+
+/// See the hardware `cbrt` above.
+#[cfg(soft_f64)]
+#[inline(never)]
+pub(crate) fn cbrt(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let a = libm::fabs(x);
+    // Subnormals: scaled by 2^54 first, the root by 2^-18 after.
+    let (a, back) = if a < f64::MIN_POSITIVE {
+        (a * 18_014_398_509_481_984.0, 1.0 / 262_144.0)
+    } else {
+        (a, 1.0)
+    };
+    // (The high word alone: a 32-bit division is one instruction there, a 64-bit one 1 KB.)
+    let hi = (a.to_bits() >> 32) as u32;
+    let mut y = f64::from_bits(u64::from(hi / 3 + 0x2A9F_7893) << 32);
+    for _ in 0..4 {
+        y += (a / (y * y) - y) / 3.0;
+    }
+    let y = y * back;
+    if x < 0.0 {
+        -y
+    } else {
+        y
+    }
+}
+
 /// Largest real root of the monic cubic `m^3 + a m^2 + b m + c` (it always has one),
 /// by the trigonometric or Cardano form, polished by one Newton step (the form is within 4e-9;
 /// a second step left the quartic's polished roots as they were, to their 99.99th percentile
@@ -67,7 +107,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     let h = 0.25 * q * q + p * p * p / 27.0;
     let w = if h > 0.0 {
         let sq = libm::sqrt(h);
-        let u = libm::cbrt(-0.5 * q - if q >= 0.0 { sq } else { -sq });
+        let u = cbrt(-0.5 * q - if q >= 0.0 { sq } else { -sq });
         if u != 0.0 {
             u - p / (3.0 * u)
         } else {
