@@ -799,13 +799,14 @@ fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -
         upper,
         tau: w.tau,
     };
-    let v = push_slack(f, e);
+    let angle = ANGLES && idx >= 4;
+    let v = push_slack(f, e, angle);
     // Most answers gain too little to push: told here from the witness alone where `f64` is
     // hardware (the test is in `push_with` as well; with software `f64` only there: one copy
     // in flash).
     if !cfg!(soft_f64) && !horizon {
         let (q, _) = f.quartic(&witness);
-        if !search::worth_pushing(s, v, slope(&q, s), &PUSH) {
+        if !search::worth_pushing(s, v, slope(&q, s, angle), &PUSH) {
             return Some(s);
         }
     }
@@ -814,10 +815,10 @@ fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -
         &mut |s1| {
             family.at_in(at, s1);
             let e = family.evaluate(at);
-            let v = push_slack(f, &e);
+            let v = push_slack(f, &e, angle);
             (e, v)
         },
-        (&q, &mag),
+        (&q, &mag, angle),
         (s, v),
         horizon,
     )?;
@@ -833,54 +834,72 @@ fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -
     })
 }
 
-/// The slack [`push`] drives: the thrusts' worst; the angles' with the walk's margin
-/// ([`TIGHTEN`]) kept, so that the push does not take them closer than the walk (their
-/// extrema's rounding, from a long move's coefficients, reached 5e-14 rad).
-fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval) -> f64 {
+/// The slack [`push`] drives: the worst of the binding constraint's kind (thrusts, or the
+/// angles where `angle`); the other kind's with the walk's margin ([`TIGHTEN`]) kept, so that
+/// the push takes them no closer than the walk (the margin the push aims at is scaled by the
+/// binding constraint's rounding; the angles' extrema's, from a long move's coefficients,
+/// reached 5e-14 rad).
+fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval, angle: bool) -> f64 {
     if !f.angles_bounded() {
         // (The thrusts' worst is the worst.)
         return e.worst.violation;
     }
-    let mut v = thrust_bounds::worst(f.p.lower, &f.p.upper, &e.thrust).1;
+    let thrust = thrust_bounds::worst(f.p.lower, &f.p.upper, &e.thrust).1;
+    let mut angles = f64::NEG_INFINITY;
     for (k, x) in e.angle.iter().enumerate() {
         if f.bounded(k) {
             let b = f.amax[k & 1];
-            v = v.max(x.max - b + TIGHTEN).max(-b - x.min + TIGHTEN);
+            angles = angles.max(x.max - b).max(-b - x.min);
         }
     }
-    v
+    if ANGLES && angle {
+        angles.max(thrust + TIGHTEN)
+    } else {
+        thrust.max(angles + TIGHTEN)
+    }
 }
 
-/// The slope in `s` of a witness polynomial `q` at `s`: its derivative (no constant term, which
-/// would cancel near hover).
-fn slope(q: &[f64; NS], s: f64) -> f64 {
+/// The slope in `s` of the binding constraint's slack at `s`, from its witness polynomial `q`:
+/// its derivative (no constant term, which would cancel near hover); an angle's witness is
+/// `s^2` times its slack.
+fn slope(q: &[f64; NS], s: f64, angle: bool) -> f64 {
     let (mut rate, mut k) = (0.0, (NS - 1) as f64);
     for &qk in q.iter().skip(1).rev() {
         rate = rate * s + k * qk;
         k -= 1.0;
     }
-    rate
+    if ANGLES && angle {
+        (rate - 2.0 * horner(q, s) / s) / (s * s)
+    } else {
+        rate
+    }
 }
 
 /// [`push`] with the exact check `eval` at any `s` (and its [`push_slack`]), the binding
 /// constraint's witness polynomial `q` and its terms' magnitudes `mag` (its value's rounding
-/// scale), and the push's slack `v` at `s`. The margin aimed at is [`PUSH`]'s, or
+/// scale; `angle`: an angle's, `s^2` times its slack), and the push's slack `v` at `s`. The margin aimed at is [`PUSH`]'s, or
 /// `PUSH_ROUNDING` of the rounding scale where that is larger. `None`: the horizon does not
 /// keep it (no plan); `Some(None)`: nothing was evaluated, `s` stays; else the answer and its
 /// exact check. (Not generic over the degree pair: one copy in flash.)
 #[inline(never)]
 fn push_with(
     eval: &mut dyn FnMut(f64) -> (Eval, f64),
-    (q, mag): (&[f64; NS], &[f64; NS]),
+    (q, mag, angle): (&[f64; NS], &[f64; NS], bool),
     (s, v): (f64, f64),
     horizon: bool,
 ) -> Option<Option<(f64, Eval)>> {
-    let rate = slope(q, s);
+    let rate = slope(q, s, angle);
     // (The smallest margin first: where even that gains too little, nothing else is needed.)
     if !horizon && !search::worth_pushing(s, v, rate, &PUSH) {
         return Some(None);
     }
-    let target = PUSH_ROUNDING * horner(mag, s);
+    let scale = horner(mag, s);
+    let target = PUSH_ROUNDING
+        * if ANGLES && angle {
+            scale / (s * s)
+        } else {
+            scale
+        };
     let p = search::Push {
         target: if target > PUSH.target {
             target

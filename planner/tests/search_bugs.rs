@@ -7,7 +7,9 @@ mod missions;
 use common::dense_violation;
 use missions::dense_angle_violation;
 use planner::verify::certify;
-use planner::{evaluate_at, plan, Degrees, FlatState, Mission, Model, Objective, Plan};
+use planner::{
+    evaluate_at, plan, Constraint, Degrees, FlatState, Mission, Model, Objective, Plan, Side,
+};
 
 /// Dense check of every bound of the plan's mission (thrusts and bounded angles).
 fn violation(p: &Plan) -> f64 {
@@ -254,4 +256,35 @@ fn close_to_hover_the_plan_reaches_its_bound() {
     let m = close_to_hover(Degrees::D5_9, Model::SmallAngle, 5e-13);
     let e = plan(&m).unwrap_err().to_string();
     assert!(e.contains("upper thrust bound is kept by only 4.99"), "{e}");
+}
+
+/// The same for tight pitch and roll bounds: the angle's slope in `ln s` is twice the bound,
+/// so the walk's 1e-12 margin cost `t_f` 5e-7 at a bound of 1e-6 rad (the smallest accepted).
+/// The plan keeps its binding angle bound by the push's margin only (2e-14 here, to within
+/// half of it), and is certified.
+#[test]
+fn tight_angle_bounds_reach_their_bound() {
+    for d in [Degrees::D5_9, Degrees::D3_7] {
+        for amax in [1e-4, 1e-6] {
+            let mut m = Mission::table_i(d);
+            m.goal.x[0] = 1.0;
+            m.goal.y[0] = 0.5;
+            m.goal.z[0] = 0.0;
+            m.horizon = 1e6;
+            m.limits.pitch_max = Some(amax);
+            m.limits.roll_max = Some(amax);
+            let what = format!("{d:?} angle bound {amax:e}");
+            let p = plan(&m).unwrap_or_else(|e| panic!("{what}: {e}"));
+            let b = p.binding;
+            let v = match b.constraint {
+                Constraint::Pitch { side } | Constraint::Roll { side } => match side {
+                    Side::Upper => b.value - b.bound,
+                    Side::Lower => b.bound - b.value,
+                },
+                c => panic!("{what}: binds {c:?}"),
+            };
+            assert!((-3e-14..=-1e-14).contains(&v), "{what}: slack {v:e}");
+            assert!(certify(&p).verified(), "{what}: not certified");
+        }
+    }
 }
