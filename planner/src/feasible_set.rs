@@ -844,7 +844,6 @@ fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval, angle: bool) -> f64 {
         // (The thrusts' worst is the worst.)
         return e.worst.violation;
     }
-    let thrust = thrust_bounds::worst(f.p.lower, &f.p.upper, &e.thrust).1;
     let mut angles = f64::NEG_INFINITY;
     for (k, x) in e.angle.iter().enumerate() {
         if f.bounded(k) {
@@ -853,9 +852,11 @@ fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval, angle: bool) -> f64 {
         }
     }
     if ANGLES && angle {
+        let thrust = thrust_bounds::worst(f.p.lower, &f.p.upper, &e.thrust).1;
         angles.max(thrust + TIGHTEN)
     } else {
-        thrust.max(angles + TIGHTEN)
+        // (The worst is the thrusts' or, if an angle's, then `angles + TIGHTEN` is larger.)
+        e.worst.violation.max(angles + TIGHTEN)
     }
 }
 
