@@ -806,7 +806,7 @@ fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -
     // in flash).
     if !cfg!(soft_f64) && !horizon {
         let (q, _) = f.quartic(&witness);
-        if !search::worth_pushing(s, v, slope(&q, s, angle), &PUSH) {
+        if !search::worth_pushing(s, v, binding_slope(&q, s, angle), &PUSH) {
             return Some(s);
         }
     }
@@ -863,12 +863,8 @@ fn push_slack<K: DegreePair>(f: &Feasible<K>, e: &Eval, angle: bool) -> f64 {
 /// The slope in `s` of the binding constraint's slack at `s`, from its witness polynomial `q`:
 /// its derivative (no constant term, which would cancel near hover); an angle's witness is
 /// `s^2` times its slack.
-fn slope(q: &[f64; NS], s: f64, angle: bool) -> f64 {
-    let (mut rate, mut k) = (0.0, (NS - 1) as f64);
-    for &qk in q.iter().skip(1).rev() {
-        rate = rate * s + k * qk;
-        k -= 1.0;
-    }
+fn binding_slope(q: &[f64; NS], s: f64, angle: bool) -> f64 {
+    let rate = search::slope(q, s);
     if ANGLES && angle {
         (rate - 2.0 * horner(q, s) / s) / (s * s)
     } else {
@@ -889,7 +885,7 @@ fn push_with(
     (s, v): (f64, f64),
     horizon: bool,
 ) -> Option<Option<(f64, Eval)>> {
-    let rate = slope(q, s, angle);
+    let rate = binding_slope(q, s, angle);
     // (The smallest margin first: where even that gains too little, nothing else is needed.)
     if !horizon && !search::worth_pushing(s, v, rate, &PUSH) {
         return Some(None);

@@ -483,7 +483,7 @@ pub(crate) fn rounding(q: &[f64; NS], x: f64) -> f64 {
 
 /// `q'(x)` by Horner.
 #[inline]
-fn slope(q: &[f64; NS], x: f64) -> f64 {
+pub(crate) fn slope(q: &[f64; NS], x: f64) -> f64 {
     ((4.0 * q[4] * x + 3.0 * q[3]) * x + 2.0 * q[2]) * x + q[1]
 }
 
