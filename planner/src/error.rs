@@ -60,7 +60,7 @@ impl fmt::Display for Constraint {
     }
 }
 
-/// Why [`crate::plan`] found no plan.
+/// Why [`crate::plan()`] found no plan.
 ///
 /// Every variant carries the values that explain it; its `Display` is one line that names
 /// the field, the value and the bound.

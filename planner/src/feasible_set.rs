@@ -747,6 +747,8 @@ fn largest_feasible_in<K: DegreePair>(
     if at.eval.is_none() {
         at.eval = Some(family.evaluate(at));
     }
+    // (Always evaluated just above; read in place, not moved out and back: two copies of
+    // an `Eval` on every plan.)
     let (constraint, violation) = match &at.eval {
         Some(e) => (e.worst.constraint, e.worst.violation),
         None => (
@@ -768,9 +770,9 @@ fn largest_feasible_in<K: DegreePair>(
 /// its terms' magnitudes): above the rounding of the extrema, and of the plan's coefficients
 /// that a verifier rebuilds the constraint from.
 const PUSH_ROUNDING: f64 = 256.0 * f64::EPSILON;
-/// The push past the walk's margin: towards every thrust bound kept by `2e-14`, or by
-/// [`PUSH_ROUNDING`] of the binding thrust's rounding scale where that is more, by up to 6
-/// exact checks, as far as twice the walk's `s`.
+/// The push past the walk's margin: towards the binding bound kept by `2e-14`, or by
+/// [`PUSH_ROUNDING`] of the binding constraint's rounding scale where that is more, by up to
+/// 6 exact checks, as far as twice the walk's `s`.
 const PUSH: search::Push = search::Push {
     target: 2e-14,
     gain: 1e-9,
@@ -781,10 +783,10 @@ const PUSH: search::Push = search::Push {
 /// Past the walk's margin ([`search::push`]): the walk stops where its witnesses meet the
 /// bounds tightened by [`TIGHTEN`], `TIGHTEN` over the binding constraint's slope from the
 /// true bound in `s`: close to hover (slope `2 delta` for `delta` of headroom) or late in a
-/// long move, a large part of `t_f`. `e` is the exact check at `s`; `at` is left at the
-/// returned `s`, with its exact check. From the horizon (`horizon`: the walk found every `s`
-/// infeasible against its tightened bounds), [`search::climb`], if the horizon keeps the
-/// push's margins (else `None`: no plan).
+/// long move, a large part of `t_f`. `at` holds the exact check at `s` on entry, and at the
+/// returned `s` on return. From the horizon (`horizon`: the walk found every `s` infeasible
+/// against its tightened bounds), [`search::climb`], if the horizon keeps the push's margins
+/// (else `None`: no plan).
 fn push<K: DegreePair>(f: &Feasible<K>, s: f64, at: &mut At<K>, horizon: bool) -> Option<f64> {
     let family = Family::<K>::of(f);
     let e = at.eval.as_ref()?;
@@ -874,10 +876,11 @@ fn binding_slope(q: &[f64; NS], s: f64, angle: bool) -> f64 {
 
 /// [`push`] with the exact check `eval` at any `s` (and its [`push_slack`]), the binding
 /// constraint's witness polynomial `q` and its terms' magnitudes `mag` (its value's rounding
-/// scale; `angle`: an angle's, `s^2` times its slack), and the push's slack `v` at `s`. The margin aimed at is [`PUSH`]'s, or
-/// `PUSH_ROUNDING` of the rounding scale where that is larger. `None`: the horizon does not
-/// keep it (no plan); `Some(None)`: nothing was evaluated, `s` stays; else the answer and its
-/// exact check. (Not generic over the degree pair: one copy in flash.)
+/// scale; `angle`: an angle's, `s^2` times its slack), and the push's slack `v` at `s`. The
+/// margin aimed at is [`PUSH`]'s, or `PUSH_ROUNDING` of the rounding scale where that is
+/// larger. `None`: the horizon does not keep it (no plan); `Some(None)`: nothing was
+/// evaluated, `s` stays; else the answer and its exact check. (Not generic over the degree
+/// pair: one copy in flash.)
 #[inline(never)]
 fn push_with(
     eval: &mut dyn FnMut(f64) -> (Eval, f64),

@@ -5,7 +5,7 @@
 //! Each leg is an ordinary [`Mission`] between consecutive states, so the piecewise
 //! trajectory is continuous in every derivative the degrees impose at the ends (17)/(18):
 //! x, y up to `k_xy`, z, yaw up to `k_z`. A free leg gets the mission's objective under its
-//! limits ([`crate::plan`]); a leg with a `duration` is evaluated there
+//! limits ([`crate::plan()`]); a leg with a `duration` is evaluated there
 //! ([`crate::evaluate_at`]) and its bounds are checked.
 //!
 //! ```

@@ -1173,7 +1173,7 @@ fn hover_and_bounds(m: &Mission, i: usize) -> (Iv, Iv, Option<Iv>) {
     (h, lo, hi)
 }
 
-/// Re-check a "no plan" answer of [`crate::plan`] for `mission` independently: hover
+/// Re-check a "no plan" answer of [`crate::plan()`] for `mission` independently: hover
 /// impossible (46) from the vehicle, a boundary thrust or angle from the boundary state, no
 /// motion from the states, and "no feasible t_f" by witnesses at the horizon and on the
 /// geometric grid below it.
