@@ -1182,13 +1182,18 @@ fn push<K: DegreePair>(
     let Constraint::Thrust { rotor, side } = constraint else {
         return s;
     };
-    let i = usize::from(rotor & 3);
-    let sign = if side == Side::Upper { 1.0 } else { -1.0 };
-    let s1 = s * (1.0 + RATE_PROBE);
-    let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
-    let t0 = thrusts_at(p, a, s, tau)[i];
-    let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
-    let rate = sign * (t1 - t0) / (s1 - s);
+    // (Not from the horizon: the climb needs no slope.)
+    let rate = if horizon {
+        0.0
+    } else {
+        let i = usize::from(rotor & 3);
+        let sign = if side == Side::Upper { 1.0 } else { -1.0 };
+        let s1 = s * (1.0 + RATE_PROBE);
+        let (pc1, rev1) = (K::sa_pieces(&p.c, s1), K::sa_pieces(&p.rev, s1));
+        let t0 = thrusts_at(p, a, s, tau)[i];
+        let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
+        sign * (t1 - t0) / (s1 - s)
+    };
     // Each candidate is evaluated into `a` itself (no second `At` on the stack: a model-(5)
     // plan's deepest frame); `a` is evaluated again at the best `s` if the last candidate
     // was not it (the same values: the evaluation is a function of `s`).

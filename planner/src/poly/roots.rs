@@ -71,6 +71,13 @@ pub(crate) fn cbrt(x: f64) -> f64 {
 #[cfg(soft_f64)]
 #[inline(never)]
 pub(crate) fn cbrt(x: f64) -> f64 {
+    cbrt_by_newton(x)
+}
+
+/// The software-`f64` cube root ([`cbrt`] with `cfg(soft_f64)`), on every target for its test.
+#[cfg(any(soft_f64, test))]
+#[inline(always)]
+fn cbrt_by_newton(x: f64) -> f64 {
     if x == 0.0 || !x.is_finite() {
         return x;
     }
@@ -92,6 +99,54 @@ pub(crate) fn cbrt(x: f64) -> f64 {
         -y
     } else {
         y
+    }
+}
+
+#[cfg(test)]
+mod cbrt_tests {
+    use super::cbrt_by_newton;
+    use crate::poly::test_util::Lcg;
+
+    /// Within an ulp of libm's correctly rounded cube root: random bit patterns (every
+    /// exponent, subnormals included), values across 1e-40..1e40 of both signs, and the
+    /// special values as they are. It fails with three Newton steps (tried).
+    #[test]
+    fn the_software_cube_root_is_within_an_ulp() {
+        let mut r = Lcg(20261220);
+        let mut worst: f64 = 0.0;
+        for i in 0..400_000 {
+            let x = if i % 2 == 0 {
+                let bits =
+                    ((r.next() * 4294967296.0) as u64) << 32 | (r.next() * 4294967296.0) as u64;
+                f64::from_bits(bits)
+            } else {
+                (r.next() - 0.5) * 10f64.powi((i % 81) as i32 - 40)
+            };
+            if !x.is_finite() {
+                continue;
+            }
+            let (y, t) = (cbrt_by_newton(x), libm::cbrt(x));
+            if t != 0.0 {
+                worst = worst.max(((y - t) / t).abs() / f64::EPSILON);
+            }
+        }
+        assert!(worst <= 1.0, "{worst} ulp");
+        for x in [
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            27.0,
+            -8.0,
+            5e-320,
+        ] {
+            let (y, t) = (cbrt_by_newton(x), libm::cbrt(x));
+            assert!(
+                y == t || ((y - t) / t).abs() <= f64::EPSILON,
+                "{x}: {y} {t}"
+            );
+        }
+        assert!(cbrt_by_newton(f64::NAN).is_nan());
     }
 }
 
