@@ -6752,6 +6752,16 @@ impl crate::kernel::DegreePair for crate::kernel::D37 {
     fn sa_pieces(c: &sa37::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
         sa37::sa_pieces(c, s)
     }
+    fn sa_pieces_magnitude(c: &sa37::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+        let a = |row: [f64; 5]| row.map(libm::fabs);
+        let m = sa37::SaCoeffs {
+            d: c.d.map(a),
+            x: c.x.map(a),
+            y: c.y.map(a),
+            psi: c.psi.map(a),
+        };
+        sa37::sa_pieces(&m, libm::fabs(s))
+    }
     #[inline]
     fn sa_at(
         c: &sa37::SaCoeffs,
@@ -6868,6 +6878,16 @@ impl crate::kernel::DegreePair for crate::kernel::D59 {
     #[inline]
     fn sa_pieces(c: &sa59::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
         sa59::sa_pieces(c, s)
+    }
+    fn sa_pieces_magnitude(c: &sa59::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+        let a = |row: [f64; 5]| row.map(libm::fabs);
+        let m = sa59::SaCoeffs {
+            d: c.d.map(a),
+            x: c.x.map(a),
+            y: c.y.map(a),
+            psi: c.psi.map(a),
+        };
+        sa59::sa_pieces(&m, libm::fabs(s))
     }
     #[inline]
     fn sa_at(

@@ -108,6 +108,11 @@ pub fn emit_impl(pair: Pair) -> TokenStream {
             fn sa_pieces(c: &#sa::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
                 #sa::sa_pieces(c, s)
             }
+            fn sa_pieces_magnitude(c: &#sa::SaCoeffs, s: f64) -> crate::kernel::SaPieces<Self> {
+                let a = |row: [f64; 5]| row.map(libm::fabs);
+                let m = #sa::SaCoeffs { d: c.d.map(a), x: c.x.map(a), y: c.y.map(a), psi: c.psi.map(a) };
+                #sa::sa_pieces(&m, libm::fabs(s))
+            }
             #[inline]
             fn sa_at(
                 c: &#sa::SaCoeffs,

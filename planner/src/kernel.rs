@@ -144,6 +144,9 @@ pub trait DegreePair {
     fn sa_coeffs(start: &FlatState, goal: &FlatState, w: &[f64; 6]) -> Self::SaCoeffs;
     /// The pieces in `tau` at `s`.
     fn sa_pieces(c: &Self::SaCoeffs, s: f64) -> SaPieces<Self>;
+    /// The magnitudes the pieces' coefficients in `tau` at `s` are summed from, `sum_p
+    /// |c[j][p]| |s|^(p - 2)`: their rounding scale.
+    fn sa_pieces_magnitude(c: &Self::SaCoeffs, s: f64) -> SaPieces<Self>;
     /// The pieces and `P_i` in `tau` at `s`, into `pc` and `p` (in place, no temporary on
     /// the stack).
     fn sa_at(

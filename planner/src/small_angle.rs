@@ -68,16 +68,23 @@ use crate::plan::{Binding, Plan};
 use crate::poly::eval2;
 use crate::poly::extrema::Extremum;
 use crate::search::{self, largest_from, Carry, Constraints, Largest, Slack, Start, Step, REFUTE};
-use crate::thrust::nominal_thrusts;
-use crate::{FlatSample, FlatState, Model, Vehicle};
+use crate::thrust::{small_angle_inputs, thrusts_in, Arith, Rounded};
+use crate::{FlatState, Vehicle};
 
 /// The margin of the walk under (5): a plan keeps every thrust bound by at least `GUARD / 2`
 /// in its computed extrema, above their rounding error (seen up to 4e-12: verifier mission
 /// 3776 of seed 0), and no step stalls on a witness within rounding (mission 2599).
 pub(crate) const GUARD: f64 = 1e-10;
-/// The margin a plan under (5) keeps after the push past the walk's ([`push`]): every
-/// bound by at least `FINAL_GUARD / 2` in its computed extrema.
+/// The largest margin a plan under (5) keeps after the push past the walk's ([`push`]):
+/// every bound by at least `FINAL_GUARD / 2` in its computed extrema (their rounding seen up
+/// to 4e-12 with large coefficients); less where their rounding bound is smaller
+/// ([`final_margin`]).
 const FINAL_GUARD: f64 = 2e-12;
+/// The final margin over the extrema's rounding bound ([`extrema_rounding`]): a plan keeps
+/// every bound by four times it.
+const FINAL_ROUNDING: f64 = 8.0;
+/// The smallest final margin (the hover model's push: 2e-14).
+const FINAL_FLOOR: f64 = 2e-14;
 /// The push past the walk's margin ([`push`]): towards `FINAL_GUARD`, by up to 6 exact checks,
 /// as far as twice the walk's `s` (the walk's margin costs `GUARD` over the binding thrust's
 /// slope: near hover a large part of `s`).
@@ -531,7 +538,18 @@ fn d_min<K: DegreePair>(a: &At<K>) -> (f64, f64) {
 /// other's coefficients (up to 5e4 seen) cancel to noise that (20) then divides by
 /// `D^3` (4e-7 in `T_i` at `D = 0.002 g`, item 2 of issue 13).
 fn pieces_at<K: DegreePair>(pc: &SaPieces<K>, rev: &SaPieces<K>, tau: f64) -> [[f64; 3]; 4] {
-    let (pc, x, sign) = if tau <= 0.5 {
+    pieces_from(pc, rev, tau, tau <= 0.5)
+}
+
+/// [`pieces_at`] from the expansion about `tau = 0` (`forward`) or about `tau = 1`.
+#[inline(always)]
+fn pieces_from<K: DegreePair>(
+    pc: &SaPieces<K>,
+    rev: &SaPieces<K>,
+    tau: f64,
+    forward: bool,
+) -> [[f64; 3]; 4] {
+    let (pc, x, sign) = if forward {
         (pc, tau, 1.0)
     } else {
         (rev, 1.0 - tau, -1.0)
@@ -559,15 +577,82 @@ fn thrusts_from_pieces<K: DegreePair>(
     s: f64,
     tau: f64,
 ) -> [f64; 4] {
-    let [d, x, y, psi] = pieces_at(pc, rev, tau);
+    thrusts_of(&p.vehicle, pieces_at(pc, rev, tau), s)
+}
+
+/// The thrusts (23) under (5) from `D, X, Y, Psi` and their first two `tau`-derivatives at one
+/// `tau` (`z'' = D - g`, `d/dt = s d/dtau`), by (19)-(21), in either arithmetic.
+#[inline]
+fn thrusts_of<T: Arith>(vehicle: &Vehicle, [d, x, y, psi]: [[T; 3]; 4], s: f64) -> [T; 4] {
+    let (s, g) = (T::exact(s), T::exact(vehicle.gravity));
     let s2 = s * s;
-    let f = FlatSample {
-        x: [0.0, 0.0, x[0], s * x[1], s2 * x[2]],
-        y: [0.0, 0.0, y[0], s * y[1], s2 * y[2]],
-        z: [0.0, 0.0, d[0] - p.vehicle.gravity, s * d[1], s2 * d[2]],
-        yaw: [0.0, 0.0, psi[0], 0.0, 0.0],
+    let sample = |v: [T; 3]| [v[0], s * v[1], s2 * v[2]];
+    let [dv, d1, d2] = sample(d);
+    let u = small_angle_inputs(g, sample(x), sample(y), [dv - g, d1, d2], psi[0]);
+    thrusts_in(vehicle, &u)
+}
+
+/// The rounding of a piece's value and `tau`-derivatives over the magnitudes they are summed
+/// from ([`DegreePair::sa_pieces_magnitude`], then Horner in `tau`): their evaluation (about
+/// 20 operations deep) and, with room, the coefficients' own from the boundary states, which
+/// a verifier rebuilds the thrusts from.
+const PIECE_ROUNDING: f64 = 32.0 * f64::EPSILON;
+
+/// [`thrusts_from_pieces`] at `tau` from the expansion about the start (`forward`) or the
+/// goal, and bounds on their rounding (`mag`: the magnitudes of the two expansions' pieces at
+/// `s`): each piece within [`PIECE_ROUNDING`] of its magnitude, then the same operations in
+/// [`Rounded`] arithmetic.
+fn thrust_rounding<K: DegreePair>(
+    p: &Prepared<K>,
+    a: &At<K>,
+    mag: (&SaPieces<K>, &SaPieces<K>),
+    s: f64,
+    (tau, forward): (f64, bool),
+) -> [Rounded; 4] {
+    let v = pieces_from(&a.pc, &a.rev, tau, forward);
+    let m = pieces_from(mag.0, mag.1, tau, forward);
+    let r = |(v, m): ([f64; 3], [f64; 3])| {
+        [0, 1, 2].map(|k| Rounded {
+            v: v[k],
+            e: PIECE_ROUNDING * libm::fabs(m[k]),
+        })
     };
-    nominal_thrusts(&p.vehicle, Model::SmallAngle, &f)
+    let [d, x, y, psi] = [(v[0], m[0]), (v[1], m[1]), (v[2], m[2]), (v[3], m[3])].map(r);
+    thrusts_of(&p.vehicle, [d, x, y, psi], s)
+}
+
+/// The largest bound on the rounding of the extrema `ext` at `s` ([`thrust_rounding`] at each
+/// one's `tau`). Out of line: the magnitudes are not in the push's frame.
+#[inline(never)]
+fn extrema_rounding<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, ext: &[Extremum; 4]) -> f64 {
+    let mag = (
+        K::sa_pieces_magnitude(&p.c, s),
+        K::sa_pieces_magnitude(&p.rev, s),
+    );
+    let mut worst: f64 = 0.0;
+    for (i, e) in ext.iter().enumerate() {
+        for tau in [e.at_min, e.at_max] {
+            let b = thrust_rounding(p, a, (&mag.0, &mag.1), s, (tau, tau <= 0.5))[i & 3].e;
+            // (A NaN bound is the largest.)
+            if !(b <= worst) {
+                worst = b;
+            }
+        }
+    }
+    worst
+}
+
+/// The margin a plan under (5) keeps after the push ([`push`]): [`FINAL_ROUNDING`] of its
+/// extrema's rounding bound, at least [`FINAL_FLOOR`] and at most [`FINAL_GUARD`].
+fn final_margin(rounding: f64) -> f64 {
+    let m = FINAL_ROUNDING * rounding;
+    if !(m < FINAL_GUARD) {
+        FINAL_GUARD
+    } else if m > FINAL_FLOOR {
+        m
+    } else {
+        FINAL_FLOOR
+    }
 }
 
 /// `D < SMALL_D g` somewhere on `[0, 1]`: the roots of `N_i` lose their place, and the
@@ -1160,12 +1245,14 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 
 /// Past the walk's margin ([`crate::search::push`]): the walk stops [`GUARD`] inside the
 /// bounds, a long way in `t_f` where the binding thrust barely depends on it (5e-6 relative
-/// seen, 2.5e-3 close to hover). Towards `-FINAL_GUARD`, each `s` taken only if the exact check
-/// keeps every bound by `FINAL_GUARD / 2` there and `D` its minimum; not where `D` is small
-/// (the extrema's values are less accurate there). `a` and `ext` are those at `s` on entry,
-/// and at the returned `s` on return (in place: an `At` is 1.3 KB of stack). From the horizon
-/// (`horizon`: the walk found every `s` infeasible against its tightened bounds),
-/// [`search::climb`].
+/// seen, 2.5e-3 close to hover). Towards the final margin ([`final_margin`] of the extrema's
+/// rounding at `s`), each `s` taken only if the exact check keeps every bound by half of it
+/// there and `D` its minimum; not where `D` is small (the extrema's values are less accurate
+/// there). Where the rounding bound at the answer is larger than at `s`, the push is made again
+/// towards [`FINAL_GUARD`]. `a` and `ext` are those at `s` on entry, and at the returned `s`
+/// on return (in place: an `At` is 1.3 KB of stack). From the horizon (`horizon`: the walk
+/// found every `s` infeasible against its tightened bounds, and the horizon keeps the final
+/// margin), [`search::climb`].
 #[inline(never)]
 fn push<K: DegreePair>(
     p: &Prepared<K>,
@@ -1194,6 +1281,43 @@ fn push<K: DegreePair>(
         let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
         sign * (t1 - t0) / (s1 - s)
     };
+    // (The smallest margin first: where even that gains too little, the rounding bound is
+    // not needed.)
+    let floor = search::Push {
+        target: FINAL_FLOOR,
+        ..PUSH
+    };
+    if !horizon && !search::worth_pushing(s, v, rate, &floor) {
+        return s;
+    }
+    let target = final_margin(extrema_rounding(p, a, s, ext));
+    let best = push_to(p, (s, v, rate), a, ext, horizon, target);
+    // (The plan keeps half the margin, four times the rounding bound at `s`: kept by twice it
+    // where the bound at most doubled on the way.)
+    if target < FINAL_GUARD
+        && best != s
+        && final_margin(extrema_rounding(p, a, best, ext)) > 2.0 * target
+    {
+        // The rounding bound grew on the way: from `s` again, towards the largest margin.
+        at_s_into(p, s, a);
+        *ext = extrema(p, a, s);
+        if horizon && !(v <= -0.5 * FINAL_GUARD) {
+            return s;
+        }
+        return push_to(p, (s, v, rate), a, ext, horizon, FINAL_GUARD);
+    }
+    best
+}
+
+/// [`push`] towards `target` from `s` (slack `v`, the binding thrust's slope `rate`).
+fn push_to<K: DegreePair>(
+    p: &Prepared<K>,
+    (s, v, rate): (f64, f64, f64),
+    a: &mut At<K>,
+    ext: &mut [Extremum; 4],
+    horizon: bool,
+    target: f64,
+) -> f64 {
     // Each candidate is evaluated into `a` itself (no second `At` on the stack: a model-(5)
     // plan's deepest frame); `a` is evaluated again at the best `s` if the last candidate
     // was not it (the same values: the evaluation is a function of `s`).
@@ -1226,10 +1350,11 @@ fn push<K: DegreePair>(
         held: s,
         last,
     };
+    let push = search::Push { target, ..PUSH };
     let best = if horizon {
-        search::climb(&mut c, s, v, &PUSH)
+        search::climb(&mut c, s, v, &push)
     } else {
-        search::push(&mut c, s, v, rate, &PUSH)
+        search::push(&mut c, s, v, rate, &push)
     };
     if c.held != best {
         at_s_into(p, best, c.a);
@@ -1350,9 +1475,11 @@ fn walk_from<K: DegreePair>(
             }
             let mut ext = extrema(p, a, s_min);
             let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
-            // Within the walk's tightening of hover, the horizon may keep the true bounds:
-            // the push starts there.
-            if violation <= -0.5 * FINAL_GUARD && !d_is_small(p, a) {
+            // Within the walk's tightening of hover, the horizon may keep the true bounds by
+            // the final margin: the push starts there.
+            if !d_is_small(p, a)
+                && violation <= -0.5 * final_margin(extrema_rounding(p, a, s_min, &ext))
+            {
                 let s = push(p, s_min, &mut last.a, &mut ext, true);
                 return plan_at(m, p, s, &last.a, &ext);
             }
@@ -1409,6 +1536,74 @@ mod tests {
     use super::*;
     use crate::kernel::D59;
     use crate::{Degrees, Model};
+
+    /// The thrusts from the expansion about the start and about the goal are two evaluations
+    /// of one function: they differ by at most the sum of their rounding bounds
+    /// ([`thrust_rounding`]), and agree with [`thrusts_from_pieces`] bit for bit. Missions
+    /// with moving ends up to 1e4 m away, `s` over six decades. The gaps reach 2.5 % of the
+    /// bounds (79 % with one ulp in place of [`PIECE_ROUNDING`]'s 32: the rest is room for
+    /// the coefficients' own rounding); with half an ulp the test fails.
+    #[test]
+    fn the_thrusts_rounding_bound_holds_between_the_two_expansions() {
+        fn check<K: DegreePair>(d: Degrees) -> (f64, f64) {
+            let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+            let mut next = move || {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            let (mut worst, mut tightest) = (0.0f64, f64::INFINITY);
+            for k in 0..400 {
+                let mut m = Mission::table_i(d);
+                m.model = Model::SmallAngle;
+                let reach = 10f64.powi(k % 5);
+                m.goal.x[0] = reach * next();
+                m.goal.y[0] = reach * next();
+                m.goal.z[0] = 0.2 * reach * next();
+                m.start.x[1] = 4.0 * next();
+                m.start.y[1] = 4.0 * next();
+                m.start.z[1] = next();
+                m.start.x[2] = next();
+                let p = prepare_checked::<K>(&m);
+                for e in -4..2 {
+                    let s = 10f64.powi(e) * (1.0 + next());
+                    let a = at_s(&p, s);
+                    if d_is_small(&p, &a) {
+                        continue;
+                    }
+                    let mag = (
+                        K::sa_pieces_magnitude(&p.c, s),
+                        K::sa_pieces_magnitude(&p.rev, s),
+                    );
+                    for j in 0..=32 {
+                        let tau = j as f64 / 32.0;
+                        let f = thrust_rounding(&p, &a, (&mag.0, &mag.1), s, (tau, true));
+                        let r = thrust_rounding(&p, &a, (&mag.0, &mag.1), s, (tau, false));
+                        let t = thrusts_from_pieces(&p, &a.pc, &a.rev, s, tau);
+                        for i in 0..4 {
+                            let near = if tau <= 0.5 { f[i] } else { r[i] };
+                            assert_eq!(near.v.to_bits(), t[i].to_bits());
+                            let gap = (f[i].v - r[i].v).abs();
+                            let room = f[i].e + r[i].e;
+                            assert!(
+                                gap <= room,
+                                "mission {k}, s {s:e}, tau {tau}, rotor {i}: {gap:e} > {room:e}"
+                            );
+                            worst = worst.max(gap / room);
+                            tightest = tightest.min(room);
+                        }
+                    }
+                }
+            }
+            (worst, tightest)
+        }
+        let (w59, t59) = check::<D59>(Degrees::D5_9);
+        let (w37, t37) = check::<crate::kernel::D37>(Degrees::D3_7);
+        // The bounds are not vacuous: the two expansions come within a few percent of them.
+        assert!(w59 > 0.01 && w37 > 0.01, "{w59} {w37}");
+        assert!(t59 < 1e-13 && t37 < 1e-13, "{t59:e} {t37:e}");
+    }
 
     /// The witness polynomials in `s` (at one tau) agree with the tau-polynomials at one `s`.
     #[test]

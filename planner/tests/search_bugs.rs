@@ -229,17 +229,16 @@ fn slack(p: &Plan) -> f64 {
 /// Close to hover the binding thrust barely depends on t_f (its slope in `ln s` is `2
 /// delta`), so the walk's margin (its bounds tightened by 1e-12, under (5) by 1e-10) cost
 /// `t_f` up to 2.5e-3 (hover, `delta` = 1e-10) and 4.8e-3 (model (5), 1e-8); within the
-/// walk's tightening of hover (model (5), `delta` = 1e-10) the answer was "no plan". The plan
-/// keeps its binding bound by the final margin only (under (6) 256 ulp of the binding
-/// thrust's terms, 7e-14 here; under (5) 2e-12: each to within half of it), and is certified.
+/// walk's tightening of hover (model (5), `delta` = 1e-10) the answer was "no plan". Under (5)
+/// a fixed final margin of 2e-12 still gave "no plan" at `delta` = 1e-12 and cost 1e-7 of
+/// `t_f` at `delta` = 1e-7. The plan keeps its binding bound by the final margin only (under
+/// (6) 256 ulp of the binding thrust's terms, 7e-14 here; under (5) eight times its
+/// extrema's rounding bound, 4e-14 here: each to within half of it), and is certified.
 #[test]
 fn close_to_hover_the_plan_reaches_its_bound() {
-    for (model, target, deltas) in [
-        (Model::Hover, 7e-14, [1e-4, 1e-7, 1e-10, 1e-12]),
-        (Model::SmallAngle, 2e-12, [1e-4, 1e-7, 1e-9, 1e-10]),
-    ] {
+    for (model, target) in [(Model::Hover, 7e-14), (Model::SmallAngle, 4e-14)] {
         for d in [Degrees::D5_9, Degrees::D3_7] {
-            for delta in deltas {
+            for delta in [1e-4, 1e-7, 1e-10, 1e-12] {
                 let m = close_to_hover(d, model, delta);
                 let what = format!("{model:?} {d:?} delta {delta:e}");
                 let p = plan(&m).unwrap_or_else(|e| panic!("{what}: {e}"));
@@ -253,9 +252,9 @@ fn close_to_hover_the_plan_reaches_its_bound() {
         }
     }
     // Within the final margin of hover under (5): no plan, and the message says why.
-    let m = close_to_hover(Degrees::D5_9, Model::SmallAngle, 5e-13);
+    let m = close_to_hover(Degrees::D5_9, Model::SmallAngle, 1e-14);
     let e = plan(&m).unwrap_err().to_string();
-    assert!(e.contains("upper thrust bound is kept by only 4.99"), "{e}");
+    assert!(e.contains("upper thrust bound is kept by only 9.88"), "{e}");
 }
 
 /// The same for tight pitch and roll bounds: the angle's slope in `ln s` is twice the bound,
