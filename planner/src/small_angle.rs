@@ -569,7 +569,9 @@ fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f
     thrusts_from_pieces(p, &a.pc, &a.rev, s, tau)
 }
 
-/// [`thrusts_at`] from the two expansions of the pieces at `s` alone.
+/// [`thrusts_at`] from the two expansions of the pieces at `s` alone. (Out of line with
+/// software `f64`: one copy in the flash of a Cortex-M4F.)
+#[cfg_attr(soft_f64, inline(never))]
 fn thrusts_from_pieces<K: DegreePair>(
     p: &Prepared<K>,
     pc: &SaPieces<K>,
@@ -611,14 +613,24 @@ fn thrust_rounding<K: DegreePair>(
 ) -> [Rounded; 4] {
     let v = pieces_from(&a.pc, &a.rev, tau, forward);
     let m = pieces_from(mag.0, mag.1, tau, forward);
-    let r = |(v, m): ([f64; 3], [f64; 3])| {
-        [0, 1, 2].map(|k| Rounded {
-            v: v[k],
-            e: PIECE_ROUNDING * libm::fabs(m[k]),
-        })
+    let r = |v: f64, m: f64| Rounded {
+        v,
+        e: PIECE_ROUNDING * libm::fabs(m),
     };
-    let [d, x, y, psi] = [(v[0], m[0]), (v[1], m[1]), (v[2], m[2]), (v[3], m[3])].map(r);
-    thrusts_of(&p.vehicle, [d, x, y, psi], s)
+    let r3 = |[v0, v1, v2]: [f64; 3], [m0, m1, m2]: [f64; 3]| [r(v0, m0), r(v1, m1), r(v2, m2)];
+    let [d, x, y, psi] = v;
+    let [md, mx, my, mpsi] = m;
+    rounded_thrusts(
+        &p.vehicle,
+        [r3(d, md), r3(x, mx), r3(y, my), r3(psi, mpsi)],
+        s,
+    )
+}
+
+/// [`thrusts_of`] in [`Rounded`] arithmetic: one copy for both degree pairs (flash).
+#[inline(never)]
+fn rounded_thrusts(vehicle: &Vehicle, pieces: [[Rounded; 3]; 4], s: f64) -> [Rounded; 4] {
+    thrusts_of(vehicle, pieces, s)
 }
 
 /// The largest bound on the rounding of the extrema `ext` at `s` ([`thrust_rounding`] at each

@@ -40,12 +40,14 @@ impl Arith for f64 {
 /// A computed value and a bound on its distance from the exact value of the same formula
 /// (running error analysis: each operation adds the rounding of its result, `eps |v|`, to the
 /// propagated errors of its operands, to first order and beyond for products and quotients).
+#[cfg(feature = "small-angle")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Rounded {
     pub v: f64,
     pub e: f64,
 }
 
+#[cfg(feature = "small-angle")]
 impl Rounded {
     /// The result `v` of an operation whose operands carried the error `e`: plus its own
     /// rounding.
@@ -57,6 +59,7 @@ impl Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl core::ops::Add for Rounded {
     type Output = Self;
     fn add(self, b: Self) -> Self {
@@ -64,6 +67,7 @@ impl core::ops::Add for Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl core::ops::Sub for Rounded {
     type Output = Self;
     fn sub(self, b: Self) -> Self {
@@ -71,6 +75,7 @@ impl core::ops::Sub for Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl core::ops::Mul for Rounded {
     type Output = Self;
     fn mul(self, b: Self) -> Self {
@@ -79,6 +84,7 @@ impl core::ops::Mul for Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl core::ops::Div for Rounded {
     type Output = Self;
     /// `|a/b - (a + da)/(b + db)| <= (|da| + |a/b| |db|) / (|b| - |db|)`; unbounded (`inf`)
@@ -95,6 +101,7 @@ impl core::ops::Div for Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl core::ops::Neg for Rounded {
     type Output = Self;
     fn neg(self) -> Self {
@@ -105,6 +112,7 @@ impl core::ops::Neg for Rounded {
     }
 }
 
+#[cfg(feature = "small-angle")]
 impl Arith for Rounded {
     fn exact(x: f64) -> Self {
         Rounded { v: x, e: 0.0 }
@@ -158,13 +166,18 @@ pub fn thrusts_from_inputs(vehicle: &Vehicle, u: &[f64; 4]) -> [f64; 4] {
 /// [`thrusts_from_inputs`] in either arithmetic.
 #[inline]
 pub(crate) fn thrusts_in<T: Arith>(vehicle: &Vehicle, u: &[T; 4]) -> [T; 4] {
-    let um = vehicle.u_max().map(T::approx);
-    let n = [u[0] / um[0], u[1] / um[1], u[2] / um[2], u[3] / um[3]];
+    let um = vehicle.u_max();
+    let n = [
+        u[0] / T::approx(um[0]),
+        u[1] / T::approx(um[1]),
+        u[2] / T::approx(um[2]),
+        u[3] / T::approx(um[3]),
+    ];
     let half = T::exact(0.5);
-    let mut t = [n[0]; 4];
+    let mut t = [T::exact(0.0); 4];
     for (i, ti) in t.iter_mut().enumerate() {
-        let s = SIGNS[i].map(T::exact);
-        *ti = n[0] + half * (s[0] * n[1] + s[1] * n[2] + s[2] * n[3]);
+        let s = SIGNS[i];
+        *ti = n[0] + half * (T::exact(s[0]) * n[1] + T::exact(s[1]) * n[2] + T::exact(s[2]) * n[3]);
     }
     t
 }
