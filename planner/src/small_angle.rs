@@ -47,7 +47,9 @@
 //! bound by `GUARD / 2`; beyond, its witnesses fail by more than `GUARD / 2`, far above their
 //! rounding, so every step they certify makes progress. Where the binding thrust barely
 //! depends on `s`, that margin costs much of `t_f`: a push by secant steps (each `s` checked
-//! in full) takes the plan to within `FINAL_GUARD` of the bound.
+//! in full) takes the plan to within its final margin of the bound, eight times a bound on the
+//! extrema's rounding (running error analysis from the pieces' magnitudes, [`Rounded`]),
+//! between 2e-14 and [`FINAL_GUARD`].
 //!
 //! The extrema's values (issue 13): `P_i / D^3` in powers of `tau` cancels (numerators with
 //! coefficients up to ~1e10: values off by up to 1.6e-8), so the check evaluates each
