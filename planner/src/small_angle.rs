@@ -636,24 +636,51 @@ fn rounded_thrusts(vehicle: &Vehicle, pieces: [[Rounded; 3]; 4], s: f64) -> [Rou
 }
 
 /// The largest bound on the rounding of the extrema `ext` at `s` ([`thrust_rounding`] at each
-/// one's `tau`). Out of line: the magnitudes are not in the push's frame.
+/// one's `tau`), the binding one's first (rotor `i` at `tau`): `None` where `worth` refuses
+/// its margin ([`final_margin`]; the largest bound's is no smaller). Out of line: the
+/// magnitudes are not in the push's frame.
 #[inline(never)]
-fn extrema_rounding<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, ext: &[Extremum; 4]) -> f64 {
+fn extrema_rounding<K: DegreePair>(
+    p: &Prepared<K>,
+    a: &At<K>,
+    s: f64,
+    ext: &[Extremum; 4],
+    (i, tau): (usize, f64),
+    worth: &dyn Fn(f64) -> bool,
+) -> Option<f64> {
     let mag = (
         K::sa_pieces_magnitude(&p.c, s),
         K::sa_pieces_magnitude(&p.rev, s),
     );
-    let mut worst: f64 = 0.0;
-    for (i, e) in ext.iter().enumerate() {
-        for tau in [e.at_min, e.at_max] {
-            let b = thrust_rounding(p, a, (&mag.0, &mag.1), s, (tau, tau <= 0.5))[i & 3].e;
+    let at = |tau: f64| thrust_rounding(p, a, (&mag.0, &mag.1), s, (tau, tau <= 0.5)).map(|t| t.e);
+    let first = at(tau);
+    let mut worst = first[i & 3];
+    if !worth(final_margin(worst)) {
+        return None;
+    }
+    // The four rotors' bounds at each `tau` once (extrema often share one: an end).
+    let mut seen = [(tau, first); 8];
+    let mut n = 1;
+    for (k, e) in ext.iter().enumerate() {
+        for t in [e.at_min, e.at_max] {
+            let b = match seen.iter().take(n).find(|(x, _)| *x == t) {
+                Some((_, b)) => b[k & 3],
+                None => {
+                    let b = at(t);
+                    if let Some(slot) = seen.get_mut(n) {
+                        *slot = (t, b);
+                        n += 1;
+                    }
+                    b[k & 3]
+                }
+            };
             // (A NaN bound is the largest.)
             if !(b <= worst) {
                 worst = b;
             }
         }
     }
-    worst
+    Some(worst)
 }
 
 /// The margin a plan under (5) keeps after the push ([`push`]): [`FINAL_ROUNDING`] of its
@@ -1295,22 +1322,27 @@ fn push<K: DegreePair>(
         let t1 = thrusts_from_pieces(p, &pc1, &rev1, s1, tau)[i];
         sign * (t1 - t0) / (s1 - s)
     };
-    // (The smallest margin first: where even that gains too little, the rounding bound is
-    // not needed.)
-    let floor = search::Push {
-        target: FINAL_FLOOR,
-        ..PUSH
+    // (The smallest margin first, then the binding extremum's: where that gains too little,
+    // the other extrema's rounding is not needed.)
+    let worth = |target: f64| {
+        horizon || search::worth_pushing(s, v, rate, &search::Push { target, ..PUSH })
     };
-    if !horizon && !search::worth_pushing(s, v, rate, &floor) {
+    if !worth(FINAL_FLOOR) {
         return s;
     }
-    let target = final_margin(extrema_rounding(p, a, s, ext));
+    let binding = (usize::from(rotor & 3), tau);
+    let Some(rounding) = extrema_rounding(p, a, s, ext, binding, &worth) else {
+        return s;
+    };
+    let target = final_margin(rounding);
     let best = push_to(p, (s, v, rate), a, ext, horizon, target);
     // (The plan keeps half the margin, four times the rounding bound at `s`: kept by twice it
     // where the bound at most doubled on the way.)
+    let grew = |m: f64| m > 2.0 * target;
     if target < FINAL_GUARD
         && best != s
-        && final_margin(extrema_rounding(p, a, best, ext)) > 2.0 * target
+        && extrema_rounding(p, a, best, ext, binding, &|_| true)
+            .is_some_and(|r| grew(final_margin(r)))
     {
         // The rounding bound grew on the way: from `s` again, towards the largest margin.
         at_s_into(p, s, a);
@@ -1488,11 +1520,18 @@ fn walk_from<K: DegreePair>(
                 });
             }
             let mut ext = extrema(p, a, s_min);
-            let (constraint, violation, _) = worst(p.lower, &p.upper, &ext);
+            let (constraint, violation, tau) = worst(p.lower, &p.upper, &ext);
             // Within the walk's tightening of hover, the horizon may keep the true bounds by
             // the final margin: the push starts there.
-            if !d_is_small(p, a)
-                && violation <= -0.5 * final_margin(extrema_rounding(p, a, s_min, &ext))
+            let kept = |margin: f64| violation <= -0.5 * margin;
+            let binding = match constraint {
+                Constraint::Thrust { rotor, .. } => (usize::from(rotor & 3), tau),
+                _ => (0, tau),
+            };
+            if kept(FINAL_FLOOR)
+                && !d_is_small(p, a)
+                && extrema_rounding(p, a, s_min, &ext, binding, &kept)
+                    .is_some_and(|r| kept(final_margin(r)))
             {
                 let s = push(p, s_min, &mut last.a, &mut ext, true);
                 return plan_at(m, p, s, &last.a, &ext);
