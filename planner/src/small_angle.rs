@@ -605,7 +605,8 @@ const PIECE_ROUNDING: f64 = 32.0 * f64::EPSILON;
 /// [`thrusts_from_pieces`] at `tau` from the expansion about the start (`forward`) or the
 /// goal, and bounds on their rounding (`mag`: the magnitudes of the two expansions' pieces at
 /// `s`): each piece within [`PIECE_ROUNDING`] of its magnitude, then the same operations in
-/// [`Rounded`] arithmetic.
+/// [`Rounded`] arithmetic. (Out of line: one copy a degree pair in flash.)
+#[inline(never)]
 fn thrust_rounding<K: DegreePair>(
     p: &Prepared<K>,
     a: &At<K>,
@@ -652,7 +653,10 @@ fn extrema_rounding<K: DegreePair>(
         K::sa_pieces_magnitude(&p.c, s),
         K::sa_pieces_magnitude(&p.rev, s),
     );
-    let at = |tau: f64| thrust_rounding(p, a, (&mag.0, &mag.1), s, (tau, tau <= 0.5)).map(|t| t.e);
+    let at = |tau: f64| {
+        let [t0, t1, t2, t3] = thrust_rounding(p, a, (&mag.0, &mag.1), s, (tau, tau <= 0.5));
+        [t0.e, t1.e, t2.e, t3.e]
+    };
     let first = at(tau);
     let mut worst = first[i & 3];
     if !worth(final_margin(worst)) {
@@ -1289,8 +1293,8 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 /// seen, 2.5e-3 close to hover). Towards the final margin ([`final_margin`] of the extrema's
 /// rounding at `s`), each `s` taken only if the exact check keeps every bound by half of it
 /// there and `D` its minimum; not where `D` is small (the extrema's values are less accurate
-/// there). Where the rounding bound at the answer is larger than at `s`, the push is made again
-/// towards [`FINAL_GUARD`]. `a` and `ext` are those at `s` on entry, and at the returned `s`
+/// there). Where the rounding bound at the answer is more than twice that at `s`, the push is
+/// made again towards [`FINAL_GUARD`]. `a` and `ext` are those at `s` on entry, and at the returned `s`
 /// on return (in place: an `At` is 1.3 KB of stack). From the horizon (`horizon`: the walk
 /// found every `s` infeasible against its tightened bounds, and the horizon keeps the final
 /// margin), [`search::climb`].
@@ -1592,8 +1596,8 @@ mod tests {
 
     /// The thrusts from the expansion about the start and about the goal are two evaluations
     /// of one function: they differ by at most the sum of their rounding bounds
-    /// ([`thrust_rounding`]), and agree with [`thrusts_from_pieces`] bit for bit. Missions
-    /// with moving ends up to 1e4 m away, `s` over six decades. The gaps reach 2.5 % of the
+    /// ([`thrust_rounding`]), and agree with [`thrusts_from_pieces`] bit for bit. Moves of up
+    /// to 5 km from moving starts, `s` over six decades. The gaps reach 2.5 % of the
     /// bounds (79 % with one ulp in place of [`PIECE_ROUNDING`]'s 32: the rest is room for
     /// the coefficients' own rounding); with half an ulp the test fails.
     #[test]

@@ -22,7 +22,7 @@ pub(crate) trait Arith:
 {
     /// An exact constant (`2.0`, `0.5`, `+-1`).
     fn exact(x: f64) -> Self;
-    /// A value computed once, within an ulp (`u_max`, `g`).
+    /// A value computed once, within an ulp of its exact value (`u_max`).
     fn approx(x: f64) -> Self;
 }
 
