@@ -230,7 +230,7 @@ fn slack(p: &Plan) -> f64 {
 /// delta`), so the walk's margin (its bounds tightened by 1e-12, under (5) by 1e-10) cost
 /// `t_f` up to 2.5e-3 (hover, `delta` = 1e-10) and 4.8e-3 (model (5), 1e-8); within the
 /// walk's tightening of hover (model (5), `delta` = 1e-10) the answer was "no plan". Under (5)
-/// a fixed final margin of 2e-12 still gave "no plan" at `delta` = 1e-12 and cost 1e-7 of
+/// a fixed final margin of 2e-12 still gave "no plan" at `delta` = 1e-12 and cost 5e-6 of
 /// `t_f` at `delta` = 1e-7. The plan keeps its binding bound by the final margin only (under
 /// (6) 256 ulp of the binding thrust's terms, 7e-14 here; under (5) eight times its
 /// extrema's rounding bound, 4e-14 here: each to within half of it), and is certified.
