@@ -1295,18 +1295,17 @@ impl<K: DegreePair> Constraints for Family<'_, K> {
 /// there and `D` its minimum; not where `D` is small (the extrema's values are less accurate
 /// there). Where the rounding bound at the answer is more than twice that at `s`, the push is
 /// made again towards [`FINAL_GUARD`]. `a` and `ext` are those at `s` on entry, and at the returned `s`
-/// on return (in place: an `At` is 1.3 KB of stack). From the horizon (`from_horizon`: the
-/// extrema's rounding bound there, where the walk found every `s` infeasible against its
-/// tightened bounds and the horizon keeps the final margin), [`search::climb`].
+/// on return (in place: an `At` is 1.3 KB of stack). From the horizon (`horizon`: the walk
+/// found every `s` infeasible against its tightened bounds, and the horizon keeps the final
+/// margin), [`search::climb`].
 #[inline(never)]
 fn push<K: DegreePair>(
     p: &Prepared<K>,
     s: f64,
     a: &mut At<K>,
     ext: &mut [Extremum; 4],
-    from_horizon: Option<f64>,
+    horizon: bool,
 ) -> f64 {
-    let horizon = from_horizon.is_some();
     if d_is_small(p, a) {
         return s;
     }
@@ -1336,12 +1335,8 @@ fn push<K: DegreePair>(
         return s;
     }
     let binding = (usize::from(rotor & 3), tau);
-    let rounding = match from_horizon {
-        Some(r) => r,
-        None => match extrema_rounding(p, a, s, ext, binding, &worth) {
-            Some(r) => r,
-            None => return s,
-        },
+    let Some(rounding) = extrema_rounding(p, a, s, ext, binding, &worth) else {
+        return s;
     };
     let target = final_margin(rounding);
     let best = push_to(p, (s, v, rate), a, ext, horizon, target);
@@ -1513,7 +1508,7 @@ fn walk_from<K: DegreePair>(
                 Some(ext) => ext,
                 None => extrema(p, last.completed(p, s), s),
             };
-            let s = push(p, s, &mut last.a, &mut ext, None);
+            let s = push(p, s, &mut last.a, &mut ext, false);
             plan_at(m, p, s, &last.a, &ext)
         }
         Largest::NoMotion => Err(PlanError::NoMotion),
@@ -1537,13 +1532,12 @@ fn walk_from<K: DegreePair>(
                 Constraint::Thrust { rotor, .. } => (usize::from(rotor & 3), tau),
                 _ => (0, tau),
             };
-            let rounding = if kept(FINAL_FLOOR) && !d_is_small(p, a) {
-                extrema_rounding(p, a, s_min, &ext, binding, &kept)
-            } else {
-                None
-            };
-            if let Some(r) = rounding.filter(|&r| kept(final_margin(r))) {
-                let s = push(p, s_min, &mut last.a, &mut ext, Some(r));
+            if kept(FINAL_FLOOR)
+                && !d_is_small(p, a)
+                && extrema_rounding(p, a, s_min, &ext, binding, &kept)
+                    .is_some_and(|r| kept(final_margin(r)))
+            {
+                let s = push(p, s_min, &mut last.a, &mut ext, true);
                 return plan_at(m, p, s, &last.a, &ext);
             }
             Err(PlanError::NoFeasibleTime {
