@@ -571,9 +571,7 @@ fn thrusts_at<K: DegreePair>(p: &Prepared<K>, a: &At<K>, s: f64, tau: f64) -> [f
     thrusts_from_pieces(p, &a.pc, &a.rev, s, tau)
 }
 
-/// [`thrusts_at`] from the two expansions of the pieces at `s` alone. (Out of line with
-/// software `f64`: one copy in the flash of a Cortex-M4F.)
-#[cfg_attr(soft_f64, inline(never))]
+/// [`thrusts_at`] from the two expansions of the pieces at `s` alone.
 fn thrusts_from_pieces<K: DegreePair>(
     p: &Prepared<K>,
     pc: &SaPieces<K>,
@@ -1342,11 +1340,10 @@ fn push<K: DegreePair>(
     let best = push_to(p, (s, v, rate), a, ext, horizon, target);
     // (The plan keeps half the margin, four times the rounding bound at `s`: kept by twice it
     // where the bound at most doubled on the way.)
-    let grew = |m: f64| m > 2.0 * target;
     if target < FINAL_GUARD
         && best != s
         && extrema_rounding(p, a, best, ext, binding, &|_| true)
-            .is_some_and(|r| grew(final_margin(r)))
+            .is_some_and(|r| final_margin(r) > 2.0 * target)
     {
         // The rounding bound grew on the way: from `s` again, towards the largest margin.
         at_s_into(p, s, a);
