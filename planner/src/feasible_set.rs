@@ -646,13 +646,7 @@ fn root_estimate(q: &[f64; NS], base: usize, top: usize, val: f64) -> f64 {
     let lead = libm::fabs(val);
     let qb = q.get(base).copied().unwrap_or(0.0);
     if qb < 0.0 {
-        let r = -qb / lead;
-        match top - base {
-            1 => r,
-            2 => libm::sqrt(r),
-            3 => crate::poly::roots::cbrt(r),
-            _ => libm::sqrt(libm::sqrt(r)),
-        }
+        crate::poly::small_root(-qb / lead, top - base)
     } else {
         0.0
     }

@@ -725,12 +725,7 @@ pub(crate) fn asymptotic_root(q: &[f64; NS], top: usize) -> Option<f64> {
     for (k, &qk) in q.iter().enumerate().take(top) {
         if qk < 0.0 {
             let r = -qk / lc;
-            let r = match top - k {
-                1 => r,
-                2 => libm::sqrt(r),
-                3 => crate::poly::roots::cbrt(r),
-                _ => libm::sqrt(libm::sqrt(r)),
-            };
+            let r = crate::poly::small_root(r, top - k);
             l = l.max(r);
         }
     }

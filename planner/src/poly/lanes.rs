@@ -26,9 +26,6 @@ pub(crate) const SIMD: bool = cfg!(any(
 /// One value per lane.
 pub type L = [f64; 4];
 
-#[cfg(feature = "std")]
-extern crate std;
-
 /// Lane by lane.
 /// (Written out: `core::array::from_fn` leaves its closure calls to LLVM's inliner, which
 /// gives up on the larger ones.)
@@ -43,18 +40,10 @@ pub(crate) fn four<T>(mut f: impl FnMut(usize) -> T) -> [T; 4] {
     [f(0), f(1), f(2), f(3)]
 }
 
-/// The square root, correctly rounded either way: `f64::sqrt` (an LLVM intrinsic, which
-/// vectorises) with `std`, else libm's (`sqrtsd` in inline assembly, lane by lane).
+/// [`super::sqrt`] lane by lane.
 #[inline(always)]
 fn sqrt(x: L) -> L {
-    #[cfg(feature = "std")]
-    {
-        l(|k| x[k].sqrt())
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        l(|k| libm::sqrt(x[k]))
-    }
+    l(|k| super::sqrt(x[k]))
 }
 
 /// `quadratic_real_parts` of `roots` in lanes: the real roots of `b2 x^2 + b1 x + b0` by the

@@ -14,6 +14,35 @@ pub mod lanes;
 pub mod ops;
 pub mod roots;
 
+/// The square root, correctly rounded either way: `f64::sqrt` with `std` (an LLVM intrinsic,
+/// which vectorises in the lanes and takes the target's encoding), else libm's. On x86
+/// libm's is `sqrtsd` in inline assembly, always in the legacy SSE encoding: among the AVX
+/// code of a `-C target-cpu=x86-64-v3` or `native` build it stalls on the vector registers'
+/// upper halves (the Table I extrema 5 times slower than the SSE2 build, measured).
+#[inline(always)]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        extern crate std;
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// `r^(1/n)` for `n` from 1 to 4 (4 for every larger `n`): a root bound's term.
+#[inline]
+pub(crate) fn small_root(r: f64, n: usize) -> f64 {
+    match n {
+        1 => r,
+        2 => sqrt(r),
+        3 => roots::cbrt(r),
+        _ => sqrt(sqrt(r)),
+    }
+}
+
 /// `(p, p', p'')` at `x` for a polynomial (coefficients lowest first; an array of the degree
 /// pair's size).
 #[cfg_attr(not(soft_f64), inline)]

@@ -44,7 +44,7 @@ fn clamp01(v: f64) -> f64 {
 fn quadratic_real_parts(b2: f64, b1: f64, b0: f64) -> [f64; 2] {
     let disc = b1 * b1 - 4.0 * b2 * b0;
     if disc >= 0.0 {
-        let sq = libm::sqrt(disc);
+        let sq = super::sqrt(disc);
         let t = -0.5 * (b1 + if b1 >= 0.0 { sq } else { -sq });
         let r1 = t / b2;
         let r2 = if t != 0.0 { b0 / t } else { r1 };
@@ -161,7 +161,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     let q = 2.0 * a3 * a3 * a3 - a3 * b + c;
     let h = 0.25 * q * q + p * p * p / 27.0;
     let w = if h > 0.0 {
-        let sq = libm::sqrt(h);
+        let sq = super::sqrt(h);
         let u = cbrt(-0.5 * q - if q >= 0.0 { sq } else { -sq });
         if u != 0.0 {
             u - p / (3.0 * u)
@@ -169,7 +169,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
             0.0
         }
     } else if p < 0.0 {
-        let r = libm::sqrt(-p / 3.0);
+        let r = super::sqrt(-p / 3.0);
         let arg = -0.5 * q / (r * r * r);
         let arg = if arg > 1.0 {
             1.0
@@ -191,7 +191,7 @@ fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
 /// root by Newton steps. Cheaper than `acos` and `cos`.
 #[inline(always)]
 pub(super) fn cos_third_acos(x: f64) -> f64 {
-    let u = libm::sqrt(0.5 * (1.0 + x));
+    let u = super::sqrt(0.5 * (1.0 + x));
     0.5000000037331843
         + u * (0.5773496613984053
             + u * (-0.11109449276736458
@@ -229,8 +229,8 @@ fn quartic_real_parts(b: f64, c: f64, d: f64, e: f64) -> [f64; 4] {
     // Resolvent m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, root m >= 0.
     let m = cubic_largest_root(p, 0.25 * p * p - r, -0.125 * q * q);
     let m = if m > 0.0 { m } else { 0.0 };
-    let sq = libm::sqrt(2.0 * m);
-    let scale = 1.0 + libm::fabs(p) + libm::sqrt(libm::fabs(r));
+    let sq = super::sqrt(2.0 * m);
+    let scale = 1.0 + libm::fabs(p) + super::sqrt(libm::fabs(r));
     let [y1, y2, y3, y4] = if sq > 1e-9 * scale {
         let h = 0.5 * p + m;
         let k = 0.5 * q / sq;
@@ -240,8 +240,8 @@ fn quartic_real_parts(b: f64, c: f64, d: f64, e: f64) -> [f64; 4] {
     } else {
         // Biquadratic: y^2 = (-p +- sqrt(p^2 - 4r)) / 2.
         let [u1, u2] = quadratic_real_parts(1.0, p, r);
-        let y1 = if u1 > 0.0 { libm::sqrt(u1) } else { 0.0 };
-        let y2 = if u2 > 0.0 { libm::sqrt(u2) } else { 0.0 };
+        let y1 = if u1 > 0.0 { super::sqrt(u1) } else { 0.0 };
+        let y2 = if u2 > 0.0 { super::sqrt(u2) } else { 0.0 };
         [y1, -y1, y2, -y2]
     };
     [y1 - b4, y2 - b4, y3 - b4, y4 - b4]
