@@ -1,42 +1,16 @@
 //! The C and C++ examples compiled with the system compilers against the static library
 //! (`-Wall -Wextra -Werror`, C99 pedantic) and run: their t_f are the Rust planner's.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 use std::process::Command;
 
 use planner::{plan, Degrees, Mission};
 
-/// Builds the static library with the profile the tests run under (`cargo test` or `cargo
-/// test --release`); returns its path.
-fn static_library() -> PathBuf {
-    // The test binary is target/<profile dir>/deps/c_example-*: the library is beside deps/.
-    let exe = std::env::current_exe().expect("test executable");
-    let dir = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("target profile directory")
-        .to_path_buf();
-    // The profile whose output directory that is ("debug" is the test profile's).
-    let profile = match dir.file_name().and_then(|n| n.to_str()) {
-        Some("debug") | None => "test".to_string(),
-        Some(other) => other.to_string(),
-    };
-    // Into the target directory the tests run from (also under `--target-dir`).
-    let target = dir.parent().expect("target directory");
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--profile", &profile, "-p", "planner-ffi", "--lib"])
-        .arg("--target-dir")
-        .arg(target)
-        .status()
-        .expect("run cargo build");
-    assert!(status.success(), "cargo build of the static library failed");
-    dir.join("libplanner_ffi.a")
-}
-
 fn compile_and_run(compiler: &str, flags: &[&str], source: &str) -> String {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let lib = static_library();
+    let lib = common::static_library(None);
     let exe = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{source}.bin"));
     let out = Command::new(compiler)
         .args(flags)

@@ -5,39 +5,10 @@
 //! pass). Needs `objdump` (binutils, beside the C compiler `c_example` uses).
 #![cfg(target_arch = "x86_64")]
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-/// The static library built for `x86-64-v3` into a target directory of its own, with the
-/// profile the tests run under.
-fn avx2_library() -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable");
-    let profile = match exe
-        .parent()
-        .and_then(Path::parent)
-        .and_then(|d| d.file_name())
-        .and_then(|n| n.to_str())
-    {
-        Some("debug") | None => "test".to_string(),
-        Some(other) => other.to_string(),
-    };
-    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("x86-64-v3");
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--profile", &profile, "-p", "planner-ffi", "--lib"])
-        .arg("--target-dir")
-        .arg(&target)
-        .env("RUSTFLAGS", "-C target-cpu=x86-64-v3")
-        .env_remove("CARGO_ENCODED_RUSTFLAGS")
-        .status()
-        .expect("run cargo build");
-    assert!(
-        status.success(),
-        "cargo build of the AVX2 static library failed"
-    );
-    let dir = if profile == "test" { "debug" } else { &profile };
-    target.join(dir).join("libplanner_ffi.a")
-}
+use std::path::Path;
+use std::process::Command;
 
 /// `(function, mnemonic)` of every floating-point arithmetic instruction of the planner's
 /// functions in `objdump -d` output, and how many of them are VEX-encoded.
@@ -85,7 +56,8 @@ fn planner_float_ops(disassembly: &str) -> (Vec<(String, String)>, usize) {
 
 #[test]
 fn the_avx2_build_has_no_legacy_sse_arithmetic() {
-    let lib = avx2_library();
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("x86-64-v3");
+    let lib = common::static_library(Some((&target, "-C target-cpu=x86-64-v3")));
     let out = Command::new("objdump")
         .args(["-d", "--no-show-raw-insn"])
         .arg(&lib)
