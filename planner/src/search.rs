@@ -400,6 +400,67 @@ pub(crate) fn walk<C: Constraints>(
     Walk::Budget(s)
 }
 
+/// Where a downward walk's budget ran out at `from` (under (5), close to where `D` vanishes at
+/// a boundary state nearly at rest: every witness there is within its evaluation's rounding,
+/// and the walk creeps by stall steps), the exact checks alone: at `from (1 - 2^k STALL_MAX)`,
+/// `k = 1, 2, ...` down to `end`, then bisection between the last infeasible and the first
+/// feasible point, to `1e-13` relative. The answer keeps every bound (the exact check passed
+/// there, `at` holds its evaluation); it is the minimal time only if no feasible stretch lies
+/// between the geometric points above the first feasible one, which nothing certifies.
+/// `None` if none of them is feasible. Bounded: at most 64 checks of each kind.
+#[cfg(feature = "small-angle")]
+pub(crate) fn rescue<C: Constraints>(
+    c: &C,
+    from: f64,
+    end: f64,
+    at: &mut C::At,
+    none: C::Witness,
+) -> Option<f64> {
+    let mut out = Carry::empty(none);
+    let mut feasible = |s: f64, at: &mut C::At| {
+        c.at_in(at, s);
+        out.n = 0;
+        c.check(at, s, &mut out)
+    };
+    let (mut hi, mut lo) = (from, f64::NAN);
+    let mut step = 2.0 * STALL_MAX;
+    for _ in 0..MAX_ITER {
+        let s = (from * (1.0 - step)).max(end);
+        if !(s < hi) {
+            return None;
+        }
+        if feasible(s, at) {
+            lo = s;
+            break;
+        }
+        if s <= end {
+            return None;
+        }
+        hi = s;
+        step *= 2.0;
+    }
+    if !(lo > 0.0) {
+        return None;
+    }
+    let mut at_lo = true;
+    for _ in 0..MAX_ITER {
+        if hi - lo <= 1e-13 * hi {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        at_lo = feasible(mid, at);
+        if at_lo {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    if !at_lo && !feasible(lo, at) {
+        return None;
+    }
+    Some(lo)
+}
+
 /// What a step certifies: `None` nothing feasible to the end; else whether its witness is
 /// carried, `next` moved to its root if that goes further (`down`: the walk's direction).
 #[inline(always)]

@@ -1499,7 +1499,21 @@ fn walk_from<K: DegreePair>(
 ) -> Result<Plan, PlanError> {
     let s_min = 1.0 / m.horizon;
     let mut last = AtS::empty();
-    match largest_from(&Family(p), start, s_min, &mut last) {
+    let none = Witness {
+        rotor: 0,
+        upper: false,
+        tau: 0.0,
+    };
+    let found = match largest_from(&Family(p), start, s_min, &mut last) {
+        Largest::Budget(s) if s.is_finite() => {
+            match search::rescue(&Family(p), s, s_min, &mut last, none) {
+                Some(s) => Largest::Found(s),
+                None => Largest::Budget(s),
+            }
+        }
+        other => other,
+    };
+    match found {
         Largest::Found(s) => {
             let mut ext = match last.ext {
                 Some(ext) => ext,
