@@ -417,10 +417,11 @@ pub(crate) fn rescue<C: Constraints>(
     none: C::Witness,
 ) -> Option<f64> {
     let mut out = Carry::empty(none);
+    // As the walk decides: not singular there, and the exact check passes.
     let mut feasible = |s: f64, at: &mut C::At| {
         c.at_in(at, s);
         out.n = 0;
-        c.check(at, s, &mut out)
+        c.singular(at, s, end).is_none() && c.check(at, s, &mut out)
     };
     let (mut hi, mut lo) = (from, f64::NAN);
     let mut step = 2.0 * STALL_MAX;
