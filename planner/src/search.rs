@@ -407,8 +407,10 @@ pub(crate) fn walk<C: Constraints>(
 /// feasible point, to `1e-13` relative. The answer keeps every bound (the exact check passed
 /// there, `at` holds its evaluation); it is the minimal time only if no feasible stretch lies
 /// between the geometric points above the first feasible one, which nothing certifies.
-/// `None` if none of them is feasible. Bounded: at most 64 checks of each kind.
+/// `None` if none of them is feasible. Bounded: at most 64 checks of each kind. Out of line:
+/// its frame (a `Carry`) is not on the walk's caller's stack where it does not run.
 #[cfg(feature = "small-angle")]
+#[inline(never)]
 pub(crate) fn rescue<C: Constraints>(
     c: &C,
     from: f64,

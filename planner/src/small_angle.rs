@@ -1490,6 +1490,21 @@ pub(crate) fn min_time<K: DegreePair>(m: &Mission) -> Result<Plan, PlanError> {
     walk_from(m, &p, start)
 }
 
+/// Where the walk's budget ran out at `s`: [`search::rescue`]'s answer, if it finds one. Out
+/// of line, as the rescue: nothing of it is on the walk's stack where it does not run.
+#[inline(never)]
+fn rescued<K: DegreePair>(p: &Prepared<K>, s: f64, s_min: f64, last: &mut AtS<K>) -> Option<f64> {
+    if !s.is_finite() {
+        return None;
+    }
+    let none = Witness {
+        rotor: 0,
+        upper: false,
+        tau: 0.0,
+    };
+    search::rescue(&Family(p), s, s_min, last, none)
+}
+
 /// The walk from the start, the final push and the plan (or the error).
 #[inline(never)]
 fn walk_from<K: DegreePair>(
@@ -1499,29 +1514,8 @@ fn walk_from<K: DegreePair>(
 ) -> Result<Plan, PlanError> {
     let s_min = 1.0 / m.horizon;
     let mut last = AtS::empty();
-    let none = Witness {
-        rotor: 0,
-        upper: false,
-        tau: 0.0,
-    };
-    let found = match largest_from(&Family(p), start, s_min, &mut last) {
-        Largest::Budget(s) if s.is_finite() => {
-            match search::rescue(&Family(p), s, s_min, &mut last, none) {
-                Some(s) => Largest::Found(s),
-                None => Largest::Budget(s),
-            }
-        }
-        other => other,
-    };
-    match found {
-        Largest::Found(s) => {
-            let mut ext = match last.ext {
-                Some(ext) => ext,
-                None => extrema(p, last.completed(p, s), s),
-            };
-            let s = push(p, s, &mut last.a, &mut ext, false);
-            plan_at(m, p, s, &last.a, &ext)
-        }
+    match largest_from(&Family(p), start, s_min, &mut last) {
+        Largest::Found(s) => found(m, p, s, &mut last),
         Largest::NoMotion => Err(PlanError::NoMotion),
         Largest::Infeasible => {
             // (Into `last`, done with: a second `At` would be 1.3 KB more of this frame.)
@@ -1557,8 +1551,28 @@ fn walk_from<K: DegreePair>(
                 violation,
             })
         }
-        Largest::Budget(s) => Err(PlanError::NotConverged { tf: 1.0 / s }),
+        Largest::Budget(s) => match rescued(p, s, s_min, &mut last) {
+            Some(s) => found(m, p, s, &mut last),
+            None => Err(PlanError::NotConverged { tf: 1.0 / s }),
+        },
     }
+}
+
+/// The plan from the walk's answer `s` (evaluated in `last`): past the walk's margin
+/// ([`push`]), assembled.
+#[inline(never)]
+fn found<K: DegreePair>(
+    m: &Mission,
+    p: &Prepared<K>,
+    s: f64,
+    last: &mut AtS<K>,
+) -> Result<Plan, PlanError> {
+    let mut ext = match last.ext {
+        Some(ext) => ext,
+        None => extrema(p, last.completed(p, s), s),
+    };
+    let s = push(p, s, &mut last.a, &mut ext, false);
+    plan_at(m, p, s, &last.a, &ext)
 }
 
 /// Extrema at `t_f = 1/s`, NaN where `D <= 0` makes (5) singular.
