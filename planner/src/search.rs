@@ -402,9 +402,10 @@ pub(crate) fn walk<C: Constraints>(
 
 /// Where a downward walk's budget ran out at `from` (under (5), close to where `D` vanishes at
 /// a boundary state nearly at rest: every witness there is within its evaluation's rounding,
-/// and the walk creeps by stall steps), the exact checks alone: at `from (1 - 2^k STALL_MAX)`,
-/// `k = 1, 2, ...` down to `end`, then bisection between the last infeasible and the first
-/// feasible point, to `1e-13` relative. The answer keeps every bound (the exact check passed
+/// and the walk creeps by stall steps), the exact checks alone: at `from` (the walk's next
+/// point, not yet checked), then at `from (1 - 2^k STALL_MAX)`, `k = 1, 2, ...` down to `end`,
+/// then bisection between the last infeasible and the first feasible point, to `1e-13`
+/// relative. The answer keeps every bound (the exact check passed
 /// there, `at` holds its evaluation); it is the minimal time only if no feasible stretch lies
 /// between the geometric points above the first feasible one, which nothing certifies.
 /// `None` if none of them is feasible. Bounded: at most 64 checks of each kind. Out of line:
@@ -425,8 +426,8 @@ pub(crate) fn rescue<C: Constraints>(
         out.n = 0;
         c.singular(at, s, end).is_none() && c.check(at, s, &mut out)
     };
-    let (mut hi, mut lo) = (from, f64::NAN);
-    let mut step = 2.0 * STALL_MAX;
+    let (mut hi, mut lo) = (f64::INFINITY, f64::NAN);
+    let mut step = 0.0;
     for _ in 0..MAX_ITER {
         let s = (from * (1.0 - step)).max(end);
         if !(s < hi) {
@@ -440,10 +441,18 @@ pub(crate) fn rescue<C: Constraints>(
             return None;
         }
         hi = s;
-        step *= 2.0;
+        step = if step > 0.0 {
+            2.0 * step
+        } else {
+            2.0 * STALL_MAX
+        };
     }
     if !(lo > 0.0) {
         return None;
+    }
+    if !hi.is_finite() {
+        // `from` itself is feasible (`at` holds it).
+        return Some(lo);
     }
     let mut at_lo = true;
     for _ in 0..MAX_ITER {
